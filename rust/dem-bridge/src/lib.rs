@@ -1,0 +1,196 @@
+//! The cxx bridge between the DEM engine and the OpenFOAM solver.
+//!
+//! Only this crate knows both worlds. Data crosses as flat arrays, once per
+//! coupling step: vectors as `x0 y0 z0 x1 ...` slices of f64, ids as i64.
+//! Every fallible call returns `Result`, which reaches C++ as `rust::Error`
+//! (the solver turns it into a FatalError); nothing here panics.
+#![allow(unsafe_code)] // the code cxx generates; no hand-written unsafe below
+
+use dem_core::math::{as_flat, vec_at, Vec3};
+use dem_core::particles::Origin;
+use dem_core::Scene;
+use std::path::Path;
+
+#[cxx::bridge(namespace = "dem")]
+mod ffi {
+    extern "Rust" {
+        /// The DEM engine of one rank: owns the particles and walls.
+        type Engine;
+
+        /// Engine from the scene dictionary: `dict_file` is its case-relative
+        /// name (for messages), `settings_json` its tree, `entry_lines_json`
+        /// a map from dotted entry path to line.
+        fn new_engine(dict_file: &str, settings_json: &str, entry_lines_json: &str) -> Result<Box<Engine>>;
+
+        /// Add a wall patch: points [m] as xyz, faces as CSR offsets into point labels.
+        fn add_wall_patch(self: &mut Engine, name: &str, points_m: &[f64], face_offsets: &[i32], face_points: &[i32]) -> Result<()>;
+        /// Gravitational acceleration [m/s^2] as xyz.
+        fn set_gravity(self: &mut Engine, g_m_per_s2: &[f64]) -> Result<()>;
+        /// Create the initial particles of the dictionary's injectors; returns how many.
+        fn inject(self: &mut Engine, case_dir: &str) -> Result<usize>;
+        /// Add particles of a restart (cloud read at the start time).
+        fn add_particles(
+            self: &mut Engine,
+            ids: &[i64],
+            positions_m: &[f64],
+            diameters_m: &[f64],
+            velocities_m_per_s: &[f64],
+            angular_velocities_rad_per_s: &[f64],
+        ) -> Result<()>;
+        /// Check the initial state and fix the DEM time step.
+        fn finalise(self: &mut Engine) -> Result<()>;
+        /// Advance by `duration_s` in DEM sub-steps.
+        fn evolve(self: &mut Engine, duration_s: f64) -> Result<()>;
+        /// Remove particles by global id; returns how many were removed.
+        fn remove_particles(self: &mut Engine, ids: &[i64]) -> usize;
+
+        fn particle_count(self: &Engine) -> usize;
+        fn ids(self: &Engine) -> &[i64];
+        fn positions_m(self: &Engine) -> &[f64];
+        fn velocities_m_per_s(self: &Engine) -> &[f64];
+        fn angular_velocities_rad_per_s(self: &Engine) -> &[f64];
+        fn diameters_m(self: &Engine) -> Vec<f64>;
+        /// Force [N] and moment about the origin [N m] per wall patch (6 each),
+        /// averaged over the last evolve, in the order patches were added.
+        fn wall_patch_loads(self: &Engine) -> &[f64];
+        /// Translational plus rotational kinetic energy [J].
+        fn kinetic_energy_j(self: &Engine) -> f64;
+        fn dem_time_step_s(self: &Engine) -> f64;
+        fn steps_last_evolve(self: &Engine) -> usize;
+        fn pair_contacts(self: &Engine) -> usize;
+        fn wall_contacts(self: &Engine) -> usize;
+        fn max_overlap_fraction(self: &Engine) -> f64;
+        /// Active models and settings, for the log.
+        fn summary(self: &Engine) -> String;
+    }
+}
+
+/// The engine behind the opaque handle.
+pub struct Engine {
+    scene: Scene,
+}
+
+fn new_engine(dict_file: &str, settings_json: &str, entry_lines_json: &str) -> Result<Box<Engine>, String> {
+    let scene = Scene::from_json(dict_file, settings_json, entry_lines_json).map_err(|e| e.to_string())?;
+    Ok(Box::new(Engine { scene }))
+}
+
+fn three(name: &str, v: &[f64], n: usize) -> Result<(), String> {
+    if v.len() == 3 * n {
+        Ok(())
+    } else {
+        Err(format!("{name}: expected {} values (3 per particle), got {}", 3 * n, v.len()))
+    }
+}
+
+impl Engine {
+    fn add_wall_patch(&mut self, name: &str, points_m: &[f64], face_offsets: &[i32], face_points: &[i32]) -> Result<(), String> {
+        self.scene
+            .add_wall_patch(name, points_m, face_offsets, face_points)
+            .map_err(|e| e.to_string())
+    }
+
+    fn set_gravity(&mut self, g: &[f64]) -> Result<(), String> {
+        three("gravity", g, 1)?;
+        self.scene.set_gravity(vec_at(g, 0));
+        Ok(())
+    }
+
+    fn inject(&mut self, case_dir: &str) -> Result<usize, String> {
+        self.scene.inject(Path::new(case_dir)).map_err(|e| e.to_string())
+    }
+
+    fn add_particles(&mut self, ids: &[i64], pos: &[f64], d: &[f64], vel: &[f64], omega: &[f64]) -> Result<(), String> {
+        let n = ids.len();
+        three("positions", pos, n)?;
+        three("velocities", vel, n)?;
+        three("angular velocities", omega, n)?;
+        if d.len() != n {
+            return Err(format!("diameters: expected {n} values, got {}", d.len()));
+        }
+        for i in 0..n {
+            self.scene
+                .add_particle(
+                    ids[i],
+                    vec_at(pos, i),
+                    d[i],
+                    vec_at(vel, i),
+                    vec_at(omega, i),
+                    Origin::File { file: "restart cloud".into(), line: i },
+                )
+                .map_err(|e| e.to_string())?;
+        }
+        Ok(())
+    }
+
+    fn finalise(&mut self) -> Result<(), String> {
+        self.scene.finalise().map_err(|e| e.to_string())
+    }
+
+    fn evolve(&mut self, duration_s: f64) -> Result<(), String> {
+        self.scene.evolve(duration_s).map_err(|e| e.to_string())
+    }
+
+    fn remove_particles(&mut self, ids: &[i64]) -> usize {
+        self.scene.remove_ids(ids)
+    }
+
+    fn particle_count(&self) -> usize {
+        self.scene.particles.len()
+    }
+
+    fn ids(&self) -> &[i64] {
+        &self.scene.particles.id
+    }
+
+    fn positions_m(&self) -> &[f64] {
+        as_flat(&self.scene.particles.pos)
+    }
+
+    fn velocities_m_per_s(&self) -> &[f64] {
+        as_flat(&self.scene.particles.vel)
+    }
+
+    fn angular_velocities_rad_per_s(&self) -> &[f64] {
+        as_flat(&self.scene.particles.omega)
+    }
+
+    fn diameters_m(&self) -> Vec<f64> {
+        self.scene.particles.radius.iter().map(|r| 2.0 * r).collect()
+    }
+
+    fn wall_patch_loads(&self) -> &[f64] {
+        self.scene.patch_loads()
+    }
+
+    fn kinetic_energy_j(&self) -> f64 {
+        self.scene.particles.kinetic_energy()
+    }
+
+    fn dem_time_step_s(&self) -> f64 {
+        self.scene.time_step()
+    }
+
+    fn steps_last_evolve(&self) -> usize {
+        self.scene.stats().steps
+    }
+
+    fn pair_contacts(&self) -> usize {
+        self.scene.stats().pair_contacts
+    }
+
+    fn wall_contacts(&self) -> usize {
+        self.scene.stats().wall_contacts
+    }
+
+    fn max_overlap_fraction(&self) -> f64 {
+        self.scene.stats().max_overlap_fraction
+    }
+
+    fn summary(&self) -> String {
+        self.scene.summary()
+    }
+}
+
+// Keep Vec3 in scope for readers: positions cross as flat xyz of Vec3.
+const _: fn(&[Vec3]) -> &[f64] = as_flat;

@@ -1,0 +1,116 @@
+//! The contact-law interface and the registry of laws.
+//!
+//! Adding a law: one file here and one line in [`CONTACT_LAWS`]. A dictionary
+//! selects a law with `contactModel <name>;` and gives its coefficients in
+//! `<name>Coeffs { ... }`.
+
+pub mod linear_spring_dashpot;
+
+use super::ContactKinematics;
+use crate::config::{ConfigErrorKind, DictSource};
+use crate::config::ConfigError;
+use crate::math::{Real, Vec3};
+use serde_json::Value;
+
+/// A contact force law, shared by particle–particle and particle–wall contacts.
+pub trait ContactLaw: Send + Sync + std::fmt::Debug {
+    /// Dictionary name of the law (`linearSpringDashpot`).
+    fn name(&self) -> &'static str;
+    /// Force on i [N] for one contact.
+    fn force(&self, k: &ContactKinematics) -> Vec3;
+    /// Duration of a binary collision [s] for effective mass `m_eff` [kg] and radius `r_eff` [m]
+    /// at impact speed `speed` [m/s] (laws that do not depend on it ignore it).
+    fn contact_time(&self, m_eff: Real, r_eff: Real, speed: Real) -> Real;
+    /// One line describing the law and its coefficients, for the log.
+    fn describe(&self) -> String;
+}
+
+/// A constructor from the `<name>Coeffs` tree found at `path`.
+pub type NewContactLaw = fn(&Value, &str, &DictSource) -> Result<Box<dyn ContactLaw>, ConfigError>;
+
+/// Every contact law, by dictionary name.
+pub const CONTACT_LAWS: &[(&str, NewContactLaw)] =
+    &[("linearSpringDashpot", linear_spring_dashpot::new)];
+
+/// Read `contactModel` and its `<name>Coeffs` from the dictionary `tree` at `path`.
+/// Entries other than those, `<anyLaw>Coeffs` blocks (kept for switching) and
+/// `other_entries` are refused.
+pub fn select_contact_law(
+    tree: &Value,
+    path: &str,
+    other_entries: &[&str],
+    src: &DictSource,
+) -> Result<Box<dyn ContactLaw>, ConfigError> {
+    let dict = tree
+        .as_object()
+        .ok_or_else(|| src.bad_value(path, "must be a dictionary { contactModel ...; }"))?;
+    let model_path = format!("{path}.contactModel");
+    let name = match dict.get("contactModel") {
+        Some(Value::String(s)) => s.as_str(),
+        Some(_) => return Err(src.bad_value(&model_path, "must be a word")),
+        None => return Err(src.error(&model_path, ConfigErrorKind::MissingEntry)),
+    };
+    let valid: Vec<String> = CONTACT_LAWS.iter().map(|(n, _)| n.to_string()).collect();
+    let new = CONTACT_LAWS
+        .iter()
+        .find(|(n, _)| *n == name)
+        .map(|(_, f)| *f)
+        .ok_or_else(|| {
+            src.error(
+                &model_path,
+                ConfigErrorKind::UnknownModel {
+                    name: name.to_string(),
+                    valid: valid.clone(),
+                },
+            )
+        })?;
+    let coeffs_key = format!("{name}Coeffs");
+    for key in dict.keys() {
+        let known = key == "contactModel"
+            || other_entries.contains(&key.as_str())
+            || valid.iter().any(|n| *key == format!("{n}Coeffs"));
+        if !known {
+            let mut allowed = vec!["contactModel".to_string(), coeffs_key.clone()];
+            allowed.extend(other_entries.iter().map(|s| s.to_string()));
+            return Err(src.error(
+                &format!("{path}.{key}"),
+                ConfigErrorKind::UnknownEntry { valid: allowed },
+            ));
+        }
+    }
+    let coeffs_path = format!("{path}.{coeffs_key}");
+    let coeffs = dict
+        .get(&coeffs_key)
+        .ok_or_else(|| src.error(&coeffs_path, ConfigErrorKind::MissingEntry))?;
+    new(coeffs, &coeffs_path, src)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use serde_json::json;
+
+    #[test]
+    fn unknown_model_lists_the_registry() {
+        let src = DictSource::unnamed("constant/demProperties");
+        let tree = json!({"contactModel": "hertz"});
+        let e = select_contact_law(&tree, "collision", &[], &src).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "constant/demProperties: collision.contactModel: unknown type 'hertz'; \
+             valid: (linearSpringDashpot)"
+        );
+    }
+
+    #[test]
+    fn missing_coeffs_and_stray_entries_are_refused() {
+        let src = DictSource::unnamed("constant/demProperties");
+        let e = select_contact_law(&json!({"contactModel": "linearSpringDashpot"}), "walls", &[], &src)
+            .unwrap_err();
+        assert_eq!(e.path, "walls.linearSpringDashpotCoeffs");
+        let tree = json!({"contactModel": "linearSpringDashpot", "frction": 0.3,
+            "linearSpringDashpotCoeffs": {"stiffness": 1e3, "restitution": 0.9}});
+        let e = select_contact_law(&tree, "walls", &["method"], &src).unwrap_err();
+        assert_eq!(e.path, "walls.frction");
+    }
+}

@@ -1,0 +1,56 @@
+//! Time integration: velocity Verlet for translation and rotation.
+//!
+//! A step of length h is kick (half), drift, forces, kick (half). Forces that
+//! depend on velocity (dashpots) see the half-step velocity, as in LAMMPS's
+//! `fix nve/sphere`. The scheme is symplectic and second order for
+//! conservative forces.
+
+use crate::math::Real;
+use crate::particles::ParticleStore;
+
+/// First half: half kick with the current forces, then the full drift.
+pub fn kick_drift(p: &mut ParticleStore, h: Real) {
+    for i in 0..p.len() {
+        let inv_m = 1.0 / p.mass[i];
+        let inv_i = 1.0 / p.inertia[i];
+        p.vel[i] += p.force[i] * (0.5 * h * inv_m);
+        p.omega[i] += p.torque[i] * (0.5 * h * inv_i);
+        let v = p.vel[i];
+        p.pos[i] += v * h;
+    }
+}
+
+/// Second half: half kick with the new forces.
+pub fn kick(p: &mut ParticleStore, h: Real) {
+    for i in 0..p.len() {
+        let inv_m = 1.0 / p.mass[i];
+        let inv_i = 1.0 / p.inertia[i];
+        p.vel[i] += p.force[i] * (0.5 * h * inv_m);
+        p.omega[i] += p.torque[i] * (0.5 * h * inv_i);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::math::Vec3;
+
+    /// Free fall under constant force is integrated exactly.
+    #[test]
+    fn free_fall_is_exact() {
+        let mut p = ParticleStore::default();
+        p.push(0, Vec3::zeros(), 0.1, Vec3::new(1.0, 0.0, 0.0), Vec3::zeros(), 1000.0);
+        let g = Vec3::new(0.0, 0.0, -9.81);
+        let h = 1e-3;
+        for _ in 0..1000 {
+            p.force[0] = g * p.mass[0];
+            kick_drift(&mut p, h);
+            p.force[0] = g * p.mass[0];
+            kick(&mut p, h);
+        }
+        let t: Real = 1.0;
+        assert!((p.pos[0].z - (-0.5 * 9.81 * t * t)).abs() < 1e-9);
+        assert!((p.pos[0].x - 1.0).abs() < 1e-12);
+        assert!((p.vel[0].z + 9.81).abs() < 1e-12);
+    }
+}

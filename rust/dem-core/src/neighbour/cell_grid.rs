@@ -1,0 +1,199 @@
+//! A linked-cell grid over particle centres, rebuilt by counting sort.
+//!
+//! Cells are at least one largest diameter wide, so every touching pair sits
+//! in the same or in adjacent cells. The grid spans the particles' bounding
+//! box; when particles are far apart the cells grow so that the grid never
+//! has more than a few cells per particle.
+
+use crate::math::{Real, Vec3};
+
+/// Cells and the particles in them.
+#[derive(Clone, Debug, Default)]
+pub struct CellGrid {
+    /// Lower corner of the grid [m].
+    origin: Vec3,
+    /// Cell edge length [m].
+    cell_size: Real,
+    /// Cells along x, y, z.
+    dims: [usize; 3],
+    /// Start of each cell's run in `sorted` (length cells + 1).
+    cell_start: Vec<usize>,
+    /// Particle indices ordered by cell.
+    sorted: Vec<usize>,
+    /// Cell of each particle.
+    cell_of: Vec<usize>,
+}
+
+impl CellGrid {
+    /// Rebuild for `pos` with cells at least `min_cell_size` [m] wide.
+    pub fn rebuild(&mut self, pos: &[Vec3], min_cell_size: Real) {
+        let n = pos.len();
+        if n == 0 {
+            self.dims = [0; 3];
+            self.cell_start.clear();
+            self.sorted.clear();
+            self.cell_of.clear();
+            return;
+        }
+        let mut lo = pos[0];
+        let mut hi = pos[0];
+        for p in pos {
+            lo = lo.inf(p);
+            hi = hi.sup(p);
+        }
+        let span = hi - lo;
+        let max_cells = (4 * n + 64) as Real;
+        let mut size = min_cell_size.max(1e-300);
+        loop {
+            let cells: Real = (0..3).map(|k| (span[k] / size).floor() + 1.0).product();
+            if cells <= max_cells {
+                break;
+            }
+            size *= (cells / max_cells).cbrt().max(1.01);
+        }
+        self.origin = lo;
+        self.cell_size = size;
+        for k in 0..3 {
+            self.dims[k] = (span[k] / size).floor() as usize + 1;
+        }
+        let n_cells = self.dims[0] * self.dims[1] * self.dims[2];
+        let mut cell_of = std::mem::take(&mut self.cell_of);
+        cell_of.clear();
+        cell_of.extend(pos.iter().map(|p| self.cell_index(self.coords(p))));
+        self.cell_of = cell_of;
+        self.cell_start.clear();
+        self.cell_start.resize(n_cells + 1, 0);
+        for &c in &self.cell_of {
+            self.cell_start[c + 1] += 1;
+        }
+        for c in 0..n_cells {
+            self.cell_start[c + 1] += self.cell_start[c];
+        }
+        let mut fill = self.cell_start.clone();
+        self.sorted.clear();
+        self.sorted.resize(n, 0);
+        for (i, &c) in self.cell_of.iter().enumerate() {
+            self.sorted[fill[c]] = i;
+            fill[c] += 1;
+        }
+    }
+
+    fn coords(&self, p: &Vec3) -> [usize; 3] {
+        let mut c = [0usize; 3];
+        for k in 0..3 {
+            let f = ((p[k] - self.origin[k]) / self.cell_size).floor();
+            c[k] = (f.max(0.0) as usize).min(self.dims[k] - 1);
+        }
+        c
+    }
+
+    fn cell_index(&self, c: [usize; 3]) -> usize {
+        c[0] + self.dims[0] * (c[1] + self.dims[1] * c[2])
+    }
+
+    /// Call `f(i, j)` once for every pair i < j in the same or adjacent cells.
+    pub fn for_each_candidate_pair(&self, mut f: impl FnMut(usize, usize)) {
+        if self.dims[0] == 0 {
+            return;
+        }
+        for cz in 0..self.dims[2] {
+            for cy in 0..self.dims[1] {
+                for cx in 0..self.dims[0] {
+                    let home = self.cell_index([cx, cy, cz]);
+                    let home_run = &self.sorted[self.cell_start[home]..self.cell_start[home + 1]];
+                    if home_run.is_empty() {
+                        continue;
+                    }
+                    // pairs inside the home cell
+                    for (a, &i) in home_run.iter().enumerate() {
+                        for &j in &home_run[a + 1..] {
+                            f(i.min(j), i.max(j));
+                        }
+                    }
+                    // half of the 26 neighbours, so each pair of cells is visited once
+                    for &(dx, dy, dz) in HALF_STENCIL {
+                        let (nx, ny, nz) = (cx as i64 + dx, cy as i64 + dy, cz as i64 + dz);
+                        if nx < 0
+                            || ny < 0
+                            || nz < 0
+                            || nx >= self.dims[0] as i64
+                            || ny >= self.dims[1] as i64
+                            || nz >= self.dims[2] as i64
+                        {
+                            continue;
+                        }
+                        let other = self.cell_index([nx as usize, ny as usize, nz as usize]);
+                        let run = &self.sorted[self.cell_start[other]..self.cell_start[other + 1]];
+                        for &i in home_run {
+                            for &j in run {
+                                f(i.min(j), i.max(j));
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// The 13 neighbour offsets (dx, dy, dz) with (dz, dy, dx) lexicographically positive.
+const HALF_STENCIL: &[(i64, i64, i64)] = &[
+    (1, 0, 0),
+    (-1, 1, 0),
+    (0, 1, 0),
+    (1, 1, 0),
+    (-1, -1, 1),
+    (0, -1, 1),
+    (1, -1, 1),
+    (-1, 0, 1),
+    (0, 0, 1),
+    (1, 0, 1),
+    (-1, 1, 1),
+    (0, 1, 1),
+    (1, 1, 1),
+];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::math::SplitMix64;
+    use std::collections::BTreeSet;
+
+    /// The grid finds exactly the pairs a brute-force scan finds.
+    #[test]
+    fn same_pairs_as_brute_force() {
+        let mut rng = SplitMix64::new(3);
+        let pos: Vec<Vec3> = (0..400)
+            .map(|_| Vec3::new(rng.next_unit(), rng.next_unit(), 0.3 * rng.next_unit()))
+            .collect();
+        let cutoff = 0.08;
+        let mut grid = CellGrid::default();
+        grid.rebuild(&pos, cutoff);
+        let mut found = BTreeSet::new();
+        grid.for_each_candidate_pair(|i, j| {
+            assert!(i < j);
+            if (pos[i] - pos[j]).norm() < cutoff {
+                assert!(found.insert((i, j)), "pair ({i},{j}) visited twice");
+            }
+        });
+        let mut brute = BTreeSet::new();
+        for i in 0..pos.len() {
+            for j in i + 1..pos.len() {
+                if (pos[i] - pos[j]).norm() < cutoff {
+                    brute.insert((i, j));
+                }
+            }
+        }
+        assert_eq!(found, brute);
+        assert!(!brute.is_empty());
+    }
+
+    #[test]
+    fn far_outlier_does_not_explode_the_grid() {
+        let mut pos: Vec<Vec3> = (0..10).map(|i| Vec3::new(i as Real * 1e-3, 0.0, 0.0)).collect();
+        pos.push(Vec3::new(1e6, 1e6, 1e6));
+        let mut grid = CellGrid::default();
+        grid.rebuild(&pos, 2e-3);
+        assert!(grid.cell_start.len() <= 4 * pos.len() + 65);
+    }
+}

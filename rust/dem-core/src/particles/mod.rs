@@ -1,0 +1,7 @@
+//! Particles: the struct-of-arrays store and the sources of initial particles.
+
+pub mod injection;
+pub mod store;
+
+pub use injection::{InitialParticle, Origin};
+pub use store::ParticleStore;

@@ -1,0 +1,119 @@
+//! Struct-of-arrays particle state, one entry per sphere.
+//!
+//! `id` is the global particle id, stable for the whole run (and across ranks
+//! in parallel runs); the array index `idx` may change when particles are
+//! removed or reordered.
+
+use crate::math::{Real, Vec3};
+use std::f64::consts::PI;
+
+/// State of all particles on this engine.
+#[derive(Clone, Debug, Default)]
+pub struct ParticleStore {
+    /// Global id of each particle.
+    pub id: Vec<i64>,
+    /// Centre [m].
+    pub pos: Vec<Vec3>,
+    /// Velocity [m/s].
+    pub vel: Vec<Vec3>,
+    /// Angular velocity [rad/s].
+    pub omega: Vec<Vec3>,
+    /// Radius [m].
+    pub radius: Vec<Real>,
+    /// Mass [kg].
+    pub mass: Vec<Real>,
+    /// Moment of inertia of the solid sphere [kg m^2].
+    pub inertia: Vec<Real>,
+    /// Force accumulated in the current step [N].
+    pub force: Vec<Vec3>,
+    /// Torque accumulated in the current step [N m].
+    pub torque: Vec<Vec3>,
+}
+
+impl ParticleStore {
+    /// Number of particles.
+    pub fn len(&self) -> usize {
+        self.id.len()
+    }
+
+    /// Whether there are none.
+    pub fn is_empty(&self) -> bool {
+        self.id.is_empty()
+    }
+
+    /// Append one solid sphere of density `density` [kg/m^3].
+    pub fn push(&mut self, id: i64, pos: Vec3, radius: Real, vel: Vec3, omega: Vec3, density: Real) {
+        let mass = density * 4.0 / 3.0 * PI * radius.powi(3);
+        self.id.push(id);
+        self.pos.push(pos);
+        self.vel.push(vel);
+        self.omega.push(omega);
+        self.radius.push(radius);
+        self.mass.push(mass);
+        self.inertia.push(0.4 * mass * radius * radius);
+        self.force.push(Vec3::zeros());
+        self.torque.push(Vec3::zeros());
+    }
+
+    /// Remove every particle whose id is in `ids` (sorted or not); order of
+    /// the others is kept. Returns how many were removed.
+    pub fn remove_ids(&mut self, ids: &[i64]) -> usize {
+        if ids.is_empty() {
+            return 0;
+        }
+        let mut gone: Vec<i64> = ids.to_vec();
+        gone.sort_unstable();
+        let keep: Vec<bool> = self.id.iter().map(|i| gone.binary_search(i).is_err()).collect();
+        let before = self.len();
+        retain(&mut self.id, &keep);
+        retain(&mut self.pos, &keep);
+        retain(&mut self.vel, &keep);
+        retain(&mut self.omega, &keep);
+        retain(&mut self.radius, &keep);
+        retain(&mut self.mass, &keep);
+        retain(&mut self.inertia, &keep);
+        retain(&mut self.force, &keep);
+        retain(&mut self.torque, &keep);
+        before - self.len()
+    }
+
+    /// Translational plus rotational kinetic energy [J].
+    pub fn kinetic_energy(&self) -> Real {
+        (0..self.len())
+            .map(|i| {
+                0.5 * self.mass[i] * self.vel[i].norm_squared()
+                    + 0.5 * self.inertia[i] * self.omega[i].norm_squared()
+            })
+            .sum()
+    }
+
+    /// Largest radius [m], zero when empty.
+    pub fn max_radius(&self) -> Real {
+        self.radius.iter().copied().fold(0.0, Real::max)
+    }
+}
+
+fn retain<T: Copy>(v: &mut Vec<T>, keep: &[bool]) {
+    let mut k = keep.iter();
+    v.retain(|_| *k.next().unwrap_or(&false));
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn mass_inertia_and_removal() {
+        let mut s = ParticleStore::default();
+        for i in 0..4 {
+            s.push(10 + i, Vec3::new(i as Real, 0.0, 0.0), 0.5, Vec3::x(), Vec3::zeros(), 1000.0);
+        }
+        let m = 1000.0 * 4.0 / 3.0 * PI * 0.125;
+        assert!((s.mass[0] - m).abs() < 1e-12);
+        assert!((s.inertia[0] - 0.4 * m * 0.25).abs() < 1e-12);
+        assert_eq!(s.remove_ids(&[13, 11, 99]), 2);
+        assert_eq!(s.id, vec![10, 12]);
+        assert_eq!(s.pos[1].x, 2.0);
+        assert!((s.kinetic_energy() - m).abs() < 1e-12);
+    }
+}

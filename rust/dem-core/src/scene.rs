@@ -1,0 +1,543 @@
+//! The scene: particles, contact laws, walls and gravity, advanced in time.
+//!
+//! Life cycle: [`Scene::from_json`] (settings) → [`Scene::add_wall_patch`]
+//! and [`Scene::set_gravity`] → [`Scene::inject`] and/or
+//! [`Scene::add_particle`] → [`Scene::finalise`] (checks, time step) →
+//! [`Scene::evolve`] as often as needed, with [`Scene::remove_ids`] for
+//! particles the flow solver removed.
+
+use crate::config::{ConfigError, ConfigErrorKind, DemProperties, DictSource, Injector};
+use crate::contact::{effective, select_contact_law, ContactKinematics, ContactLaw};
+use crate::integrate;
+use crate::math::{Real, Vec3};
+use crate::neighbour::CellGrid;
+use crate::particles::injection::{fill_box, read_positions_file};
+use crate::particles::{InitialParticle, Origin, ParticleStore};
+use crate::wall::{find_face_interior_contacts, FaceBins, WallContact, WallSet};
+use serde_json::Value;
+use std::fmt;
+use std::path::Path;
+
+/// Fewest DEM steps allowed per contact time: a requested step beyond
+/// t_c / MIN_STEPS_PER_CONTACT is refused (the default is 1/20 of t_c).
+pub const MIN_STEPS_PER_CONTACT: Real = 10.0;
+
+/// A failure while setting up or advancing the scene.
+#[derive(Clone, Debug, PartialEq)]
+pub enum StepError {
+    /// Settings or initial particles are wrong.
+    Config(ConfigError),
+    /// The state is not usable (no particles, a wall patch refused, ...).
+    Setup(String),
+    /// The run failed at time `time`.
+    Run { time: Real, message: String },
+}
+
+impl fmt::Display for StepError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            StepError::Config(e) => write!(f, "{e}"),
+            StepError::Setup(m) => f.write_str(m),
+            StepError::Run { time, message } => write!(f, "at DEM time {time:e} s: {message}"),
+        }
+    }
+}
+
+impl std::error::Error for StepError {}
+
+impl From<ConfigError> for StepError {
+    fn from(e: ConfigError) -> Self {
+        StepError::Config(e)
+    }
+}
+
+/// How walls are detected.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum WallMethod {
+    /// Face interiors only (exact inside concave boundaries).
+    FaceInterior,
+}
+
+const WALL_METHODS: &[(&str, WallMethod)] = &[("faceInterior", WallMethod::FaceInterior)];
+
+/// Counts from the last evolve call.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct StepStats {
+    /// Particle–particle contacts at the last step.
+    pub pair_contacts: usize,
+    /// Particle–wall contacts at the last step.
+    pub wall_contacts: usize,
+    /// Largest overlap at the last step, as a fraction of the particle diameter [-].
+    pub max_overlap_fraction: Real,
+    /// DEM steps taken by the last evolve call.
+    pub steps: usize,
+}
+
+/// Everything the DEM advances.
+#[derive(Debug)]
+pub struct Scene {
+    /// Where the settings came from (for messages).
+    src: DictSource,
+    /// Typed settings.
+    props: DemProperties,
+    /// Particle state.
+    pub particles: ParticleStore,
+    /// Particle–particle contact law.
+    pair_law: Box<dyn ContactLaw>,
+    /// Particle–wall contact law.
+    wall_law: Box<dyn ContactLaw>,
+    /// Wall detection method.
+    wall_method: WallMethod,
+    /// Wall faces.
+    walls: WallSet,
+    /// Broad phase for walls.
+    bins: FaceBins,
+    /// Broad phase for pairs.
+    grid: CellGrid,
+    /// Gravitational acceleration [m/s^2].
+    gravity: Vec3,
+    /// DEM time step [s] (set by finalise).
+    dt: Real,
+    /// Shortest contact time [s] and which contact it is.
+    contact_time: (Real, &'static str),
+    /// DEM time [s].
+    time: Real,
+    /// Next free particle id.
+    next_id: i64,
+    /// Where each initial particle came from (until finalise).
+    origins: Vec<Origin>,
+    /// Force [N] and moment about the origin [N m] on each wall patch,
+    /// time-averaged over the last evolve call (6 values per patch).
+    patch_loads: Vec<Real>,
+    /// Per-patch impulse accumulated during an evolve call.
+    patch_impulse: Vec<Real>,
+    /// Counts from the last step.
+    stats: StepStats,
+    /// Whether finalise has run.
+    ready: bool,
+    /// Scratch for wall queries.
+    scratch_faces: Vec<u32>,
+    scratch_contacts: Vec<WallContact>,
+}
+
+impl Scene {
+    /// Scene from the settings tree (`settings_json`) of `file`, with the
+    /// adapter's map of entry lines (`lines_json`, may be empty).
+    pub fn from_json(file: &str, settings_json: &str, lines_json: &str) -> Result<Self, ConfigError> {
+        let src = DictSource::with_lines_json(file, lines_json)?;
+        let tree: Value = serde_json::from_str(settings_json).map_err(|e| {
+            src.error("", ConfigErrorKind::Syntax(format!("bad settings tree from the adapter: {e}")))
+        })?;
+        Self::from_tree(&tree, src)
+    }
+
+    /// Scene from a settings tree and its source.
+    pub fn from_tree(tree: &Value, src: DictSource) -> Result<Self, ConfigError> {
+        let props: DemProperties = src.parse(tree, "")?;
+        let p = &props.particles;
+        if !(p.density > 0.0 && p.density.is_finite()) {
+            return Err(src.bad_value(
+                "particles.density",
+                format!("{} is not allowed: it must be > 0 [kg/m^3]", p.density),
+            ));
+        }
+        if !(0.0..0.5).contains(&p.overlap_tolerance) {
+            return Err(src.bad_value(
+                "particles.overlapTolerance",
+                format!("{} is not allowed: it must be in [0, 0.5)", p.overlap_tolerance),
+            ));
+        }
+        let s = &props.solution;
+        if !(s.time_step_fraction > 0.0 && s.time_step_fraction <= 1.0 / MIN_STEPS_PER_CONTACT) {
+            return Err(src.bad_value(
+                "solution.timeStepFraction",
+                format!(
+                    "{} is not allowed: it must be in (0, {}] (at least {} steps per contact)",
+                    s.time_step_fraction,
+                    1.0 / MIN_STEPS_PER_CONTACT,
+                    MIN_STEPS_PER_CONTACT
+                ),
+            ));
+        }
+        if let Some(dt) = s.time_step {
+            if !(dt > 0.0 && dt.is_finite()) {
+                return Err(src.bad_value(
+                    "solution.timeStep",
+                    format!("{dt} is not allowed: it must be > 0 [s]"),
+                ));
+            }
+        }
+        if props.injection.is_empty() {
+            return Err(src.bad_value("injection", "gives no injector: add at least one (type file or box)"));
+        }
+        let pair_law = select_contact_law(&props.collision, "collision", &[], &src)?;
+        let wall_law = select_contact_law(&props.walls.tree, "walls", &["method"], &src)?;
+        let wall_method = match props.walls.tree.get("method") {
+            None => WallMethod::FaceInterior,
+            Some(Value::String(name)) => WALL_METHODS
+                .iter()
+                .find(|(n, _)| n == name)
+                .map(|(_, m)| *m)
+                .ok_or_else(|| {
+                    src.error(
+                        "walls.method",
+                        ConfigErrorKind::UnknownModel {
+                            name: name.clone(),
+                            valid: WALL_METHODS.iter().map(|(n, _)| n.to_string()).collect(),
+                        },
+                    )
+                })?,
+            Some(_) => return Err(src.bad_value("walls.method", "must be a word")),
+        };
+        Ok(Self {
+            src,
+            props,
+            particles: ParticleStore::default(),
+            pair_law,
+            wall_law,
+            wall_method,
+            walls: WallSet::default(),
+            bins: FaceBins::default(),
+            grid: CellGrid::default(),
+            gravity: Vec3::zeros(),
+            dt: 0.0,
+            contact_time: (0.0, ""),
+            time: 0.0,
+            next_id: 0,
+            origins: Vec::new(),
+            patch_loads: Vec::new(),
+            patch_impulse: Vec::new(),
+            stats: StepStats::default(),
+            ready: false,
+            scratch_faces: Vec::new(),
+            scratch_contacts: Vec::new(),
+        })
+    }
+
+    /// Add a wall patch (see [`WallSet::add_patch`] for the arrays).
+    pub fn add_wall_patch(&mut self, name: &str, points: &[Real], offsets: &[i32], labels: &[i32]) -> Result<(), StepError> {
+        self.walls
+            .add_patch(name, points, offsets, labels)
+            .map_err(|e| StepError::Setup(e.to_string()))?;
+        self.patch_loads.resize(6 * self.walls.n_patches(), 0.0);
+        self.patch_impulse.resize(6 * self.walls.n_patches(), 0.0);
+        self.ready = false;
+        Ok(())
+    }
+
+    /// Set gravitational acceleration [m/s^2].
+    pub fn set_gravity(&mut self, g: Vec3) {
+        self.gravity = g;
+    }
+
+    /// Create the particles of every injector; `case_dir` is the case root.
+    /// Returns how many were added.
+    pub fn inject(&mut self, case_dir: &Path) -> Result<usize, StepError> {
+        let mut all: Vec<InitialParticle> = Vec::new();
+        for (name, inj) in &self.props.injection {
+            let path = format!("injection.{name}");
+            match inj {
+                Injector::File(f) => all.extend(read_positions_file(case_dir, f, &path, &self.src)?),
+                Injector::Box(b) => all.extend(fill_box(name, b, &path, &self.src)?),
+            }
+        }
+        let n = all.len();
+        for p in all {
+            let id = self.next_id;
+            self.add_initial(id, p);
+        }
+        Ok(n)
+    }
+
+    fn add_initial(&mut self, id: i64, p: InitialParticle) {
+        self.particles
+            .push(id, p.pos, 0.5 * p.diameter, p.vel, p.omega, self.props.particles.density);
+        self.origins.push(p.origin);
+        self.next_id = self.next_id.max(id + 1);
+        self.ready = false;
+    }
+
+    /// Add one particle with a given global id (a restart); `origin` names it in messages.
+    pub fn add_particle(&mut self, id: i64, pos: Vec3, diameter: Real, vel: Vec3, omega: Vec3, origin: Origin) -> Result<(), StepError> {
+        if !(diameter > 0.0 && diameter.is_finite()) {
+            return Err(StepError::Setup(format!("{origin}: diameter {diameter} is not allowed: it must be > 0 [m]")));
+        }
+        self.add_initial(id, InitialParticle { pos, diameter, vel, omega, origin });
+        Ok(())
+    }
+
+    /// Check the initial state, choose the time step and build the broad phases.
+    pub fn finalise(&mut self) -> Result<(), StepError> {
+        if self.particles.is_empty() {
+            return Err(StepError::Setup(format!(
+                "{}: injection: the injectors give no particles",
+                self.src.file
+            )));
+        }
+        if self.walls.faces.is_empty() {
+            return Err(StepError::Setup(
+                "the mesh has no wall patch: rigidDemFoam needs at least one boundary patch of type wall".into(),
+            ));
+        }
+        self.check_initial_overlaps()?;
+        self.choose_time_step()?;
+        let bin_size = 2.0 * self.particles.max_radius();
+        self.bins = FaceBins::build(&self.walls.faces, bin_size);
+        self.compute_forces();
+        self.ready = true;
+        Ok(())
+    }
+
+    fn check_initial_overlaps(&mut self) -> Result<(), StepError> {
+        let tol = self.props.particles.overlap_tolerance;
+        let p = &self.particles;
+        self.grid.rebuild(&p.pos, 2.0 * p.max_radius());
+        let mut worst: Option<(usize, usize, Real)> = None;
+        self.grid.for_each_candidate_pair(|i, j| {
+            let allowed = 2.0 * tol * p.radius[i].min(p.radius[j]);
+            let overlap = p.radius[i] + p.radius[j] - (p.pos[i] - p.pos[j]).norm();
+            if overlap > allowed && worst.is_none_or(|w| overlap > w.2) {
+                worst = Some((i, j, overlap));
+            }
+        });
+        if let Some((i, j, overlap)) = worst {
+            let d = 2.0 * p.radius[i].min(p.radius[j]);
+            return Err(StepError::Setup(format!(
+                "initial particles overlap: particle {} ({}) and particle {} ({}) overlap by {:.3} % \
+                 of the smaller diameter; {}: particles.overlapTolerance allows {} %",
+                p.id[i], self.origins[i], p.id[j], self.origins[j],
+                100.0 * overlap / d, self.src.file, 100.0 * tol
+            )));
+        }
+        let bins = FaceBins::build(&self.walls.faces, 2.0 * p.max_radius());
+        let mut scratch = Vec::new();
+        let mut contacts = Vec::new();
+        for i in 0..p.len() {
+            find_face_interior_contacts(&self.walls, &bins, &p.pos[i], p.radius[i], &mut scratch, &mut contacts);
+            if let Some(c) = contacts.iter().find(|c| c.overlap > 2.0 * tol * p.radius[i]) {
+                return Err(StepError::Setup(format!(
+                    "initial particle {} ({}) overlaps wall patch '{}' by {:.3} % of its diameter; \
+                     {}: particles.overlapTolerance allows {} %",
+                    p.id[i], self.origins[i], self.walls.patch_names[c.patch],
+                    100.0 * c.overlap / (2.0 * p.radius[i]), self.src.file, 100.0 * tol
+                )));
+            }
+        }
+        Ok(())
+    }
+
+    /// Shortest contact time over the particle sizes present, pairs and walls.
+    fn choose_time_step(&mut self) -> Result<(), StepError> {
+        let p = &self.particles;
+        let (mut m_min, mut r_min) = (Real::INFINITY, Real::INFINITY);
+        for i in 0..p.len() {
+            if p.mass[i] < m_min {
+                m_min = p.mass[i];
+                r_min = p.radius[i];
+            }
+        }
+        let pair = self.pair_law.contact_time(effective(m_min, m_min), r_min, 0.0);
+        let wall = self.wall_law.contact_time(m_min, r_min, 0.0);
+        self.contact_time = if pair <= wall {
+            (pair, "particle-particle contact of the lightest particles")
+        } else {
+            (wall, "particle-wall contact of the lightest particle")
+        };
+        let t_c = self.contact_time.0;
+        let bound = t_c / MIN_STEPS_PER_CONTACT;
+        self.dt = match self.props.solution.time_step {
+            Some(dt) if dt > bound => {
+                return Err(StepError::Config(self.src.bad_value(
+                    "solution.timeStep",
+                    format!(
+                        "{dt:e} s is beyond the stability bound {bound:e} s (t_c/{MIN_STEPS_PER_CONTACT}, \
+                         with the shortest contact time t_c = {t_c:e} s of the {}); \
+                         set at most {bound:e} or remove the entry for the default t_c*{}",
+                        self.contact_time.1, self.props.solution.time_step_fraction
+                    ),
+                )))
+            }
+            Some(dt) => dt,
+            None => self.props.solution.time_step_fraction * t_c,
+        };
+        Ok(())
+    }
+
+    /// Advance by `duration` [s] in equal steps no longer than the DEM time step.
+    pub fn evolve(&mut self, duration: Real) -> Result<(), StepError> {
+        if !self.ready {
+            return Err(StepError::Setup("evolve called before finalise".into()));
+        }
+        if !(duration > 0.0 && duration.is_finite()) {
+            return Err(StepError::Run { time: self.time, message: format!("duration {duration} must be > 0") });
+        }
+        let n = ((duration / self.dt) * (1.0 - 1e-12)).ceil().max(1.0) as usize;
+        let h = duration / n as Real;
+        self.patch_impulse.iter_mut().for_each(|x| *x = 0.0);
+        for _ in 0..n {
+            self.step(h);
+        }
+        for (load, imp) in self.patch_loads.iter_mut().zip(&self.patch_impulse) {
+            *load = imp / duration;
+        }
+        self.stats.steps = n;
+        if let Some(i) = (0..self.particles.len()).find(|&i| !self.particles.pos[i].iter().all(|x| x.is_finite())) {
+            return Err(StepError::Run {
+                time: self.time,
+                message: format!(
+                    "particle {} has a non-finite position: the DEM step {:e} s is too long for this scene",
+                    self.particles.id[i], self.dt
+                ),
+            });
+        }
+        Ok(())
+    }
+
+    /// One velocity-Verlet step of length `h` [s].
+    fn step(&mut self, h: Real) {
+        integrate::kick_drift(&mut self.particles, h);
+        self.compute_forces();
+        integrate::kick(&mut self.particles, h);
+        for (imp, f) in self.patch_impulse.iter_mut().zip(&self.patch_loads) {
+            *imp += f * h;
+        }
+        self.time += h;
+    }
+
+    /// Gravity, pair contacts and wall contacts at the current state.
+    /// Leaves the per-patch load of this instant in `patch_loads`.
+    fn compute_forces(&mut self) {
+        let g = self.gravity;
+        let p = &mut self.particles;
+        for i in 0..p.len() {
+            p.force[i] = g * p.mass[i];
+            p.torque[i] = Vec3::zeros();
+        }
+        self.stats.pair_contacts = 0;
+        self.stats.wall_contacts = 0;
+        self.stats.max_overlap_fraction = 0.0;
+
+        self.grid.rebuild(&p.pos, 2.0 * p.max_radius());
+        let law = &*self.pair_law;
+        let stats = &mut self.stats;
+        let (pos, vel, omega, radius, mass) = (&p.pos, &p.vel, &p.omega, &p.radius, &p.mass);
+        let (force, torque) = (&mut p.force, &mut p.torque);
+        self.grid.for_each_candidate_pair(|i, j| {
+            let d = pos[i] - pos[j];
+            let reach = radius[i] + radius[j];
+            let dist2 = d.norm_squared();
+            if dist2 >= reach * reach || dist2 == 0.0 {
+                return;
+            }
+            let dist = dist2.sqrt();
+            let normal = d / dist;
+            // velocity of i's surface relative to j's at the contact point
+            let rel_vel = vel[i] - vel[j] - omega[i].cross(&normal) * radius[i] - omega[j].cross(&normal) * radius[j];
+            let k = ContactKinematics {
+                overlap: reach - dist,
+                normal,
+                rel_vel,
+                r_eff: effective(radius[i], radius[j]),
+                m_eff: effective(mass[i], mass[j]),
+            };
+            let f = law.force(&k);
+            force[i] += f;
+            force[j] -= f;
+            // torque from the tangential part of f about each centre
+            torque[i] += (-normal * radius[i]).cross(&f);
+            torque[j] += (normal * radius[j]).cross(&(-f));
+            stats.pair_contacts += 1;
+            stats.max_overlap_fraction = stats.max_overlap_fraction.max(k.overlap / (2.0 * radius[i].min(radius[j])));
+        });
+
+        self.patch_loads.iter_mut().for_each(|x| *x = 0.0);
+        match self.wall_method {
+            WallMethod::FaceInterior => {
+                for i in 0..p.len() {
+                    find_face_interior_contacts(
+                        &self.walls,
+                        &self.bins,
+                        &p.pos[i],
+                        p.radius[i],
+                        &mut self.scratch_faces,
+                        &mut self.scratch_contacts,
+                    );
+                    for c in &self.scratch_contacts {
+                        let rel_vel = p.vel[i] - p.omega[i].cross(&c.normal) * p.radius[i];
+                        let k = ContactKinematics {
+                            overlap: c.overlap,
+                            normal: c.normal,
+                            rel_vel,
+                            r_eff: p.radius[i],
+                            m_eff: p.mass[i],
+                        };
+                        let f = self.wall_law.force(&k);
+                        p.force[i] += f;
+                        p.torque[i] += (-c.normal * p.radius[i]).cross(&f);
+                        let load = &mut self.patch_loads[6 * c.patch..6 * c.patch + 6];
+                        let moment = c.point.cross(&(-f));
+                        for a in 0..3 {
+                            load[a] -= f[a];
+                            load[3 + a] += moment[a];
+                        }
+                        self.stats.wall_contacts += 1;
+                        self.stats.max_overlap_fraction =
+                            self.stats.max_overlap_fraction.max(c.overlap / (2.0 * p.radius[i]));
+                    }
+                }
+            }
+        }
+    }
+
+    /// Remove particles by global id (those that left the domain). Returns how many.
+    pub fn remove_ids(&mut self, ids: &[i64]) -> usize {
+        self.particles.remove_ids(ids)
+    }
+
+    /// DEM time step [s] (after finalise).
+    pub fn time_step(&self) -> Real {
+        self.dt
+    }
+
+    /// DEM time advanced so far [s].
+    pub fn time(&self) -> Real {
+        self.time
+    }
+
+    /// Counts from the last step.
+    pub fn stats(&self) -> StepStats {
+        self.stats
+    }
+
+    /// Force [N] and moment about the origin [N m] on each wall patch,
+    /// averaged over the last evolve call: 6 values per patch.
+    pub fn patch_loads(&self) -> &[Real] {
+        &self.patch_loads
+    }
+
+    /// Names of the wall patches, in the order of [`Scene::patch_loads`].
+    pub fn patch_names(&self) -> &[String] {
+        &self.walls.patch_names
+    }
+
+    /// A few lines for the log: active models, particles, time step.
+    pub fn summary(&self) -> String {
+        let p = &self.particles;
+        let (dmin, dmax) = p.radius.iter().fold((Real::INFINITY, 0.0_f64), |(a, b), r| (a.min(2.0 * r), b.max(2.0 * r)));
+        let method = WALL_METHODS.iter().find(|(_, m)| *m == self.wall_method).map_or("", |(n, _)| n);
+        format!(
+            "DEM scene ({})\n    particles          : {} (diameter {:e} .. {:e} m, density {} kg/m^3)\n    \
+             pair contact       : {}\n    wall contact       : {} with {}\n    \
+             wall patches       : {} ({} faces)\n    gravity            : ({} {} {}) m/s^2\n    \
+             DEM time step      : {:e} s (shortest contact time {:e} s, {})\n    \
+             models off         : friction, rolling resistance, cohesion, gas phase",
+            self.src.file,
+            p.len(), dmin, dmax, self.props.particles.density,
+            self.pair_law.describe(),
+            method, self.wall_law.describe(),
+            self.walls.patch_names.join(" "), self.walls.faces.len(),
+            self.gravity.x, self.gravity.y, self.gravity.z,
+            self.dt, self.contact_time.0, self.contact_time.1,
+        )
+    }
+}
