@@ -33,6 +33,11 @@ def fail(msg):
     sys.exit("plotCloud.py: error: " + msg)
 
 
+def warn(msg):
+    """Warnings go to stderr, so stdout carries only the PNG path."""
+    print("plotCloud.py: warning: " + msg, file=sys.stderr)
+
+
 # --------------------------------------------------------------------------
 # OpenFOAM ASCII file reading
 # --------------------------------------------------------------------------
@@ -44,13 +49,13 @@ def find_file(path):
     return None
 
 
-def read_foam(path):
+def read_foam(path, header_only=False):
     """Read an OpenFOAM file; return (header dict, body text without header).
 
     Handles gzip, strips C/C++ comments and refuses binary-format files."""
     opener = gzip.open if path.endswith(".gz") else open
     with opener(path, "rb") as f:
-        raw = f.read()
+        raw = f.read(4096 if header_only else -1)
     text = raw.decode("latin-1")
     m = re.search(r"FoamFile\s*\{(.*?)\}", text[:4096], re.S)
     header = {}
@@ -102,29 +107,34 @@ def read_field(path, ncomp=None):
     return vals.reshape(n, vals.size // n)
 
 
-def read_faces(path):
-    """Read polyMesh/faces (faceList '4(0 1 2 3)' or faceCompactList).
-
-    Returns (flat vertex labels, offsets) in compact form."""
+def read_faces(path, start=0):
+    """Read faces start.. of polyMesh/faces (faceList '4(0 1 2 3)' lines, or
+    faceCompactList).  Returns (flat vertex labels, offsets) in compact form;
+    only the wanted (boundary) faces are converted, which keeps big meshes
+    fast."""
     header, body = read_foam(path)
     if header.get("class") == "faceCompactList":      # offsets list + labels
         m = re.match(r"\s*\d+\s*\(([^)]*)\)\s*\d+\s*\(([^)]*)\)", body)
         if not m:
             fail("cannot parse faceCompactList %s" % path)
-        return (numbers(m.group(2)).astype(np.int64),
-                numbers(m.group(1)).astype(np.int64))
+        off = numbers(m.group(1)).astype(np.int64)[start:]
+        labels = numbers(m.group(2)).astype(np.int64)
+        return labels[off[0]:off[-1]], off - off[0]
     n, _, inner = list_parts(body, path)
-    # Tokens: 'k' '(' v0 .. vk-1 ')' per face -> sizes are every (k+1)-th int.
-    ints = numbers(inner).astype(np.int64)
+    pieces = inner.split(")")                  # one piece 'k(v0 .. vk-1' per face
+    if len(pieces) < n:
+        fail("%s: expected %d faces, found %d" % (path, n, len(pieces)))
+    ints = numbers(" ".join(pieces[start:n])).astype(np.int64)
+    m = n - start
     k = ints[0] if ints.size else 0
-    if ints.size == n * (k + 1) and np.all(ints[::k + 1] == k):
-        sizes = np.full(n, k, dtype=np.int64)  # fast path: all faces k-gons
+    if ints.size == m * (k + 1) and np.all(ints[::k + 1] == k):
+        sizes = np.full(m, k, dtype=np.int64)  # fast path: all faces k-gons
         keep = np.arange(ints.size) % (k + 1) != 0
     else:                                      # mixed polygons: walk once
-        sizes = np.empty(n, dtype=np.int64)
+        sizes = np.empty(m, dtype=np.int64)
         keep = np.ones(ints.size, dtype=bool)
         pos = 0
-        for i in range(n):
+        for i in range(m):
             sizes[i] = ints[pos]
             keep[pos] = False
             pos += ints[pos] + 1
@@ -152,11 +162,9 @@ def feature_edges(case):
     files = {k: find_file(os.path.join(mesh, k))
              for k in ("points", "faces", "owner", "boundary")}
     if not (files["points"] and files["faces"]):
-        print("plotCloud.py: warning: no mesh in %s; no outline drawn" % mesh)
+        warn("no mesh in %s; no outline drawn" % mesh)
         return np.zeros((0, 2, 3))
     pts = read_field(files["points"], 3)
-    flat, off = read_faces(files["faces"])
-    nfaces = off.size - 1
     # Boundary faces: the patches of 'boundary' (processor patches skipped);
     # fall back to owner's "nInternalFaces" note when 'boundary' is missing.
     if files["boundary"]:
@@ -164,24 +172,28 @@ def feature_edges(case):
                   read_boundary(files["boundary"]) if t != "processor"]
         bfaces = np.concatenate(bfaces) if bfaces else np.arange(0)
     else:
-        note = read_foam(files["owner"])[0].get("note", "") if files["owner"] else ""
-        m = re.search(r"nInternalFaces:\s*(\d+)", note)
+        note = read_foam(files["owner"], True)[0].get("note", "") \
+            if files["owner"] else ""
+        m = re.search(r"nFaces:\s*(\d+)\s+nInternalFaces:\s*(\d+)", note)
         if not m:
-            print("plotCloud.py: warning: no boundary information; no outline")
+            warn("no boundary information; no outline")
             return np.zeros((0, 2, 3))
-        bfaces = np.arange(int(m.group(1)), nfaces)
-    bfaces = bfaces[bfaces < nfaces]
+        bfaces = np.arange(int(m.group(2)), int(m.group(1)))
     if bfaces.size == 0:
         return np.zeros((0, 2, 3))
+    first = int(bfaces.min())                  # boundary faces come last
+    flat, off = read_faces(files["faces"], first)
+    bfaces = bfaces - first                    # index into what was read
+    bfaces = bfaces[bfaces < off.size - 1]
 
     # Flatten the boundary faces' vertex loops (vectorised): for every
     # face-vertex a we need its successor b in the same face.
-    start, size = off[bfaces], off[bfaces + 1] - off[bfaces]
-    fid = np.repeat(np.arange(bfaces.size), size)           # local face id
-    first = np.repeat(start, size)
+    size = off[bfaces + 1] - off[bfaces]
+    fid = np.repeat(np.arange(bfaces.size), size)   # face of each face-vertex
+    base = off[bfaces][fid]                         # its face's first label
     local = np.arange(fid.size) - np.repeat(np.cumsum(size) - size, size)
-    a = flat[first + local]
-    b = flat[first + (local + 1) % np.repeat(size, size)]
+    a = flat[base + local]
+    b = flat[base + (local + 1) % size[fid]]
 
     # Face normals (Newell's method about the face centre, then normalised).
     centre = np.zeros((bfaces.size, 3))
@@ -237,21 +249,22 @@ def select(case, time, cloud):
                  % (case, " '%s'" % cloud if cloud else ""))
         tname = with_cloud[-1]
     else:
+        try:                                    # '0.1' also finds '0.10'
+            tval = float(time)
+        except ValueError:
+            fail("--time must be a number or 'latest', not '%s'" % time)
         match = [n for v, n in times if n == time or
-                 (re.match(r"^[-+.\deE]+$", time) and
-                  abs(v - float(time)) <= 1e-9 * max(1.0, abs(v)))]
+                 abs(v - tval) <= 1e-9 * max(1.0, abs(v))]
         if not match:
             fail("time '%s' not found in '%s' (available: %s)"
                  % (time, case, " ".join(n for _, n in times) or "none"))
         tname = match[0]
     available = clouds_at(tname)
-    if cloud is None:                           # auto-detect the cloud name
-        if len(available) == 1 or "kinematicCloud" not in available:
-            cloud = available[0] if available else "kinematicCloud"
-        else:
-            cloud = "kinematicCloud"
     if not available:
         fail("no lagrangian cloud in %s/%s" % (case, tname))
+    if cloud is None:                           # auto: kinematicCloud or 1st
+        cloud = "kinematicCloud" if "kinematicCloud" in available \
+            else available[0]
     if cloud not in available:
         fail("cloud '%s' not found in %s/%s/lagrangian (available: %s)"
              % (cloud, case, tname, " ".join(available) or "none"))
@@ -281,7 +294,10 @@ def main():
     # Particle data: positions (required), colour field and d (optional).
     ppath = find_file(os.path.join(cdir, "positions"))
     if not ppath:
-        fail("no positions file in %s" % cdir)
+        hint = " (only barycentric 'coordinates': set writeLagrangianPositions" \
+            " 1 in OptimisationSwitches)" if find_file(
+                os.path.join(cdir, "coordinates")) else ""
+        fail("no positions file in %s%s" % (cdir, hint))
     pos = read_field(ppath, 3)
     if pos.shape[0] and pos.shape[1] not in (3, 4):
         fail("%s: unexpected entry format (expected '(x y z) celli')" % ppath)
@@ -294,7 +310,7 @@ def main():
             fail("%s has %d entries, positions has %d" % (fpath, val.shape[0], n))
         val = np.linalg.norm(val, axis=1)       # |U| (or |scalar|)
     else:
-        print("plotCloud.py: warning: no field '%s' in %s" % (args.field, cdir))
+        warn("no field '%s' in %s" % (args.field, cdir))
         val = np.zeros(n)
     dpath = find_file(os.path.join(cdir, "d"))
     diam = read_field(dpath)[:, 0] if dpath else None
@@ -308,6 +324,8 @@ def main():
     if allp.size == 0:
         allp = np.zeros((1, 3))
     lo, hi = allp.min(axis=0), allp.max(axis=0)
+    if not edges.size:                          # no mesh: small margin
+        lo, hi = lo - 0.05 * (hi - lo).max(), hi + 0.05 * (hi - lo).max()
     span = hi - lo
     span = np.maximum(span, 1e-3 * max(span.max(), 1e-12))   # no flat axes
 
@@ -322,7 +340,7 @@ def main():
     # labels would pile up), whose thickness goes into the axis label.
     for i, (axis, c) in enumerate(zip((ax.xaxis, ax.yaxis, ax.zaxis), "xyz")):
         text = "%s [m]" % c
-        if span[i] < 0.1 * span.max():
+        if span[i] < 0.15 * span.max():
             axis.set_ticks([])
             text = "%s (%.3g m)" % (c, span[i])
         else:
@@ -342,8 +360,8 @@ def main():
         ax.add_collection3d(Line3DCollection(edges, colors="k",
                                              linewidths=0.6))
 
-    label = "|%s| [m/s]" % args.field if args.field.startswith("U") \
-        else "|%s|" % args.field
+    unit = " m/s" if args.field.startswith("U") else ""
+    label = "|%s|%s" % (args.field, " [m/s]" if unit else "")
     vmax = float(val.max()) if n else 0.0
     vmin = float(val.min()) if n else 0.0
     if vmax - vmin <= 1e-12 * max(1.0, abs(vmax)):   # uniform: span 0..v
@@ -363,7 +381,7 @@ def main():
         sc = ax.scatter(pos[:, 0], pos[:, 1], pos[:, 2], c=val, s=size,
                         cmap="viridis", vmin=vmin, vmax=vmax,
                         depthshade=False, linewidths=0)
-    stat = "max %s = %.4g" % (label.split(" ")[0], val.max()) if n \
+    stat = "max |%s| = %.4g%s" % (args.field, val.max(), unit) if n \
         else "(empty cloud)"
     ax.set_title("%s   t = %s   %s: %d particles   %s"
                  % (os.path.basename(case), tname, cloud, n, stat), fontsize=10)
@@ -379,10 +397,13 @@ def main():
                             0.025, 0.6 * bb.height])
         fig.colorbar(sc, cax=cax, label=label)
 
-    out = args.output or os.path.join(case, "%s_%s.png" % (cloud, tname))
-    fig.savefig(out, bbox_inches="tight", bbox_extra_artists=[
+    out = os.path.abspath(args.output or
+                          os.path.join(case, "%s_%s.png" % (cloud, tname)))
+    if not os.path.isdir(os.path.dirname(out)):
+        fail("output directory '%s' does not exist" % os.path.dirname(out))
+    fig.savefig(out, format="png", bbox_inches="tight", bbox_extra_artists=[
         ax.xaxis.label, ax.yaxis.label, ax.zaxis.label])
-    print(os.path.abspath(out))
+    print(out)
 
 
 if __name__ == "__main__":

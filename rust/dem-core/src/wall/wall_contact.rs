@@ -42,6 +42,11 @@ pub fn find_face_interior_contacts(
     bins.candidates(&(centre - reach), &(centre + reach), scratch);
     for &fi in scratch.iter() {
         let face = &walls.faces[fi as usize];
+        // quick reject: the sphere does not reach the face's (warp-widened) plane
+        let plane_distance = (centre - face.centre).dot(&face.normal);
+        if radius + plane_distance + face.warp <= 0.0 || plane_distance - face.warp >= radius {
+            continue;
+        }
         for [a, b, c] in face.triangles() {
             let Some(n_out) = (b - a).cross(&(c - a)).try_normalize(0.0) else {
                 continue;

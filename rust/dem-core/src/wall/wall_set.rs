@@ -19,6 +19,8 @@ pub struct WallFace {
     pub centre: Vec3,
     /// Unit normal, pointing out of the fluid domain (area-weighted over the fan).
     pub normal: Vec3,
+    /// Largest distance of a vertex from the face's mean plane [m] (0 for planar faces).
+    pub warp: Real,
     /// Lower corner of the bounding box [m].
     pub bb_min: Vec3,
     /// Upper corner of the bounding box [m].
@@ -103,11 +105,16 @@ impl WallFace {
             bb_max = bb_max.sup(&a);
         }
         let normal = area2.try_normalize(0.0)?;
+        let warp = vertices
+            .iter()
+            .map(|v| (v - centre).dot(&normal).abs())
+            .fold(0.0, Real::max);
         Some(Self {
             patch,
             vertices,
             centre,
             normal,
+            warp,
             bb_min,
             bb_max,
         })

@@ -1,0 +1,109 @@
+// Hand the scene, the walls and the initial particles to the engine.
+
+demEngine engine(demProperties, "constant/demProperties");
+
+// Wall-type patches of the mesh are the walls the spheres meet
+DynamicList<label> wallPatchIDs;
+{
+    const polyBoundaryMesh& patches = mesh.boundaryMesh();
+    forAll(patches, patchi)
+    {
+        if (isA<wallPolyPatch>(patches[patchi]))
+        {
+            engine.addWallPatch(patches[patchi]);
+            wallPatchIDs.append(patchi);
+        }
+    }
+    if (wallPatchIDs.empty())
+    {
+        FatalErrorInFunction
+            << "constant/polyMesh/boundary: the mesh has no patch of type wall."
+            << nl << "    rigidDemFoam's spheres meet the wall-type patches;"
+            << " the patches are " << patches.names()
+            << " of types " << patches.types() << nl
+            << "    Set 'type wall;' for the walls in blockMeshDict"
+            << " (or the boundary file)." << nl
+            << exit(FatalError);
+    }
+}
+
+engine.setGravity(g.value());
+
+if (returnReduce(cloud.size(), sumOp<label>()) > 0)
+{
+    // Restart: the cloud written at the start time holds the spheres
+    Info<< "Restarting from " << returnReduce(cloud.size(), sumOp<label>())
+        << " particles of cloud " << cloudName << " at time "
+        << runTime.timeName() << nl << endl;
+
+    const label n = cloud.size();
+    labelList ids(n);
+    vectorField pos(n), U(n), omega(n);
+    scalarField d(n);
+    label i = 0;
+    for (const demParcel& p : cloud)
+    {
+        ids[i] = p.origId();
+        pos[i] = p.position();
+        d[i] = p.d();
+        U[i] = p.U();
+        omega[i] = p.omega();
+        ++i;
+    }
+    engine.addParticles(ids, pos, d, U, omega);
+}
+else
+{
+    const label nInjected = engine.inject(runTime.path());
+    Info<< "Injected " << nInjected << " particles" << nl << endl;
+
+    // Every sphere must start inside the mesh
+    const labelList ids(engine.ids());
+    const vectorField pos(engine.positions());
+    const vectorField U(engine.velocities());
+    const vectorField omega(engine.angularVelocities());
+    const scalarField d(engine.diameters());
+
+    label nOutside = 0;
+    forAll(ids, i)
+    {
+        const label celli = mesh.findCell(pos[i]);
+        if (celli < 0)
+        {
+            if (nOutside < 10)
+            {
+                SeriousErrorInFunction
+                    << "constant/demProperties: injection: particle " << ids[i]
+                    << " at " << pos[i] << " is outside the mesh" << endl;
+            }
+            ++nOutside;
+            continue;
+        }
+        cloud.addParticle
+        (
+            new demParcel(mesh, pos[i], celli, ids[i], d[i], U[i], omega[i])
+        );
+    }
+    if (nOutside)
+    {
+        FatalErrorInFunction
+            << nOutside << " of " << ids.size() << " initial particles lie"
+            << " outside the mesh (the first are listed above; mesh bounds "
+            << mesh.bounds() << ")." << nl
+            << "    Move the injection region of constant/demProperties"
+            << " (or constant/<positions file>) inside the mesh." << nl
+            << exit(FatalError);
+    }
+}
+
+engine.finalise();
+
+Info<< engine.summary().c_str() << nl
+    << "    coupling step      : " << runTime.deltaTValue() << " s ("
+    << label(std::ceil(runTime.deltaTValue()/engine.timeStep() - 1e-9))
+    << " DEM steps)" << nl
+    << "    cloud              : " << cloudName << " ("
+    << returnReduce(cloud.size(), sumOp<label>()) << " parcels)" << nl << endl;
+
+label nLeftTotal = 0;
+label nLeakedTotal = 0;

@@ -1,0 +1,347 @@
+/*---------------------------------------------------------------------------*\
+  rigidDemFoam: CFD-DEM with exact (RIGID) wall contact for OpenFOAM v1912
+-------------------------------------------------------------------------------
+License
+    This file is part of rigidDemFoam, licensed GPL-3.0-or-later (see LICENSE).
+    It links OpenFOAM (GPL-3.0-or-later) but contains none of its source.
+
+\*---------------------------------------------------------------------------*/
+
+#include "demBridge.H"
+#include "dictionaryToJson.H"
+#include "error.H"
+
+#include "rust/cxx.h"
+#include "dem-bridge/src/lib.rs.h"
+
+// Vectors cross the bridge as flat xyz arrays of doubles.
+static_assert
+(
+    sizeof(Foam::vector) == 3*sizeof(double),
+    "rigidDemFoam needs a double-precision (WM_DP) OpenFOAM"
+);
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+//- Report an engine error as OpenFOAM's fatal error and stop.
+[[noreturn]] void engineFailed(const char* where, const rust::Error& e)
+{
+    FatalErrorInFunction
+        << where << ": " << e.what() << Foam::nl
+        << Foam::exit(Foam::FatalError);
+    std::abort();   // not reached: exit(FatalError) does not return
+}
+
+rust::Slice<const double> flat(const Foam::UList<Foam::vector>& v)
+{
+    return rust::Slice<const double>
+    (
+        v.size() ? v.cdata()->cdata() : nullptr,
+        size_t(3*v.size())
+    );
+}
+
+Foam::tmp<Foam::vectorField> toVectorField(rust::Slice<const double> xyz)
+{
+    const Foam::label n = Foam::label(xyz.size()/3);
+    Foam::tmp<Foam::vectorField> tfld(new Foam::vectorField(n));
+    Foam::vectorField& fld = tfld.ref();
+    for (Foam::label i = 0; i < n; ++i)
+    {
+        fld[i] = Foam::vector(xyz[3*i], xyz[3*i + 1], xyz[3*i + 2]);
+    }
+    return tfld;
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * * Private Data * * * * * * * * * * * * * * //
+
+struct Foam::demEngine::handle
+{
+    rust::Box<dem::Engine> engine;
+
+    explicit handle(rust::Box<dem::Engine>&& e)
+    :
+        engine(std::move(e))
+    {}
+};
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::demEngine::demEngine(const dictionary& dict, const fileName& dictFile)
+{
+    const std::string tree = dictionaryToJson(dict);
+    const std::string lines = dictionaryEntryLines(dict);
+    try
+    {
+        handle_.reset
+        (
+            new handle(dem::new_engine(dictFile, tree, lines))
+        );
+    }
+    catch (const rust::Error& e)
+    {
+        FatalIOErrorInFunction(dict)
+            << e.what() << nl << exit(FatalIOError);
+    }
+}
+
+
+Foam::demEngine::~demEngine()
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::demEngine::addWallPatch(const polyPatch& patch)
+{
+    const pointField& pts = patch.localPoints();
+    const faceList& faces = patch.localFaces();
+
+    std::vector<int32_t> offsets(faces.size() + 1, 0);
+    std::vector<int32_t> labels;
+    labels.reserve(4*faces.size());
+    forAll(faces, facei)
+    {
+        for (const label pointi : faces[facei])
+        {
+            labels.push_back(int32_t(pointi));
+        }
+        offsets[facei + 1] = int32_t(labels.size());
+    }
+
+    try
+    {
+        handle_->engine->add_wall_patch
+        (
+            patch.name(),
+            flat(pts),
+            rust::Slice<const int32_t>(offsets.data(), offsets.size()),
+            rust::Slice<const int32_t>(labels.data(), labels.size())
+        );
+    }
+    catch (const rust::Error& e)
+    {
+        engineFailed("wall patch", e);
+    }
+}
+
+
+void Foam::demEngine::setGravity(const vector& g)
+{
+    const double xyz[3] = {g.x(), g.y(), g.z()};
+    try
+    {
+        handle_->engine->set_gravity(rust::Slice<const double>(xyz, 3));
+    }
+    catch (const rust::Error& e)
+    {
+        engineFailed("gravity", e);
+    }
+}
+
+
+Foam::label Foam::demEngine::inject(const fileName& caseDir)
+{
+    try
+    {
+        return label(handle_->engine->inject(caseDir));
+    }
+    catch (const rust::Error& e)
+    {
+        engineFailed("injection", e);
+    }
+}
+
+
+void Foam::demEngine::addParticles
+(
+    const labelUList& ids,
+    const UList<vector>& positions,
+    const UList<scalar>& diameters,
+    const UList<vector>& velocities,
+    const UList<vector>& angularVelocities
+)
+{
+    std::vector<int64_t> id64(ids.begin(), ids.end());
+    try
+    {
+        handle_->engine->add_particles
+        (
+            rust::Slice<const int64_t>(id64.data(), id64.size()),
+            flat(positions),
+            rust::Slice<const double>(diameters.cdata(), size_t(diameters.size())),
+            flat(velocities),
+            flat(angularVelocities)
+        );
+    }
+    catch (const rust::Error& e)
+    {
+        engineFailed("restart particles", e);
+    }
+}
+
+
+void Foam::demEngine::finalise()
+{
+    try
+    {
+        handle_->engine->finalise();
+    }
+    catch (const rust::Error& e)
+    {
+        engineFailed("initial state", e);
+    }
+}
+
+
+void Foam::demEngine::evolve(const scalar deltaT)
+{
+    try
+    {
+        handle_->engine->evolve(deltaT);
+    }
+    catch (const rust::Error& e)
+    {
+        engineFailed("DEM step", e);
+    }
+}
+
+
+Foam::label Foam::demEngine::removeParticles(const labelUList& ids)
+{
+    std::vector<int64_t> id64(ids.begin(), ids.end());
+    return label
+    (
+        handle_->engine->remove_particles
+        (
+            rust::Slice<const int64_t>(id64.data(), id64.size())
+        )
+    );
+}
+
+
+Foam::label Foam::demEngine::size() const
+{
+    return label(handle_->engine->particle_count());
+}
+
+
+Foam::labelList Foam::demEngine::ids() const
+{
+    const rust::Slice<const int64_t> id64 = handle_->engine->ids();
+    labelList result(label(id64.size()));
+    forAll(result, i)
+    {
+        result[i] = label(id64[i]);
+    }
+    return result;
+}
+
+
+Foam::tmp<Foam::vectorField> Foam::demEngine::positions() const
+{
+    return toVectorField(handle_->engine->positions_m());
+}
+
+
+Foam::tmp<Foam::vectorField> Foam::demEngine::velocities() const
+{
+    return toVectorField(handle_->engine->velocities_m_per_s());
+}
+
+
+Foam::tmp<Foam::vectorField> Foam::demEngine::angularVelocities() const
+{
+    return toVectorField(handle_->engine->angular_velocities_rad_per_s());
+}
+
+
+Foam::tmp<Foam::scalarField> Foam::demEngine::diameters() const
+{
+    const rust::Vec<double> d = handle_->engine->diameters_m();
+    tmp<scalarField> tfld(new scalarField(label(d.size())));
+    scalarField& fld = tfld.ref();
+    forAll(fld, i)
+    {
+        fld[i] = d[i];
+    }
+    return tfld;
+}
+
+
+Foam::List<Foam::vector> Foam::demEngine::wallForces() const
+{
+    const rust::Slice<const double> loads = handle_->engine->wall_patch_loads();
+    List<vector> result(label(loads.size()/6));
+    forAll(result, patchi)
+    {
+        result[patchi] =
+            vector(loads[6*patchi], loads[6*patchi + 1], loads[6*patchi + 2]);
+    }
+    return result;
+}
+
+
+Foam::List<Foam::vector> Foam::demEngine::wallMoments() const
+{
+    const rust::Slice<const double> loads = handle_->engine->wall_patch_loads();
+    List<vector> result(label(loads.size()/6));
+    forAll(result, patchi)
+    {
+        result[patchi] =
+            vector(loads[6*patchi + 3], loads[6*patchi + 4], loads[6*patchi + 5]);
+    }
+    return result;
+}
+
+
+Foam::scalar Foam::demEngine::kineticEnergy() const
+{
+    return handle_->engine->kinetic_energy_j();
+}
+
+
+Foam::scalar Foam::demEngine::timeStep() const
+{
+    return handle_->engine->dem_time_step_s();
+}
+
+
+Foam::label Foam::demEngine::stepsLastEvolve() const
+{
+    return label(handle_->engine->steps_last_evolve());
+}
+
+
+Foam::label Foam::demEngine::pairContacts() const
+{
+    return label(handle_->engine->pair_contacts());
+}
+
+
+Foam::label Foam::demEngine::wallContacts() const
+{
+    return label(handle_->engine->wall_contacts());
+}
+
+
+Foam::scalar Foam::demEngine::maxOverlapFraction() const
+{
+    return handle_->engine->max_overlap_fraction();
+}
+
+
+std::string Foam::demEngine::summary() const
+{
+    return std::string(handle_->engine->summary());
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,129 @@
+/*---------------------------------------------------------------------------*\
+  rigidDemFoam: CFD-DEM with exact (RIGID) wall contact for OpenFOAM v1912
+-------------------------------------------------------------------------------
+License
+    This file is part of rigidDemFoam, licensed GPL-3.0-or-later (see LICENSE).
+    It links OpenFOAM (GPL-3.0-or-later) but contains none of its source.
+
+Class
+    Foam::demEngine
+
+Description
+    The Rust DEM engine seen with OpenFOAM types. This class and its .C file
+    are the only places that include the cxx-generated header; everything
+    else in the solver sees Foam:: types only. Arrays cross in bulk, a few
+    calls per time step, never one call per particle. Any error the engine
+    returns becomes a FatalError with the engine's message.
+
+SourceFiles
+    demBridge.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef demBridge_H
+#define demBridge_H
+
+#include "dictionary.H"
+#include "fileName.H"
+#include "vectorField.H"
+#include "scalarField.H"
+#include "labelList.H"
+#include "polyPatch.H"
+
+#include <memory>
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*                          Class demEngine Declaration
+\*---------------------------------------------------------------------------*/
+
+class demEngine
+{
+    // Private data
+
+        //- The engine behind the bridge (defined in demBridge.C)
+        struct handle;
+        std::unique_ptr<handle> handle_;
+
+
+public:
+
+    // Constructors
+
+        //- Construct from the scene dictionary; dictFile is its
+        //  case-relative name, used in error messages
+        demEngine(const dictionary& dict, const fileName& dictFile);
+
+        //- Destructor
+        ~demEngine();
+
+
+    // Member Functions
+
+        // Set-up
+
+            //- Hand a wall patch (its points and polygon faces) to the engine
+            void addWallPatch(const polyPatch& patch);
+
+            //- Gravitational acceleration [m/s^2]
+            void setGravity(const vector& g);
+
+            //- Create the dictionary's initial particles; returns how many
+            label inject(const fileName& caseDir);
+
+            //- Add particles read from a restart cloud
+            void addParticles
+            (
+                const labelUList& ids,
+                const UList<vector>& positions,
+                const UList<scalar>& diameters,
+                const UList<vector>& velocities,
+                const UList<vector>& angularVelocities
+            );
+
+            //- Check the initial state, fix the DEM time step
+            void finalise();
+
+
+        // Evolution
+
+            //- Advance by deltaT [s] in DEM sub-steps
+            void evolve(const scalar deltaT);
+
+            //- Remove particles by global id; returns how many
+            label removeParticles(const labelUList& ids);
+
+
+        // Access (copies)
+
+            label size() const;
+            labelList ids() const;
+            tmp<vectorField> positions() const;
+            tmp<vectorField> velocities() const;
+            tmp<vectorField> angularVelocities() const;
+            tmp<scalarField> diameters() const;
+
+            //- Force [N] on each wall patch, averaged over the last evolve
+            List<vector> wallForces() const;
+
+            //- Moment about the origin [N m] on each wall patch
+            List<vector> wallMoments() const;
+
+            scalar kineticEnergy() const;
+            scalar timeStep() const;
+            label stepsLastEvolve() const;
+            label pairContacts() const;
+            label wallContacts() const;
+            scalar maxOverlapFraction() const;
+
+            //- Active models and settings, for the log
+            std::string summary() const;
+};
+
+
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //

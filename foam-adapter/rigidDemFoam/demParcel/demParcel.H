@@ -1,0 +1,229 @@
+/*---------------------------------------------------------------------------*\
+  rigidDemFoam: CFD-DEM with exact (RIGID) wall contact for OpenFOAM v1912
+-------------------------------------------------------------------------------
+License
+    This file is part of rigidDemFoam, licensed GPL-3.0-or-later (see LICENSE).
+    It links OpenFOAM (GPL-3.0-or-later) but contains none of its source.
+
+Class
+    Foam::demParcel
+
+Description
+    An OpenFOAM particle that follows one DEM sphere of the Rust engine.
+
+    The engine owns the physics; the parcel carries a copy of the sphere's
+    diameter, velocity and angular velocity for output, and is moved to the
+    engine's new position with OpenFOAM's barycentric tracking, so its host
+    cell is always known, processor transfer happens inside Cloud::move,
+    and a sphere that leaves through an open (non-wall) patch is removed.
+    A centre that reaches a wall face has leaked through the wall: it is
+    removed and counted, never silently kept.
+
+    The parcel's origId is the engine's global particle id.
+
+SourceFiles
+    demParcel.C
+    demParcelIO.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef demParcel_H
+#define demParcel_H
+
+#include "particle.H"
+#include "Cloud.H"
+#include "IOstream.H"
+#include "autoPtr.H"
+#include "DynamicList.H"
+
+namespace Foam
+{
+
+class demParcel;
+typedef Cloud<demParcel> demParcelCloud;
+
+Ostream& operator<<(Ostream&, const demParcel&);
+
+/*---------------------------------------------------------------------------*                          Class demParcel Declaration
+\*---------------------------------------------------------------------------*/
+
+class demParcel
+:
+    public particle
+{
+    // Private data
+
+        //- Diameter [m]
+        scalar d_;
+
+        //- Velocity [m/s]
+        vector U_;
+
+        //- Angular velocity [rad/s]
+        vector omega_;
+
+
+public:
+
+    friend class Cloud<demParcel>;
+
+    //- What the tracking needs: the engine's target positions, and the
+    //  lists of parcels that left the domain
+    class trackingData
+    :
+        public particle::trackingData
+    {
+        //- Target position of each parcel, indexed by global id [m]
+        const UList<vector>& target_;
+
+        //- Index into target_ of each global id (-1: not on the engine)
+        const labelUList& idToIndex_;
+
+    public:
+
+        //- Global ids that left through an open patch
+        DynamicList<label> left;
+
+        //- Patch each of those left through
+        DynamicList<label> leftPatch;
+
+        //- Global ids whose centre crossed a wall face (leaks)
+        DynamicList<label> leaked;
+
+        trackingData
+        (
+            const demParcelCloud& cloud,
+            const UList<vector>& target,
+            const labelUList& idToIndex
+        )
+        :
+            particle::trackingData(cloud),
+            target_(target),
+            idToIndex_(idToIndex)
+        {}
+
+        //- Target position of the parcel with global id
+        //  (its own position when the engine does not have it)
+        const vector& target(const label id, const vector& here) const
+        {
+            const label i = id < idToIndex_.size() ? idToIndex_[id] : -1;
+            return i >= 0 ? target_[i] : here;
+        }
+    };
+
+
+    // Static data
+
+        //- Size in bytes of the fields
+        static const std::size_t sizeofFields;
+
+
+    // Constructors
+
+        //- Construct at a position in a known cell, with the engine's id
+        demParcel
+        (
+            const polyMesh& mesh,
+            const vector& position,
+            const label celli,
+            const label id,
+            const scalar d,
+            const vector& U,
+            const vector& omega
+        );
+
+        //- Construct from Istream
+        demParcel
+        (
+            const polyMesh& mesh,
+            Istream& is,
+            bool readFields = true,
+            bool newFormat = true
+        );
+
+        //- Construct and return a clone
+        virtual autoPtr<particle> clone() const
+        {
+            return autoPtr<particle>(new demParcel(*this));
+        }
+
+        //- Factory class to read-construct particles used for parallel transfer
+        class iNew
+        {
+            const polyMesh& mesh_;
+
+        public:
+
+            iNew(const polyMesh& mesh)
+            :
+                mesh_(mesh)
+            {}
+
+            autoPtr<demParcel> operator()(Istream& is) const
+            {
+                return autoPtr<demParcel>::New(mesh_, is, true);
+            }
+        };
+
+
+    // Member Functions
+
+        // Access
+
+            scalar d() const { return d_; }
+            const vector& U() const { return U_; }
+            const vector& omega() const { return omega_; }
+
+        // Edit
+
+            //- Copy the engine's state of this sphere
+            void setState(const scalar d, const vector& U, const vector& omega)
+            {
+                d_ = d;
+                U_ = U;
+                omega_ = omega;
+            }
+
+
+        // Tracking
+
+            //- Track to the engine's position of this sphere
+            bool move(demParcelCloud&, trackingData&, const scalar);
+
+
+        // Patch interactions
+
+            //- Open patches: leave, and say where
+            bool hitPatch(demParcelCloud& cloud, trackingData& td);
+
+            //- Processor patches: hand over to the neighbour rank
+            void hitProcessorPatch(demParcelCloud& cloud, trackingData& td);
+
+            //- Wall patches: the centre crossed a wall (a leak)
+            void hitWallPatch(demParcelCloud& cloud, trackingData& td);
+
+            //- Transform the physical properties across a cyclic or processor boundary
+            virtual void transformProperties(const tensor& T);
+
+            //- Transform the physical properties across a separated boundary
+            virtual void transformProperties(const vector& separation);
+
+
+        // I-O
+
+            static void readFields(Cloud<demParcel>& c);
+
+            static void writeFields(const Cloud<demParcel>& c);
+
+
+    // Ostream Operator
+
+        friend Ostream& operator<<(Ostream&, const demParcel&);
+};
+
+
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //

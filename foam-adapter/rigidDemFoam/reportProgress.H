@@ -1,0 +1,28 @@
+// One line per time step: time, particles, contacts, energy, estimated time left
+{
+    const scalar clock = std::chrono::duration<double>
+    (
+        std::chrono::steady_clock::now() - startClock
+    ).count();
+    const scalar done = runTime.value() - startTime;
+    const scalar left = runTime.endTime().value() - runTime.value();
+    const scalar eta = done > 0 ? clock*left/done : 0;
+    const label etaS = label(eta + 0.5);
+
+    char etaText[32];
+    std::snprintf
+    (
+        etaText, sizeof(etaText), "%d:%02d:%02d",
+        int(etaS/3600), int((etaS/60) % 60), int(etaS % 60)
+    );
+
+    Info<< "Time = " << runTime.timeName()
+        << "  particles " << engine.size()
+        << "  contacts " << engine.pairContacts()
+        << " + wall " << engine.wallContacts()
+        << "  max overlap " << 100*engine.maxOverlapFraction() << " %"
+        << "  kinetic energy " << engine.kineticEnergy() << " J"
+        << "  DEM steps " << engine.stepsLastEvolve()
+        << "  left " << nLeftTotal
+        << "  ETA " << etaText << endl;
+}

@@ -1,0 +1,65 @@
+// Track every parcel to its sphere's new position; remove the spheres that
+// left through open patches or leaked through walls from the engine too.
+{
+    const labelList ids(engine.ids());
+    const vectorField target(engine.positions());
+
+    label maxId = -1;
+    for (const label id : ids) maxId = max(maxId, id);
+    for (const demParcel& p : cloud) maxId = max(maxId, p.origId());
+
+    labelList idToIndex(maxId + 1, -1);
+    forAll(ids, i)
+    {
+        idToIndex[ids[i]] = i;
+    }
+
+    demParcel::trackingData td(cloud, target, idToIndex);
+    cloud.move(cloud, td, runTime.deltaTValue());
+
+    // Spheres the engine has but the cloud lost (tracking failures) go too
+    boolList inCloud(maxId + 1, false);
+    for (const demParcel& p : cloud) inCloud[p.origId()] = true;
+    for (const label id : td.left) inCloud[id] = true;
+    for (const label id : td.leaked) inCloud[id] = true;
+    DynamicList<label> lost;
+    for (const label id : ids)
+    {
+        if (!inCloud[id]) lost.append(id);
+    }
+
+    if (td.leaked.size())
+    {
+        WarningInFunction
+            << "Time = " << runTime.timeName() << ": " << td.leaked.size()
+            << " particle centres crossed a wall face and were removed"
+            << " (ids " << flatOutput(SubList<label>(td.leaked, min(td.leaked.size(), 10)))
+            << "); the wall contact failed to hold them" << endl;
+    }
+    if (lost.size())
+    {
+        WarningInFunction
+            << "Time = " << runTime.timeName() << ": " << lost.size()
+            << " particles were lost by the tracking and are removed" << endl;
+    }
+
+    DynamicList<label> gone(td.left);
+    gone.append(td.leaked);
+    gone.append(lost);
+    engine.removeParticles(gone);
+    nLeftTotal += td.left.size();
+    nLeakedTotal += td.leaked.size() + lost.size();
+
+    // Copy the engine's state onto the parcels, for output
+    const scalarField d(engine.diameters());
+    const vectorField U(engine.velocities());
+    const vectorField omega(engine.angularVelocities());
+    const labelList idsNow(engine.ids());
+    idToIndex = -1;
+    forAll(idsNow, i) idToIndex[idsNow[i]] = i;
+    for (demParcel& p : cloud)
+    {
+        const label i = idToIndex[p.origId()];
+        if (i >= 0) p.setState(d[i], U[i], omega[i]);
+    }
+}
