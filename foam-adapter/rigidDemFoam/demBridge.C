@@ -26,11 +26,13 @@ static_assert
 namespace
 {
 
-//- Report an engine error as OpenFOAM's fatal error and stop.
-[[noreturn]] void engineFailed(const char* where, const rust::Error& e)
+//- Report an engine error as OpenFOAM's fatal error and stop. The engine's
+//  message names the file and entry; 'stage' says what the solver was doing.
+[[noreturn]] void engineFailed(const char* stage, const rust::Error& e)
 {
-    FatalErrorInFunction
-        << where << ": " << e.what() << Foam::nl
+    Foam::FatalError
+        << e.what() << Foam::nl
+        << "    (rigidDemFoam: " << stage << ")" << Foam::nl
         << Foam::exit(Foam::FatalError);
     std::abort();   // not reached: exit(FatalError) does not return
 }
@@ -87,8 +89,7 @@ Foam::demEngine::demEngine(const dictionary& dict, const fileName& dictFile)
     }
     catch (const rust::Error& e)
     {
-        FatalIOErrorInFunction(dict)
-            << e.what() << nl << exit(FatalIOError);
+        engineFailed("reading the scene dictionary", e);
     }
 }
 
@@ -128,7 +129,7 @@ void Foam::demEngine::addWallPatch(const polyPatch& patch)
     }
     catch (const rust::Error& e)
     {
-        engineFailed("wall patch", e);
+        engineFailed("handing the wall patches to the engine", e);
     }
 }
 
@@ -142,7 +143,7 @@ void Foam::demEngine::setGravity(const vector& g)
     }
     catch (const rust::Error& e)
     {
-        engineFailed("gravity", e);
+        engineFailed("setting gravity", e);
     }
 }
 
@@ -155,7 +156,7 @@ Foam::label Foam::demEngine::inject(const fileName& caseDir)
     }
     catch (const rust::Error& e)
     {
-        engineFailed("injection", e);
+        engineFailed("creating the initial particles", e);
     }
 }
 
@@ -183,7 +184,7 @@ void Foam::demEngine::addParticles
     }
     catch (const rust::Error& e)
     {
-        engineFailed("restart particles", e);
+        engineFailed("reading the restart cloud", e);
     }
 }
 
@@ -196,7 +197,7 @@ void Foam::demEngine::finalise()
     }
     catch (const rust::Error& e)
     {
-        engineFailed("initial state", e);
+        engineFailed("checking the initial state", e);
     }
 }
 
@@ -209,7 +210,7 @@ void Foam::demEngine::evolve(const scalar deltaT)
     }
     catch (const rust::Error& e)
     {
-        engineFailed("DEM step", e);
+        engineFailed("advancing the DEM", e);
     }
 }
 

@@ -208,10 +208,14 @@ void writeLines
     {
         const std::string path =
             prefix.empty() ? std::string(e.keyword()) : prefix + "." + e.keyword();
-        if (!first) os << ',';
-        first = false;
-        writeJsonString(os, path);
-        os << ':' << e.startLineNumber();
+        // an empty dictionary has no line of its own (-1): leave it out
+        if (e.startLineNumber() >= 0)
+        {
+            if (!first) os << ',';
+            first = false;
+            writeJsonString(os, path);
+            os << ':' << e.startLineNumber();
+        }
         if (e.isDict())
         {
             writeLines(os, e.dict(), path, first);

@@ -20,10 +20,20 @@ mod ffi {
         /// Engine from the scene dictionary: `dict_file` is its case-relative
         /// name (for messages), `settings_json` its tree, `entry_lines_json`
         /// a map from dotted entry path to line.
-        fn new_engine(dict_file: &str, settings_json: &str, entry_lines_json: &str) -> Result<Box<Engine>>;
+        fn new_engine(
+            dict_file: &str,
+            settings_json: &str,
+            entry_lines_json: &str,
+        ) -> Result<Box<Engine>>;
 
         /// Add a wall patch: points [m] as xyz, faces as CSR offsets into point labels.
-        fn add_wall_patch(self: &mut Engine, name: &str, points_m: &[f64], face_offsets: &[i32], face_points: &[i32]) -> Result<()>;
+        fn add_wall_patch(
+            self: &mut Engine,
+            name: &str,
+            points_m: &[f64],
+            face_offsets: &[i32],
+            face_points: &[i32],
+        ) -> Result<()>;
         /// Gravitational acceleration [m/s^2] as xyz.
         fn set_gravity(self: &mut Engine, g_m_per_s2: &[f64]) -> Result<()>;
         /// Create the initial particles of the dictionary's injectors; returns how many.
@@ -70,8 +80,13 @@ pub struct Engine {
     scene: Scene,
 }
 
-fn new_engine(dict_file: &str, settings_json: &str, entry_lines_json: &str) -> Result<Box<Engine>, String> {
-    let scene = Scene::from_json(dict_file, settings_json, entry_lines_json).map_err(|e| e.to_string())?;
+fn new_engine(
+    dict_file: &str,
+    settings_json: &str,
+    entry_lines_json: &str,
+) -> Result<Box<Engine>, String> {
+    let scene =
+        Scene::from_json(dict_file, settings_json, entry_lines_json).map_err(|e| e.to_string())?;
     Ok(Box::new(Engine { scene }))
 }
 
@@ -79,12 +94,22 @@ fn three(name: &str, v: &[f64], n: usize) -> Result<(), String> {
     if v.len() == 3 * n {
         Ok(())
     } else {
-        Err(format!("{name}: expected {} values (3 per particle), got {}", 3 * n, v.len()))
+        Err(format!(
+            "{name}: expected {} values (3 per particle), got {}",
+            3 * n,
+            v.len()
+        ))
     }
 }
 
 impl Engine {
-    fn add_wall_patch(&mut self, name: &str, points_m: &[f64], face_offsets: &[i32], face_points: &[i32]) -> Result<(), String> {
+    fn add_wall_patch(
+        &mut self,
+        name: &str,
+        points_m: &[f64],
+        face_offsets: &[i32],
+        face_points: &[i32],
+    ) -> Result<(), String> {
         self.scene
             .add_wall_patch(name, points_m, face_offsets, face_points)
             .map_err(|e| e.to_string())
@@ -97,10 +122,19 @@ impl Engine {
     }
 
     fn inject(&mut self, case_dir: &str) -> Result<usize, String> {
-        self.scene.inject(Path::new(case_dir)).map_err(|e| e.to_string())
+        self.scene
+            .inject(Path::new(case_dir))
+            .map_err(|e| e.to_string())
     }
 
-    fn add_particles(&mut self, ids: &[i64], pos: &[f64], d: &[f64], vel: &[f64], omega: &[f64]) -> Result<(), String> {
+    fn add_particles(
+        &mut self,
+        ids: &[i64],
+        pos: &[f64],
+        d: &[f64],
+        vel: &[f64],
+        omega: &[f64],
+    ) -> Result<(), String> {
         let n = ids.len();
         three("positions", pos, n)?;
         three("velocities", vel, n)?;
@@ -116,7 +150,10 @@ impl Engine {
                     d[i],
                     vec_at(vel, i),
                     vec_at(omega, i),
-                    Origin::File { file: "restart cloud".into(), line: i },
+                    Origin::File {
+                        file: "restart cloud".into(),
+                        line: i,
+                    },
                 )
                 .map_err(|e| e.to_string())?;
         }
@@ -156,7 +193,12 @@ impl Engine {
     }
 
     fn diameters_m(&self) -> Vec<f64> {
-        self.scene.particles.radius.iter().map(|r| 2.0 * r).collect()
+        self.scene
+            .particles
+            .radius
+            .iter()
+            .map(|r| 2.0 * r)
+            .collect()
     }
 
     fn wall_patch_loads(&self) -> &[f64] {

@@ -39,7 +39,14 @@ mod tests {
     #[test]
     fn free_fall_is_exact() {
         let mut p = ParticleStore::default();
-        p.push(0, Vec3::zeros(), 0.1, Vec3::new(1.0, 0.0, 0.0), Vec3::zeros(), 1000.0);
+        p.push(
+            0,
+            Vec3::zeros(),
+            0.1,
+            Vec3::new(1.0, 0.0, 0.0),
+            Vec3::zeros(),
+            1000.0,
+        );
         let g = Vec3::new(0.0, 0.0, -9.81);
         let h = 1e-3;
         for _ in 0..1000 {

@@ -123,10 +123,17 @@ pub struct Scene {
 impl Scene {
     /// Scene from the settings tree (`settings_json`) of `file`, with the
     /// adapter's map of entry lines (`lines_json`, may be empty).
-    pub fn from_json(file: &str, settings_json: &str, lines_json: &str) -> Result<Self, ConfigError> {
+    pub fn from_json(
+        file: &str,
+        settings_json: &str,
+        lines_json: &str,
+    ) -> Result<Self, ConfigError> {
         let src = DictSource::with_lines_json(file, lines_json)?;
         let tree: Value = serde_json::from_str(settings_json).map_err(|e| {
-            src.error("", ConfigErrorKind::Syntax(format!("bad settings tree from the adapter: {e}")))
+            src.error(
+                "",
+                ConfigErrorKind::Syntax(format!("bad settings tree from the adapter: {e}")),
+            )
         })?;
         Self::from_tree(&tree, src)
     }
@@ -144,7 +151,10 @@ impl Scene {
         if !(0.0..0.5).contains(&p.overlap_tolerance) {
             return Err(src.bad_value(
                 "particles.overlapTolerance",
-                format!("{} is not allowed: it must be in [0, 0.5)", p.overlap_tolerance),
+                format!(
+                    "{} is not allowed: it must be in [0, 0.5)",
+                    p.overlap_tolerance
+                ),
             ));
         }
         let s = &props.solution;
@@ -168,7 +178,13 @@ impl Scene {
             }
         }
         if props.injection.is_empty() {
-            return Err(src.bad_value("injection", "gives no injector: add at least one (type file or box)"));
+            return Err(src.bad_value(
+                "injection",
+                "gives no injector: add at least one (type file or box)",
+            ));
+        }
+        for (name, tree) in &props.injection {
+            Injector::from_tree(tree, &format!("injection.{name}"), &src)?;
         }
         let pair_law = select_contact_law(&props.collision, "collision", &[], &src)?;
         let wall_law = select_contact_law(&props.walls.tree, "walls", &["method"], &src)?;
@@ -215,7 +231,13 @@ impl Scene {
     }
 
     /// Add a wall patch (see [`WallSet::add_patch`] for the arrays).
-    pub fn add_wall_patch(&mut self, name: &str, points: &[Real], offsets: &[i32], labels: &[i32]) -> Result<(), StepError> {
+    pub fn add_wall_patch(
+        &mut self,
+        name: &str,
+        points: &[Real],
+        offsets: &[i32],
+        labels: &[i32],
+    ) -> Result<(), StepError> {
         self.walls
             .add_patch(name, points, offsets, labels)
             .map_err(|e| StepError::Setup(e.to_string()))?;
@@ -234,11 +256,13 @@ impl Scene {
     /// Returns how many were added.
     pub fn inject(&mut self, case_dir: &Path) -> Result<usize, StepError> {
         let mut all: Vec<InitialParticle> = Vec::new();
-        for (name, inj) in &self.props.injection {
+        for (name, tree) in &self.props.injection {
             let path = format!("injection.{name}");
-            match inj {
-                Injector::File(f) => all.extend(read_positions_file(case_dir, f, &path, &self.src)?),
-                Injector::Box(b) => all.extend(fill_box(name, b, &path, &self.src)?),
+            match Injector::from_tree(tree, &path, &self.src)? {
+                Injector::File(f) => {
+                    all.extend(read_positions_file(case_dir, &f, &path, &self.src)?)
+                }
+                Injector::Box(b) => all.extend(fill_box(name, &b, &path, &self.src)?),
             }
         }
         let n = all.len();
@@ -250,19 +274,44 @@ impl Scene {
     }
 
     fn add_initial(&mut self, id: i64, p: InitialParticle) {
-        self.particles
-            .push(id, p.pos, 0.5 * p.diameter, p.vel, p.omega, self.props.particles.density);
+        self.particles.push(
+            id,
+            p.pos,
+            0.5 * p.diameter,
+            p.vel,
+            p.omega,
+            self.props.particles.density,
+        );
         self.origins.push(p.origin);
         self.next_id = self.next_id.max(id + 1);
         self.ready = false;
     }
 
     /// Add one particle with a given global id (a restart); `origin` names it in messages.
-    pub fn add_particle(&mut self, id: i64, pos: Vec3, diameter: Real, vel: Vec3, omega: Vec3, origin: Origin) -> Result<(), StepError> {
+    pub fn add_particle(
+        &mut self,
+        id: i64,
+        pos: Vec3,
+        diameter: Real,
+        vel: Vec3,
+        omega: Vec3,
+        origin: Origin,
+    ) -> Result<(), StepError> {
         if !(diameter > 0.0 && diameter.is_finite()) {
-            return Err(StepError::Setup(format!("{origin}: diameter {diameter} is not allowed: it must be > 0 [m]")));
+            return Err(StepError::Setup(format!(
+                "{origin}: diameter {diameter} is not allowed: it must be > 0 [m]"
+            )));
         }
-        self.add_initial(id, InitialParticle { pos, diameter, vel, omega, origin });
+        self.add_initial(
+            id,
+            InitialParticle {
+                pos,
+                diameter,
+                vel,
+                omega,
+                origin,
+            },
+        );
         Ok(())
     }
 
@@ -313,8 +362,18 @@ impl Scene {
         let mut scratch = Vec::new();
         let mut contacts = Vec::new();
         for i in 0..p.len() {
-            find_face_interior_contacts(&self.walls, &bins, &p.pos[i], p.radius[i], &mut scratch, &mut contacts);
-            if let Some(c) = contacts.iter().find(|c| c.overlap > 2.0 * tol * p.radius[i]) {
+            find_face_interior_contacts(
+                &self.walls,
+                &bins,
+                &p.pos[i],
+                p.radius[i],
+                &mut scratch,
+                &mut contacts,
+            );
+            if let Some(c) = contacts
+                .iter()
+                .find(|c| c.overlap > 2.0 * tol * p.radius[i])
+            {
                 return Err(StepError::Setup(format!(
                     "initial particle {} ({}) overlaps wall patch '{}' by {:.3} % of its diameter; \
                      {}: particles.overlapTolerance allows {} %",
@@ -336,7 +395,9 @@ impl Scene {
                 r_min = p.radius[i];
             }
         }
-        let pair = self.pair_law.contact_time(effective(m_min, m_min), r_min, 0.0);
+        let pair = self
+            .pair_law
+            .contact_time(effective(m_min, m_min), r_min, 0.0);
         let wall = self.wall_law.contact_time(m_min, r_min, 0.0);
         self.contact_time = if pair <= wall {
             (pair, "particle-particle contact of the lightest particles")
@@ -369,7 +430,10 @@ impl Scene {
             return Err(StepError::Setup("evolve called before finalise".into()));
         }
         if !(duration > 0.0 && duration.is_finite()) {
-            return Err(StepError::Run { time: self.time, message: format!("duration {duration} must be > 0") });
+            return Err(StepError::Run {
+                time: self.time,
+                message: format!("duration {duration} must be > 0"),
+            });
         }
         let n = ((duration / self.dt) * (1.0 - 1e-12)).ceil().max(1.0) as usize;
         let h = duration / n as Real;
@@ -381,7 +445,9 @@ impl Scene {
             *load = imp / duration;
         }
         self.stats.steps = n;
-        if let Some(i) = (0..self.particles.len()).find(|&i| !self.particles.pos[i].iter().all(|x| x.is_finite())) {
+        if let Some(i) = (0..self.particles.len())
+            .find(|&i| !self.particles.pos[i].iter().all(|x| x.is_finite()))
+        {
             return Err(StepError::Run {
                 time: self.time,
                 message: format!(
@@ -432,7 +498,10 @@ impl Scene {
             let dist = dist2.sqrt();
             let normal = d / dist;
             // velocity of i's surface relative to j's at the contact point
-            let rel_vel = vel[i] - vel[j] - omega[i].cross(&normal) * radius[i] - omega[j].cross(&normal) * radius[j];
+            let rel_vel = vel[i]
+                - vel[j]
+                - omega[i].cross(&normal) * radius[i]
+                - omega[j].cross(&normal) * radius[j];
             let k = ContactKinematics {
                 overlap: reach - dist,
                 normal,
@@ -447,7 +516,9 @@ impl Scene {
             torque[i] += (-normal * radius[i]).cross(&f);
             torque[j] += (normal * radius[j]).cross(&(-f));
             stats.pair_contacts += 1;
-            stats.max_overlap_fraction = stats.max_overlap_fraction.max(k.overlap / (2.0 * radius[i].min(radius[j])));
+            stats.max_overlap_fraction = stats
+                .max_overlap_fraction
+                .max(k.overlap / (2.0 * radius[i].min(radius[j])));
         });
 
         self.patch_loads.iter_mut().for_each(|x| *x = 0.0);
@@ -481,8 +552,10 @@ impl Scene {
                             load[3 + a] += moment[a];
                         }
                         self.stats.wall_contacts += 1;
-                        self.stats.max_overlap_fraction =
-                            self.stats.max_overlap_fraction.max(c.overlap / (2.0 * p.radius[i]));
+                        self.stats.max_overlap_fraction = self
+                            .stats
+                            .max_overlap_fraction
+                            .max(c.overlap / (2.0 * p.radius[i]));
                     }
                 }
             }
@@ -523,8 +596,16 @@ impl Scene {
     /// A few lines for the log: active models, particles, time step.
     pub fn summary(&self) -> String {
         let p = &self.particles;
-        let (dmin, dmax) = p.radius.iter().fold((Real::INFINITY, 0.0_f64), |(a, b), r| (a.min(2.0 * r), b.max(2.0 * r)));
-        let method = WALL_METHODS.iter().find(|(_, m)| *m == self.wall_method).map_or("", |(n, _)| n);
+        let (dmin, dmax) = p
+            .radius
+            .iter()
+            .fold((Real::INFINITY, 0.0_f64), |(a, b), r| {
+                (a.min(2.0 * r), b.max(2.0 * r))
+            });
+        let method = WALL_METHODS
+            .iter()
+            .find(|(_, m)| *m == self.wall_method)
+            .map_or("", |(n, _)| n);
         format!(
             "DEM scene ({})\n    particles          : {} (diameter {:e} .. {:e} m, density {} kg/m^3)\n    \
              pair contact       : {}\n    wall contact       : {} with {}\n    \

@@ -75,13 +75,16 @@ top = z[-144:].mean() + D / 2  # about one layer of the 40 mm x 40 mm bed
 phi = N * math.pi / 6 * D**3 / (BOX[0] * BOX[1] * top)
 check("bed height plausible", 0.55 <= phi <= 0.68, "bed height %.4g m, solid fraction %.3f" % (top, phi))
 
-vtp = sorted(glob.glob(os.path.join(case, "VTK/lagrangian/demCloud/*.vtp"))
-         + glob.glob(os.path.join(case, "VTK/lagrangian/demCloud_*.vtp"))
-         + glob.glob(os.path.join(case, "VTK/**/demCloud*.vtp"), recursive=True))
+def vtp_index(path):
+    m = re.search(r"_(\d+)\.vtp$", path)
+    return int(m.group(1)) if m else -1
+
+
+vtp = sorted(set(glob.glob(os.path.join(case, "VTK/**/demCloud*.vtp"), recursive=True)), key=vtp_index)
 if vtp:
     text = open(vtp[-1], "rb").read(200000).decode("latin-1")
-    npts = re.findall(r'NumberOfPoints="(\d+)"', text)
-    fields = set(re.findall(r'Name="(\w+)"', text))
+    npts = re.findall(r"NumberOfPoints=[\"'](\d+)[\"']", text)
+    fields = set(re.findall(r"Name=[\"'](\w+)[\"']", text))
     ok = npts and int(npts[0]) == N and {"d", "U", "omega"} <= fields
     check("foamToVTK cloud", bool(ok), "%s: %s points, fields %s" % (os.path.relpath(vtp[-1], case), npts[:1], sorted(fields)))
 else:

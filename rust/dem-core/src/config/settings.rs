@@ -4,6 +4,7 @@
 //! The tutorials' READMEs document every entry for users; the `///` lines
 //! here are the reference for developers.
 
+use super::{ConfigError, ConfigErrorKind, DictSource};
 use serde::Deserialize;
 use serde_json::Value;
 use std::collections::BTreeMap;
@@ -22,8 +23,9 @@ pub struct DemProperties {
     pub collision: Value,
     /// Particle–wall contact.
     pub walls: WallSettings,
-    /// Named sources of initial particles (at least one).
-    pub injection: BTreeMap<String, Injector>,
+    /// Named sources of initial particles (at least one), each a tree with a
+    /// `type` entry; [`Injector::from_tree`] reads them.
+    pub injection: BTreeMap<String, Value>,
 }
 
 /// DEM time-step control.
@@ -83,13 +85,45 @@ impl<'de> Deserialize<'de> for WallSettings {
 }
 
 /// One source of initial particles, chosen by its `type` entry.
-#[derive(Clone, Debug, Deserialize)]
-#[serde(tag = "type", rename_all = "camelCase")]
+#[derive(Clone, Debug)]
 pub enum Injector {
     /// Particles listed in a file in `constant/`.
     File(FileInjector),
     /// A jittered lattice filling a box.
     Box(BoxInjector),
+}
+
+/// Injector types, by dictionary name.
+const INJECTOR_TYPES: &[&str] = &["box", "file"];
+
+impl Injector {
+    /// Read the injector at `path` from its tree: `type` picks the kind.
+    // NOTE: not a serde-tagged enum: serde_path_to_error cannot see inside
+    // one, and every error here must name its entry.
+    pub fn from_tree(tree: &Value, path: &str, src: &DictSource) -> Result<Self, ConfigError> {
+        let mut dict = tree
+            .as_object()
+            .cloned()
+            .ok_or_else(|| src.bad_value(path, "must be a dictionary { type box; ... }"))?;
+        let type_path = format!("{path}.type");
+        let kind = match dict.remove("type") {
+            Some(Value::String(s)) => s,
+            Some(_) => return Err(src.bad_value(&type_path, "must be a word")),
+            None => return Err(src.error(&type_path, ConfigErrorKind::MissingEntry)),
+        };
+        let rest = Value::Object(dict);
+        match kind.as_str() {
+            "box" => Ok(Injector::Box(src.parse(&rest, path)?)),
+            "file" => Ok(Injector::File(src.parse(&rest, path)?)),
+            _ => Err(src.error(
+                &type_path,
+                ConfigErrorKind::UnknownModel {
+                    name: kind,
+                    valid: INJECTOR_TYPES.iter().map(|s| s.to_string()).collect(),
+                },
+            )),
+        }
+    }
 }
 
 /// Particles listed one per line in a file (see the tutorial's README for the format).
@@ -134,4 +168,29 @@ fn default_jitter() -> f64 {
 }
 fn default_seed() -> u64 {
     1
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use serde_json::json;
+
+    #[test]
+    fn injector_errors_name_the_entry() {
+        let src = DictSource::unnamed("constant/demProperties");
+        let tree = json!({"type": "box", "min": [0, 0, 0], "max": [1, 1, 1], "diameter": 0.1, "number": -5});
+        let e = Injector::from_tree(&tree, "injection.bed", &src).unwrap_err();
+        assert_eq!(e.path, "injection.bed.number");
+        assert!(
+            e.to_string().contains("expected a whole number >= 0"),
+            "{e}"
+        );
+        let e = Injector::from_tree(&json!({"type": "sphere"}), "injection.bed", &src).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "constant/demProperties: injection.bed.type: unknown type 'sphere'; valid: (box file)"
+        );
+        let e = Injector::from_tree(&json!({"file": "x"}), "injection.f", &src).unwrap_err();
+        assert_eq!(e.path, "injection.f.type");
+    }
 }

@@ -76,12 +76,12 @@ impl DictSource {
         serde_path_to_error::deserialize(value).map_err(|e| {
             let inner = e.path().to_string();
             let full = join(path, if inner == "." { "" } else { &inner });
-            self.from_serde(&full, &e.into_inner().to_string())
+            self.error_from_serde(&full, &e.into_inner().to_string())
         })
     }
 
     /// Turn one of serde's messages into an error naming the entry.
-    fn from_serde(&self, path: &str, message: &str) -> ConfigError {
+    fn error_from_serde(&self, path: &str, message: &str) -> ConfigError {
         // serde says "missing field `x`" and "unknown field `x`, expected one of `a`, `b`"
         // (or "expected `a` or `b`"): the valid names are every other back-quoted word.
         if let Some(rest) = message.strip_prefix("missing field `") {
@@ -97,7 +97,11 @@ impl DictSource {
                 .map(str::to_string)
                 .collect();
             // the path already ends with the unknown name
-            let full = if path.ends_with(name) { path.to_string() } else { join(path, name) };
+            let full = if path.ends_with(name) {
+                path.to_string()
+            } else {
+                join(path, name)
+            };
             return self.error(&full, ConfigErrorKind::UnknownEntry { valid });
         }
         if let Some(rest) = message.strip_prefix("unknown variant `") {
@@ -110,7 +114,18 @@ impl DictSource {
                 .collect();
             return self.error(path, ConfigErrorKind::UnknownModel { name, valid });
         }
-        let message = message.replace("invalid type", "wrong kind of value");
+        let mut message = message.replace("invalid type", "wrong kind of value");
+        for (rust, user) in [
+            ("expected f64", "expected a number"),
+            ("expected usize", "expected a whole number >= 0"),
+            ("expected u64", "expected a whole number >= 0"),
+            ("expected u32", "expected a whole number >= 0"),
+            ("expected an array of length 3", "expected a vector (x y z)"),
+            ("sequence", "list"),
+            ("map", "dictionary"),
+        ] {
+            message = message.replace(rust, user);
+        }
         self.error(path, ConfigErrorKind::BadValue(message))
     }
 }

@@ -190,7 +190,9 @@ mod tests {
 
     #[test]
     fn far_outlier_does_not_explode_the_grid() {
-        let mut pos: Vec<Vec3> = (0..10).map(|i| Vec3::new(i as Real * 1e-3, 0.0, 0.0)).collect();
+        let mut pos: Vec<Vec3> = (0..10)
+            .map(|i| Vec3::new(i as Real * 1e-3, 0.0, 0.0))
+            .collect();
         pos.push(Vec3::new(1e6, 1e6, 1e6));
         let mut grid = CellGrid::default();
         grid.rebuild(&pos, 2e-3);

@@ -56,9 +56,8 @@ pub fn read_positions_file(
     src: &DictSource,
 ) -> Result<Vec<InitialParticle>, ConfigError> {
     let rel = format!("constant/{}", inj.file);
-    let text = std::fs::read_to_string(case_dir.join(&rel)).map_err(|e| {
-        src.bad_value(&format!("{path}.file"), format!("cannot read {rel}: {e}"))
-    })?;
+    let text = std::fs::read_to_string(case_dir.join(&rel))
+        .map_err(|e| src.bad_value(&format!("{path}.file"), format!("cannot read {rel}: {e}")))?;
     parse_positions(&text, &rel)
 }
 
@@ -67,7 +66,13 @@ pub fn parse_positions(text: &str, file: &str) -> Result<Vec<InitialParticle>, C
     let mut out = Vec::new();
     for (n, raw) in text.lines().enumerate() {
         let line = n + 1;
-        let content = raw.split("//").next().unwrap_or("").split('#').next().unwrap_or("");
+        let content = raw
+            .split("//")
+            .next()
+            .unwrap_or("")
+            .split('#')
+            .next()
+            .unwrap_or("");
         if content.trim().is_empty() {
             continue;
         }
@@ -79,7 +84,10 @@ pub fn parse_positions(text: &str, file: &str) -> Result<Vec<InitialParticle>, C
         };
         let values: Vec<Real> = content
             .split_whitespace()
-            .map(|w| w.parse::<Real>().map_err(|_| err(format!("'{w}' is not a number"))))
+            .map(|w| {
+                w.parse::<Real>()
+                    .map_err(|_| err(format!("'{w}' is not a number")))
+            })
             .collect::<Result<_, _>>()?;
         if !matches!(values.len(), 4 | 7 | 10) {
             return Err(err(format!(
@@ -92,7 +100,9 @@ pub fn parse_positions(text: &str, file: &str) -> Result<Vec<InitialParticle>, C
         }
         let d = values[3];
         if d <= 0.0 {
-            return Err(err(format!("diameter {d} is not allowed: it must be > 0 [m]")));
+            return Err(err(format!(
+                "diameter {d} is not allowed: it must be > 0 [m]"
+            )));
         }
         let v3 = |k: usize| {
             if values.len() >= k + 3 {
@@ -125,13 +135,22 @@ pub fn fill_box(
 ) -> Result<Vec<InitialParticle>, ConfigError> {
     let bad = |entry: &str, m: String| src.bad_value(&format!("{path}.{entry}"), m);
     if !(b.diameter > 0.0 && b.diameter.is_finite()) {
-        return Err(bad("diameter", format!("{} is not allowed: it must be > 0 [m]", b.diameter)));
+        return Err(bad(
+            "diameter",
+            format!("{} is not allowed: it must be > 0 [m]", b.diameter),
+        ));
     }
     if !(b.spacing >= 1.0 && b.spacing.is_finite()) {
-        return Err(bad("spacing", format!("{} is not allowed: it must be >= 1", b.spacing)));
+        return Err(bad(
+            "spacing",
+            format!("{} is not allowed: it must be >= 1", b.spacing),
+        ));
     }
     if !(0.0..=1.0).contains(&b.jitter) {
-        return Err(bad("jitter", format!("{} is not allowed: it must be in [0, 1]", b.jitter)));
+        return Err(bad(
+            "jitter",
+            format!("{} is not allowed: it must be in [0, 1]", b.jitter),
+        ));
     }
     let lo = Vec3::from(b.min);
     let hi = Vec3::from(b.max);
@@ -141,10 +160,13 @@ pub fn fill_box(
     let mut cells = [0usize; 3];
     for k in 0..3 {
         let span = hi[k] - lo[k] - 2.0 * gap;
-        if !(span >= b.diameter) {
+        if span.is_nan() || span < b.diameter {
             return Err(bad(
                 "max",
-                format!("the box is narrower than one diameter along {}", ["x", "y", "z"][k]),
+                format!(
+                    "the box is narrower than one diameter along {}",
+                    ["x", "y", "z"][k]
+                ),
             ));
         }
         cells[k] = ((span - b.diameter) / pitch).floor() as usize + 1;
@@ -194,7 +216,8 @@ mod tests {
 
     #[test]
     fn file_with_defaults_and_comments() {
-        let text = "# header\n0 0 0 1e-3\n\n1 2 3 2e-3  0 0 -1 // falling\n1 1 1 1e-3 1 2 3 4 5 6\n";
+        let text =
+            "# header\n0 0 0 1e-3\n\n1 2 3 2e-3  0 0 -1 // falling\n1 1 1 1e-3 1 2 3 4 5 6\n";
         let p = parse_positions(text, "constant/demPositions").expect("valid");
         assert_eq!(p.len(), 3);
         assert_eq!(p[1].vel, Vec3::new(0.0, 0.0, -1.0));
@@ -205,9 +228,16 @@ mod tests {
     #[test]
     fn file_errors_name_the_line() {
         let e = parse_positions("0 0 0 1e-3\n0 0 0\n", "constant/demPositions").unwrap_err();
-        assert!(e.to_string().starts_with("constant/demPositions:2: expected 4, 7 or 10"), "{e}");
+        assert!(
+            e.to_string()
+                .starts_with("constant/demPositions:2: expected 4, 7 or 10"),
+            "{e}"
+        );
         let e = parse_positions("0 0 0 -1e-3\n", "constant/demPositions").unwrap_err();
-        assert!(e.to_string().contains("diameter -0.001 is not allowed"), "{e}");
+        assert!(
+            e.to_string().contains("diameter -0.001 is not allowed"),
+            "{e}"
+        );
     }
 
     fn boxed(number: usize) -> BoxInjector {
@@ -230,7 +260,10 @@ mod tests {
         assert_eq!(p.len(), 500);
         for a in &p {
             for k in 0..3 {
-                assert!(a.pos[k] - 0.5e-3 >= -1e-15 && a.pos[k] + 0.5e-3 <= [0.01, 0.01, 0.02][k] + 1e-15);
+                assert!(
+                    a.pos[k] - 0.5e-3 >= -1e-15
+                        && a.pos[k] + 0.5e-3 <= [0.01, 0.01, 0.02][k] + 1e-15
+                );
             }
         }
         for i in 0..p.len() {
@@ -245,6 +278,9 @@ mod tests {
         let src = DictSource::unnamed("constant/demProperties");
         let e = fill_box("bed", &boxed(100_000), "injection.bed", &src).unwrap_err();
         assert_eq!(e.path, "injection.bed.number");
-        assert!(e.to_string().contains("the box holds 1024 (8 x 8 x 16)"), "{e}");
+        assert!(
+            e.to_string().contains("the box holds 1024 (8 x 8 x 16)"),
+            "{e}"
+        );
     }
 }

@@ -42,7 +42,15 @@ impl ParticleStore {
     }
 
     /// Append one solid sphere of density `density` [kg/m^3].
-    pub fn push(&mut self, id: i64, pos: Vec3, radius: Real, vel: Vec3, omega: Vec3, density: Real) {
+    pub fn push(
+        &mut self,
+        id: i64,
+        pos: Vec3,
+        radius: Real,
+        vel: Vec3,
+        omega: Vec3,
+        density: Real,
+    ) {
         let mass = density * 4.0 / 3.0 * PI * radius.powi(3);
         self.id.push(id);
         self.pos.push(pos);
@@ -63,7 +71,11 @@ impl ParticleStore {
         }
         let mut gone: Vec<i64> = ids.to_vec();
         gone.sort_unstable();
-        let keep: Vec<bool> = self.id.iter().map(|i| gone.binary_search(i).is_err()).collect();
+        let keep: Vec<bool> = self
+            .id
+            .iter()
+            .map(|i| gone.binary_search(i).is_err())
+            .collect();
         let before = self.len();
         retain(&mut self.id, &keep);
         retain(&mut self.pos, &keep);
@@ -106,7 +118,14 @@ mod tests {
     fn mass_inertia_and_removal() {
         let mut s = ParticleStore::default();
         for i in 0..4 {
-            s.push(10 + i, Vec3::new(i as Real, 0.0, 0.0), 0.5, Vec3::x(), Vec3::zeros(), 1000.0);
+            s.push(
+                10 + i,
+                Vec3::new(i as Real, 0.0, 0.0),
+                0.5,
+                Vec3::x(),
+                Vec3::zeros(),
+                1000.0,
+            );
         }
         let m = 1000.0 * 4.0 / 3.0 * PI * 0.125;
         assert!((s.mass[0] - m).abs() < 1e-12);

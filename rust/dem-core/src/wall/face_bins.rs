@@ -106,7 +106,9 @@ impl FaceBins {
         if (0..3).any(|k| hi[k] < self.origin[k] || lo[k] > top[k]) {
             return;
         }
-        self.for_each_bin(lo, hi, |b| out.extend_from_slice(&self.faces[self.start[b]..self.start[b + 1]]));
+        self.for_each_bin(lo, hi, |b| {
+            out.extend_from_slice(&self.faces[self.start[b]..self.start[b + 1]])
+        });
         out.sort_unstable();
         out.dedup();
     }
@@ -139,7 +141,10 @@ mod tests {
         let c = Vec3::new(4.5, 0.5, 0.1);
         // bins give a superset: the face itself, perhaps a neighbour, never far faces
         bins.candidates(&(c - Vec3::repeat(0.2)), &(c + Vec3::repeat(0.2)), &mut out);
-        assert!(out.contains(&4) && out.iter().all(|&f| (3..=5).contains(&f)), "{out:?}");
+        assert!(
+            out.contains(&4) && out.iter().all(|&f| (3..=5).contains(&f)),
+            "{out:?}"
+        );
         let c = Vec3::new(5.0, 0.5, 0.1);
         bins.candidates(&(c - Vec3::repeat(0.2)), &(c + Vec3::repeat(0.2)), &mut out);
         assert!(out.contains(&4) && out.contains(&5) && out.iter().all(|&f| (3..=6).contains(&f)));

@@ -70,7 +70,10 @@ pub fn find_face_interior_contacts(
                 overlap,
             };
             let tol2 = (1e-6 * radius).powi(2);
-            match out.iter_mut().find(|k| (k.point - p).norm_squared() <= tol2) {
+            match out
+                .iter_mut()
+                .find(|k| (k.point - p).norm_squared() <= tol2)
+            {
                 Some(k) if k.overlap < overlap => *k = contact,
                 Some(_) => {}
                 None => out.push(contact),
@@ -112,7 +115,8 @@ mod tests {
             }
         }
         let mut w = WallSet::default();
-        w.add_patch("floor", &pts, &offsets, &labels).expect("valid");
+        w.add_patch("floor", &pts, &offsets, &labels)
+            .expect("valid");
         w
     }
 
@@ -135,13 +139,22 @@ mod tests {
         // floor z=0 and side wall x=0, domain in x>0, z>0
         let mut w = WallSet::default();
         let floor = [0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 1.0, 1.0, 0.0, 1.0, 0.0, 0.0];
-        w.add_patch("floor", &floor, &[0, 4], &[0, 1, 2, 3]).expect("valid");
+        w.add_patch("floor", &floor, &[0, 4], &[0, 1, 2, 3])
+            .expect("valid");
         let side = [0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 1.0, 1.0, 0.0, 1.0, 0.0];
-        w.add_patch("side", &side, &[0, 4], &[0, 1, 2, 3]).expect("valid");
+        w.add_patch("side", &side, &[0, 4], &[0, 1, 2, 3])
+            .expect("valid");
         assert_eq!(w.faces[1].normal, Vec3::new(-1.0, 0.0, 0.0));
         let bins = FaceBins::build(&w.faces, 0.5);
         let (mut scratch, mut out) = (Vec::new(), Vec::new());
-        find_face_interior_contacts(&w, &bins, &Vec3::new(0.08, 0.5, 0.09), 0.1, &mut scratch, &mut out);
+        find_face_interior_contacts(
+            &w,
+            &bins,
+            &Vec3::new(0.08, 0.5, 0.09),
+            0.1,
+            &mut scratch,
+            &mut out,
+        );
         assert_eq!(out.len(), 2);
         let patches: Vec<usize> = out.iter().map(|c| c.patch).collect();
         assert!(patches.contains(&0) && patches.contains(&1));
@@ -152,7 +165,14 @@ mod tests {
         let w = floor(2);
         let bins = FaceBins::build(&w.faces, 0.5);
         let (mut scratch, mut out) = (Vec::new(), Vec::new());
-        find_face_interior_contacts(&w, &bins, &Vec3::new(1.0, 1.0, 0.2), 0.1, &mut scratch, &mut out);
+        find_face_interior_contacts(
+            &w,
+            &bins,
+            &Vec3::new(1.0, 1.0, 0.2),
+            0.1,
+            &mut scratch,
+            &mut out,
+        );
         assert!(out.is_empty());
     }
 }

@@ -57,11 +57,17 @@ impl WallSet {
         labels: &[i32],
     ) -> Result<usize, WallError> {
         let bad = |m: String| WallError(format!("wall patch '{name}': {m}"));
-        if points.len() % 3 != 0 {
-            return Err(bad(format!("{} point coordinates is not a multiple of 3", points.len())));
+        if !points.len().is_multiple_of(3) {
+            return Err(bad(format!(
+                "{} point coordinates is not a multiple of 3",
+                points.len()
+            )));
         }
         let n_points = points.len() / 3;
-        if offsets.is_empty() || offsets[0] != 0 || *offsets.last().unwrap_or(&0) as usize != labels.len() {
+        if offsets.is_empty()
+            || offsets[0] != 0
+            || *offsets.last().unwrap_or(&0) as usize != labels.len()
+        {
             return Err(bad("face offsets do not match the face point labels".into()));
         }
         let patch = self.patch_names.len();
@@ -75,9 +81,15 @@ impl WallSet {
             for &l in &labels[a..b] {
                 let l = l as usize;
                 if l >= n_points {
-                    return Err(bad(format!("face {f} uses point {l}, but there are {n_points}")));
+                    return Err(bad(format!(
+                        "face {f} uses point {l}, but there are {n_points}"
+                    )));
                 }
-                vertices.push(Vec3::new(points[3 * l], points[3 * l + 1], points[3 * l + 2]));
+                vertices.push(Vec3::new(
+                    points[3 * l],
+                    points[3 * l + 1],
+                    points[3 * l + 2],
+                ));
             }
             let face = WallFace::new(patch, vertices)
                 .ok_or_else(|| bad(format!("face {f} has zero area")))?;
@@ -140,7 +152,8 @@ mod tests {
         let mut w = WallSet::default();
         // unit square in z = 0, ordered so the normal is -z (domain above)
         let pts = [0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 1.0, 1.0, 0.0, 1.0, 0.0, 0.0];
-        w.add_patch("floor", &pts, &[0, 4], &[0, 1, 2, 3]).expect("valid");
+        w.add_patch("floor", &pts, &[0, 4], &[0, 1, 2, 3])
+            .expect("valid");
         let f = &w.faces[0];
         assert!((f.normal - Vec3::new(0.0, 0.0, -1.0)).norm() < 1e-15);
         assert_eq!(f.bb_max, Vec3::new(1.0, 1.0, 0.0));

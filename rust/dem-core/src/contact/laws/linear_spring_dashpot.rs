@@ -61,13 +61,19 @@ impl LinearSpringDashpot {
         if !(c.stiffness > 0.0 && c.stiffness.is_finite()) {
             return Err(src.bad_value(
                 &format!("{path}.stiffness"),
-                format!("{} is not allowed: the stiffness must be > 0 [N/m]", c.stiffness),
+                format!(
+                    "{} is not allowed: the stiffness must be > 0 [N/m]",
+                    c.stiffness
+                ),
             ));
         }
         if !(c.restitution > 0.0 && c.restitution <= 1.0) {
             return Err(src.bad_value(
                 &format!("{path}.restitution"),
-                format!("{} is not allowed: the restitution must be in (0, 1]", c.restitution),
+                format!(
+                    "{} is not allowed: the restitution must be in (0, 1]",
+                    c.restitution
+                ),
             ));
         }
         Ok(Self {
@@ -154,7 +160,10 @@ mod tests {
                 t += dt;
             }
             assert!((v - e).abs() < 1e-5 * (1.0 + e), "e {e}: rebound {v}");
-            assert!((t - t_c).abs() < 2.0 * dt + 1e-6 * t_c, "e {e}: {t} vs {t_c}");
+            assert!(
+                (t - t_c).abs() < 2.0 * dt + 1e-6 * t_c,
+                "e {e}: {t} vs {t_c}"
+            );
         }
     }
 

@@ -7,8 +7,7 @@
 pub mod linear_spring_dashpot;
 
 use super::ContactKinematics;
-use crate::config::{ConfigErrorKind, DictSource};
-use crate::config::ConfigError;
+use crate::config::{ConfigError, ConfigErrorKind, DictSource};
 use crate::math::{Real, Vec3};
 use serde_json::Value;
 
@@ -45,12 +44,27 @@ pub fn select_contact_law(
         .as_object()
         .ok_or_else(|| src.bad_value(path, "must be a dictionary { contactModel ...; }"))?;
     let model_path = format!("{path}.contactModel");
+    let valid: Vec<String> = CONTACT_LAWS.iter().map(|(n, _)| n.to_string()).collect();
+    // stray entries first, so a misspelled `contactModel` is named as such
+    for key in dict.keys() {
+        let known = key == "contactModel"
+            || other_entries.contains(&key.as_str())
+            || valid.iter().any(|n| *key == format!("{n}Coeffs"));
+        if !known {
+            let mut allowed = vec!["contactModel".to_string()];
+            allowed.extend(valid.iter().map(|n| format!("{n}Coeffs")));
+            allowed.extend(other_entries.iter().map(|s| s.to_string()));
+            return Err(src.error(
+                &format!("{path}.{key}"),
+                ConfigErrorKind::UnknownEntry { valid: allowed },
+            ));
+        }
+    }
     let name = match dict.get("contactModel") {
         Some(Value::String(s)) => s.as_str(),
         Some(_) => return Err(src.bad_value(&model_path, "must be a word")),
         None => return Err(src.error(&model_path, ConfigErrorKind::MissingEntry)),
     };
-    let valid: Vec<String> = CONTACT_LAWS.iter().map(|(n, _)| n.to_string()).collect();
     let new = CONTACT_LAWS
         .iter()
         .find(|(n, _)| *n == name)
@@ -65,19 +79,6 @@ pub fn select_contact_law(
             )
         })?;
     let coeffs_key = format!("{name}Coeffs");
-    for key in dict.keys() {
-        let known = key == "contactModel"
-            || other_entries.contains(&key.as_str())
-            || valid.iter().any(|n| *key == format!("{n}Coeffs"));
-        if !known {
-            let mut allowed = vec!["contactModel".to_string(), coeffs_key.clone()];
-            allowed.extend(other_entries.iter().map(|s| s.to_string()));
-            return Err(src.error(
-                &format!("{path}.{key}"),
-                ConfigErrorKind::UnknownEntry { valid: allowed },
-            ));
-        }
-    }
     let coeffs_path = format!("{path}.{coeffs_key}");
     let coeffs = dict
         .get(&coeffs_key)
@@ -105,8 +106,13 @@ mod tests {
     #[test]
     fn missing_coeffs_and_stray_entries_are_refused() {
         let src = DictSource::unnamed("constant/demProperties");
-        let e = select_contact_law(&json!({"contactModel": "linearSpringDashpot"}), "walls", &[], &src)
-            .unwrap_err();
+        let e = select_contact_law(
+            &json!({"contactModel": "linearSpringDashpot"}),
+            "walls",
+            &[],
+            &src,
+        )
+        .unwrap_err();
         assert_eq!(e.path, "walls.linearSpringDashpotCoeffs");
         let tree = json!({"contactModel": "linearSpringDashpot", "frction": 0.3,
             "linearSpringDashpotCoeffs": {"stiffness": 1e3, "restitution": 0.9}});
