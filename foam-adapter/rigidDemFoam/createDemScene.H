@@ -72,8 +72,8 @@ else
         {
             if (nOutside < 10)
             {
-                SeriousErrorInFunction
-                    << "constant/demProperties: injection: particle " << ids[i]
+                SeriousError
+                    << engine.origin(i).c_str() << ": particle " << ids[i]
                     << " at " << pos[i] << " is outside the mesh" << endl;
             }
             ++nOutside;

@@ -277,6 +277,12 @@ Foam::tmp<Foam::scalarField> Foam::demEngine::diameters() const
 }
 
 
+std::string Foam::demEngine::origin(const label index) const
+{
+    return std::string(handle_->engine->particle_origin(size_t(index)));
+}
+
+
 Foam::List<Foam::vector> Foam::demEngine::wallForces() const
 {
     const rust::Slice<const double> loads = handle_->engine->wall_patch_loads();

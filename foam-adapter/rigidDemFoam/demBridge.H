@@ -104,6 +104,10 @@ public:
             tmp<vectorField> angularVelocities() const;
             tmp<scalarField> diameters() const;
 
+            //- Where the initial particle at index was defined
+            //  (a file line or an injector), for messages
+            std::string origin(const label index) const;
+
             //- Force [N] on each wall patch, averaged over the last evolve
             List<vector> wallForces() const;
 

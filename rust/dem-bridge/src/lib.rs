@@ -60,6 +60,8 @@ mod ffi {
         fn velocities_m_per_s(self: &Engine) -> &[f64];
         fn angular_velocities_rad_per_s(self: &Engine) -> &[f64];
         fn diameters_m(self: &Engine) -> Vec<f64>;
+        /// Where the initial particle at `index` was defined, for messages.
+        fn particle_origin(self: &Engine, index: usize) -> String;
         /// Force [N] and moment about the origin [N m] per wall patch (6 each),
         /// averaged over the last evolve, in the order patches were added.
         fn wall_patch_loads(self: &Engine) -> &[f64];
@@ -199,6 +201,10 @@ impl Engine {
             .iter()
             .map(|r| 2.0 * r)
             .collect()
+    }
+
+    fn particle_origin(&self, index: usize) -> String {
+        self.scene.origin(index)
     }
 
     fn wall_patch_loads(&self) -> &[f64] {

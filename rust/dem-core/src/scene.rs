@@ -71,6 +71,8 @@ pub struct StepStats {
     pub max_overlap_fraction: Real,
     /// DEM steps taken by the last evolve call.
     pub steps: usize,
+    /// Elastic energy stored in all contacts at the last step [J].
+    pub elastic_energy: Real,
 }
 
 /// Everything the DEM advances.
@@ -482,6 +484,7 @@ impl Scene {
         self.stats.pair_contacts = 0;
         self.stats.wall_contacts = 0;
         self.stats.max_overlap_fraction = 0.0;
+        self.stats.elastic_energy = 0.0;
 
         self.grid.rebuild(&p.pos, 2.0 * p.max_radius());
         let law = &*self.pair_law;
@@ -516,6 +519,7 @@ impl Scene {
             torque[i] += (-normal * radius[i]).cross(&f);
             torque[j] += (normal * radius[j]).cross(&(-f));
             stats.pair_contacts += 1;
+            stats.elastic_energy += law.elastic_energy(&k);
             stats.max_overlap_fraction = stats
                 .max_overlap_fraction
                 .max(k.overlap / (2.0 * radius[i].min(radius[j])));
@@ -552,6 +556,7 @@ impl Scene {
                             load[3 + a] += moment[a];
                         }
                         self.stats.wall_contacts += 1;
+                        self.stats.elastic_energy += self.wall_law.elastic_energy(&k);
                         self.stats.max_overlap_fraction = self
                             .stats
                             .max_overlap_fraction
@@ -567,6 +572,14 @@ impl Scene {
         self.particles.remove_ids(ids)
     }
 
+    /// Where the particle at index `idx` was defined (`constant/demPositions:4`,
+    /// `injection.bed particle 12`), for messages about the initial state.
+    pub fn origin(&self, idx: usize) -> String {
+        self.origins
+            .get(idx)
+            .map_or_else(|| "unknown origin".to_string(), |o| o.to_string())
+    }
+
     /// DEM time step [s] (after finalise).
     pub fn time_step(&self) -> Real {
         self.dt
@@ -575,6 +588,14 @@ impl Scene {
     /// DEM time advanced so far [s].
     pub fn time(&self) -> Real {
         self.time
+    }
+
+    /// Gravitational potential energy of the particles, zero at the origin [J].
+    pub fn gravitational_energy(&self) -> Real {
+        let p = &self.particles;
+        (0..p.len())
+            .map(|i| -p.mass[i] * self.gravity.dot(&p.pos[i]))
+            .sum()
     }
 
     /// Counts from the last step.

@@ -99,6 +99,10 @@ impl ContactLaw for LinearSpringDashpot {
         k.normal * f_n
     }
 
+    fn elastic_energy(&self, k: &ContactKinematics) -> Real {
+        0.5 * self.stiffness * k.overlap * k.overlap
+    }
+
     fn contact_time(&self, m_eff: Real, _r_eff: Real, _speed: Real) -> Real {
         let omega0_sq = self.stiffness / m_eff;
         let zeta = self.damping_ratio;

@@ -17,6 +17,8 @@ pub trait ContactLaw: Send + Sync + std::fmt::Debug {
     fn name(&self) -> &'static str;
     /// Force on i [N] for one contact.
     fn force(&self, k: &ContactKinematics) -> Vec3;
+    /// Elastic energy stored in the contact's springs [J] (for energy balances).
+    fn elastic_energy(&self, k: &ContactKinematics) -> Real;
     /// Duration of a binary collision [s] for effective mass `m_eff` [kg] and radius `r_eff` [m]
     /// at impact speed `speed` [m/s] (laws that do not depend on it ignore it).
     fn contact_time(&self, m_eff: Real, r_eff: Real, speed: Real) -> Real;
