@@ -19,3 +19,4 @@ IOdictionary demProperties
 // The cloud of parcels that follow the engine's spheres (read on restart)
 const word cloudName("demCloud");
 demParcelCloud cloud(mesh, cloudName, false);
+demParcel::readFields(cloud);   // d, U, omega of a restart

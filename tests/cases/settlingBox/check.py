@@ -12,6 +12,15 @@
    bed (h: mean height of the top layer of particles) lies in 0.55..0.68,
    the range of random packings of equal frictionless spheres.
 5. foamToVTK wrote the cloud with every particle and the fields d, U, omega.
+6. (with a second case) a restart from the second-last write reads the cloud
+   back: same particles, the kinetic energy of its first steps equals the
+   continuous run's to 1e-4, and the final positions agree with the
+   continuous run's to 1e-2 d in the median. They are not identical: the
+   first force evaluation after a restart sees the full-step velocity where
+   the continuous run saw the half-step one (velocity Verlet), and the bed's
+   contact network amplifies that (seen: median 2e-6 m, largest 2e-5 m). A
+   restart that lost the velocities would be off by about v * 0.03 s = 1.5e-4
+   m = 6 % of d.
 Prints 'PASS ...'/'FAIL ...' per check and a summary line; exit 1 on failure.
 """
 import glob
@@ -89,6 +98,27 @@ if vtp:
     check("foamToVTK cloud", bool(ok), "%s: %s points, fields %s" % (os.path.relpath(vtp[-1], case), npts[:1], sorted(fields)))
 else:
     check("foamToVTK cloud", False, "no demCloud .vtp under VTK/")
+
+if len(sys.argv) > 2:
+    restart = sys.argv[2]
+    rlog = open(os.path.join(restart, "log.rigidDemFoam")).read()
+    check("restart reads the cloud", "Restarting from %d particles" % N in rlog, "from the restart log")
+    steps = re.findall(r"^Time = (\S+) .*kinetic energy (\S+) J", rlog, re.M)
+    full = dict(re.findall(r"^Time = (\S+) .*kinetic energy (\S+) J", log, re.M))
+    rel = [abs(float(k) - float(full[t])) / float(full[t]) for t, k in steps[:3] if t in full]
+    check("restart continues the state", len(rel) == 3 and max(rel) < 1e-4,
+          "kinetic energy of the first steps vs the continuous run: %s" % ["%.1e" % r for r in rel])
+    t_end = times[-1][1]
+
+    def by_id(case_dir):
+        pos = read_field(find_file(os.path.join(case_dir, t_end, "lagrangian/demCloud/positions")))[:, :3]
+        ids = read_field(find_file(os.path.join(case_dir, t_end, "lagrangian/demCloud/origId")))[:, 0]
+        return pos[np.argsort(ids)]
+
+    a, b = by_id(case), by_id(restart)
+    dev = np.linalg.norm(a - b, axis=1) if len(a) == len(b) else np.array([np.inf])
+    check("restart reaches the same state", np.median(dev) < 1e-2 * D,
+          "median deviation of final positions %.3g m, largest %.3g m" % (np.median(dev), dev.max()))
 
 print("%d passed, %d failed" % (sum(results), len(results) - sum(results)))
 sys.exit(0 if all(results) else 1)
