@@ -107,3 +107,4 @@ Info<< engine.summary().c_str() << nl
 
 label nLeftTotal = 0;
 label nLeakedTotal = 0;
+labelList nLeftPerPatch(mesh.boundaryMesh().size(), 0);

@@ -67,6 +67,15 @@ int main(int argc, char *argv[])
         runTime.write();
     }
 
+    forAll(nLeftPerPatch, patchi)
+    {
+        if (returnReduce(nLeftPerPatch[patchi], sumOp<label>()) > 0)
+        {
+            Info<< "Particles left through patch "
+                << mesh.boundaryMesh()[patchi].name() << ": "
+                << returnReduce(nLeftPerPatch[patchi], sumOp<label>()) << nl;
+        }
+    }
     Info<< nl << "Particles left through open patches: " << nLeftTotal
         << ", leaked through walls: " << nLeakedTotal
         << ", remaining: " << engine.size() << nl

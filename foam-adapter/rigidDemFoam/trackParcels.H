@@ -48,6 +48,10 @@
     gone.append(lost);
     engine.removeParticles(gone);
     nLeftTotal += td.left.size();
+    for (const label patchi : td.leftPatch)
+    {
+        ++nLeftPerPatch[patchi];
+    }
     nLeakedTotal += td.leaked.size() + lost.size();
 
     // Copy the engine's state onto the parcels, for output
