@@ -6,6 +6,7 @@
 
 pub mod config;
 pub mod contact;
+pub mod forces;
 pub mod integrate;
 pub mod math;
 pub mod neighbour;

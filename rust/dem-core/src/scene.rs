@@ -7,16 +7,18 @@
 //! particles the flow solver removed.
 
 use crate::config::{ConfigError, ConfigErrorKind, DemProperties, DictSource, Injector};
-use crate::contact::{effective, select_contact_law, ContactKinematics, ContactLaw};
+use crate::contact::{effective, select_contact_law, ContactLaw, ContactSide};
+use crate::forces::{self, PairOutput, WallOutput};
 use crate::integrate;
 use crate::math::{Real, Vec3};
-use crate::neighbour::CellGrid;
+use crate::neighbour::{CellGrid, PairList};
 use crate::particles::injection::{fill_box, read_positions_file};
 use crate::particles::{InitialParticle, Origin, ParticleStore};
-use crate::wall::{find_face_interior_contacts, FaceBins, WallContact, WallSet};
+use crate::wall::{find_face_interior_contacts, FaceBins, WallSet};
 use serde_json::Value;
 use std::fmt;
 use std::path::Path;
+use std::sync::Arc;
 
 /// Fewest DEM steps allowed per contact time: a requested step beyond
 /// t_c / MIN_STEPS_PER_CONTACT is refused (the default is 1/20 of t_c).
@@ -96,6 +98,14 @@ pub struct Scene {
     bins: FaceBins,
     /// Broad phase for pairs.
     grid: CellGrid,
+    /// Verlet list of pairs with their tangential history.
+    pairs: PairList,
+    /// Force of each listed pair in the current step.
+    pair_out: Vec<PairOutput>,
+    /// Wall contacts of each particle in the current step.
+    wall_out: Vec<WallOutput>,
+    /// Threads of the force and integration passes.
+    pool: Arc<rayon::ThreadPool>,
     /// Gravitational acceleration [m/s^2].
     gravity: Vec3,
     /// DEM time step [s] (set by finalise).
@@ -117,9 +127,6 @@ pub struct Scene {
     stats: StepStats,
     /// Whether finalise has run.
     ready: bool,
-    /// Scratch for wall queries.
-    scratch_faces: Vec<u32>,
-    scratch_contacts: Vec<WallContact>,
 }
 
 impl Scene {
@@ -179,6 +186,30 @@ impl Scene {
                 ));
             }
         }
+        if !(s.impact_speed > 0.0 && s.impact_speed.is_finite()) {
+            return Err(src.bad_value(
+                "solution.impactSpeed",
+                format!("{} is not allowed: it must be > 0 [m/s]", s.impact_speed),
+            ));
+        }
+        if !(s.skin >= 0.0 && s.skin <= 1.0) {
+            return Err(src.bad_value(
+                "solution.skin",
+                format!(
+                    "{} is not allowed: it must be in [0, 1] (fraction of the largest diameter)",
+                    s.skin
+                ),
+            ));
+        }
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(s.threads)
+            .build()
+            .map_err(|e| {
+                src.bad_value(
+                    "solution.threads",
+                    format!("cannot start {} threads: {e}", s.threads),
+                )
+            })?;
         if props.injection.is_empty() {
             return Err(src.bad_value(
                 "injection",
@@ -188,8 +219,15 @@ impl Scene {
         for (name, tree) in &props.injection {
             Injector::from_tree(tree, &format!("injection.{name}"), &src)?;
         }
-        let pair_law = select_contact_law(&props.collision, "collision", &[], &src)?;
-        let wall_law = select_contact_law(&props.walls.tree, "walls", &["method"], &src)?;
+        let pair_law =
+            select_contact_law(&props.collision, "collision", ContactSide::Pair, &[], &src)?;
+        let wall_law = select_contact_law(
+            &props.walls.tree,
+            "walls",
+            ContactSide::Wall,
+            &["method"],
+            &src,
+        )?;
         let wall_method = match props.walls.tree.get("method") {
             None => WallMethod::FaceInterior,
             Some(Value::String(name)) => WALL_METHODS
@@ -217,6 +255,10 @@ impl Scene {
             walls: WallSet::default(),
             bins: FaceBins::default(),
             grid: CellGrid::default(),
+            pairs: PairList::default(),
+            pair_out: Vec::new(),
+            wall_out: Vec::new(),
+            pool: Arc::new(pool),
             gravity: Vec3::zeros(),
             dt: 0.0,
             contact_time: (0.0, ""),
@@ -227,8 +269,6 @@ impl Scene {
             patch_impulse: Vec::new(),
             stats: StepStats::default(),
             ready: false,
-            scratch_faces: Vec::new(),
-            scratch_contacts: Vec::new(),
         })
     }
 
@@ -334,7 +374,10 @@ impl Scene {
         self.choose_time_step()?;
         let bin_size = 2.0 * self.particles.max_radius();
         self.bins = FaceBins::build(&self.walls.faces, bin_size);
-        self.compute_forces();
+        let skin = self.props.solution.skin * 2.0 * self.particles.max_radius();
+        self.pairs = PairList::new(skin);
+        let pool = Arc::clone(&self.pool);
+        pool.install(|| self.compute_forces(0.0));
         self.ready = true;
         Ok(())
     }
@@ -440,9 +483,12 @@ impl Scene {
         let n = ((duration / self.dt) * (1.0 - 1e-12)).ceil().max(1.0) as usize;
         let h = duration / n as Real;
         self.patch_impulse.iter_mut().for_each(|x| *x = 0.0);
-        for _ in 0..n {
-            self.step(h);
-        }
+        let pool = Arc::clone(&self.pool);
+        pool.install(|| {
+            for _ in 0..n {
+                self.step(h);
+            }
+        });
         for (load, imp) in self.patch_loads.iter_mut().zip(&self.patch_impulse) {
             *load = imp / duration;
         }
@@ -464,7 +510,7 @@ impl Scene {
     /// One velocity-Verlet step of length `h` [s].
     fn step(&mut self, h: Real) {
         integrate::kick_drift(&mut self.particles, h);
-        self.compute_forces();
+        self.compute_forces(h);
         integrate::kick(&mut self.particles, h);
         for (imp, f) in self.patch_impulse.iter_mut().zip(&self.patch_loads) {
             *imp += f * h;
@@ -472,103 +518,72 @@ impl Scene {
         self.time += h;
     }
 
-    /// Gravity, pair contacts and wall contacts at the current state.
+    /// Gravity, pair contacts and wall contacts at the current state; `h` [s]
+    /// is the step over which the tangential springs advance (0: none).
     /// Leaves the per-patch load of this instant in `patch_loads`.
-    fn compute_forces(&mut self) {
-        let g = self.gravity;
-        let p = &mut self.particles;
-        for i in 0..p.len() {
-            p.force[i] = g * p.mass[i];
-            p.torque[i] = Vec3::zeros();
+    fn compute_forces(&mut self, h: Real) {
+        if self.pairs.needs_rebuild(&self.particles.pos) {
+            self.rebuild_pairs();
         }
-        self.stats.pair_contacts = 0;
-        self.stats.wall_contacts = 0;
-        self.stats.max_overlap_fraction = 0.0;
-        self.stats.elastic_energy = 0.0;
-
-        self.grid.rebuild(&p.pos, 2.0 * p.max_radius());
-        let law = &*self.pair_law;
-        let stats = &mut self.stats;
-        let (pos, vel, omega, radius, mass) = (&p.pos, &p.vel, &p.omega, &p.radius, &p.mass);
-        let (force, torque) = (&mut p.force, &mut p.torque);
-        self.grid.for_each_candidate_pair(|i, j| {
-            let d = pos[i] - pos[j];
-            let reach = radius[i] + radius[j];
-            let dist2 = d.norm_squared();
-            if dist2 >= reach * reach || dist2 == 0.0 {
-                return;
-            }
-            let dist = dist2.sqrt();
-            let normal = d / dist;
-            // velocity of i's surface relative to j's at the contact point
-            let rel_vel = vel[i]
-                - vel[j]
-                - omega[i].cross(&normal) * radius[i]
-                - omega[j].cross(&normal) * radius[j];
-            let k = ContactKinematics {
-                overlap: reach - dist,
-                normal,
-                rel_vel,
-                r_eff: effective(radius[i], radius[j]),
-                m_eff: effective(mass[i], mass[j]),
-            };
-            let f = law.force(&k);
-            force[i] += f;
-            force[j] -= f;
-            // torque from the tangential part of f about each centre
-            torque[i] += (-normal * radius[i]).cross(&f);
-            torque[j] += (normal * radius[j]).cross(&(-f));
-            stats.pair_contacts += 1;
-            stats.elastic_energy += law.elastic_energy(&k);
-            stats.max_overlap_fraction = stats
-                .max_overlap_fraction
-                .max(k.overlap / (2.0 * radius[i].min(radius[j])));
-        });
-
-        self.patch_loads.iter_mut().for_each(|x| *x = 0.0);
+        let p = &mut self.particles;
+        forces::pair_forces(&mut self.pairs, p, &*self.pair_law, h, &mut self.pair_out);
+        forces::gather(p, &self.pairs, &self.pair_out, self.gravity);
         match self.wall_method {
-            WallMethod::FaceInterior => {
-                for i in 0..p.len() {
-                    find_face_interior_contacts(
-                        &self.walls,
-                        &self.bins,
-                        &p.pos[i],
-                        p.radius[i],
-                        &mut self.scratch_faces,
-                        &mut self.scratch_contacts,
-                    );
-                    for c in &self.scratch_contacts {
-                        let rel_vel = p.vel[i] - p.omega[i].cross(&c.normal) * p.radius[i];
-                        let k = ContactKinematics {
-                            overlap: c.overlap,
-                            normal: c.normal,
-                            rel_vel,
-                            r_eff: p.radius[i],
-                            m_eff: p.mass[i],
-                        };
-                        let f = self.wall_law.force(&k);
-                        p.force[i] += f;
-                        p.torque[i] += (-c.normal * p.radius[i]).cross(&f);
-                        let load = &mut self.patch_loads[6 * c.patch..6 * c.patch + 6];
-                        let moment = c.point.cross(&(-f));
-                        for a in 0..3 {
-                            load[a] -= f[a];
-                            load[3 + a] += moment[a];
-                        }
-                        self.stats.wall_contacts += 1;
-                        self.stats.elastic_energy += self.wall_law.elastic_energy(&k);
-                        self.stats.max_overlap_fraction = self
-                            .stats
-                            .max_overlap_fraction
-                            .max(c.overlap / (2.0 * p.radius[i]));
-                    }
+            WallMethod::FaceInterior => forces::wall_forces(
+                p,
+                &self.walls,
+                &self.bins,
+                &*self.wall_law,
+                h,
+                &mut self.wall_out,
+            ),
+        }
+        // totals, serially in index order
+        let mut stats = StepStats {
+            steps: self.stats.steps,
+            ..StepStats::default()
+        };
+        for o in &self.pair_out {
+            if o.overlap_fraction > 0.0 {
+                stats.pair_contacts += 1;
+                stats.elastic_energy += o.energy;
+                stats.max_overlap_fraction = stats.max_overlap_fraction.max(o.overlap_fraction);
+            }
+        }
+        self.patch_loads.iter_mut().for_each(|x| *x = 0.0);
+        for o in &self.wall_out {
+            for m in 0..o.len as usize {
+                let load =
+                    &mut self.patch_loads[6 * o.patch[m] as usize..6 * o.patch[m] as usize + 6];
+                let f_wall = -o.force[m];
+                let moment = o.point[m].cross(&f_wall);
+                for a in 0..3 {
+                    load[a] += f_wall[a];
+                    load[3 + a] += moment[a];
                 }
             }
+            stats.wall_contacts += o.len as usize;
+            stats.elastic_energy += o.energy;
+            stats.max_overlap_fraction = stats.max_overlap_fraction.max(o.overlap_fraction);
         }
+        self.stats = stats;
+    }
+
+    /// Rebuild the pair list, first putting the particles in cell order so
+    /// that neighbours sit close in memory. History follows the ids.
+    fn rebuild_pairs(&mut self) {
+        let p = &mut self.particles;
+        self.pairs.detach(&p.id);
+        self.grid
+            .rebuild(&p.pos, 2.0 * p.max_radius() + self.pairs.skin());
+        let order = self.grid.cell_order().to_vec();
+        p.permute(&order);
+        self.pairs.rebuild(&mut self.grid, &p.pos, &p.radius, &p.id);
     }
 
     /// Remove particles by global id (those that left the domain). Returns how many.
     pub fn remove_ids(&mut self, ids: &[i64]) -> usize {
+        self.pairs.detach(&self.particles.id);
         self.particles.remove_ids(ids)
     }
 

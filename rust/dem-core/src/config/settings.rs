@@ -38,6 +38,23 @@ pub struct SolutionSettings {
     /// Fraction of the shortest contact time used as the default DEM step [-] (default 0.05).
     #[serde(default = "default_time_step_fraction")]
     pub time_step_fraction: f64,
+    /// Largest impact speed expected [m/s], for laws whose contact time depends on it (default 1).
+    #[serde(default = "default_impact_speed")]
+    pub impact_speed: f64,
+    /// Neighbour-list skin as a fraction of the largest diameter [-] (default 0.1).
+    #[serde(default = "default_skin")]
+    pub skin: f64,
+    /// Threads of the DEM (0: all cores, or RAYON_NUM_THREADS) (default 0).
+    #[serde(default)]
+    pub threads: usize,
+}
+
+fn default_impact_speed() -> f64 {
+    1.0
+}
+
+fn default_skin() -> f64 {
+    0.1
 }
 
 fn default_time_step_fraction() -> f64 {
@@ -49,6 +66,9 @@ impl Default for SolutionSettings {
         Self {
             time_step: None,
             time_step_fraction: default_time_step_fraction(),
+            impact_speed: default_impact_speed(),
+            skin: default_skin(),
+            threads: 0,
         }
     }
 }

@@ -10,10 +10,11 @@
 //! For a wall, `r_eff` is the particle radius and `m_eff` the particle mass.
 
 pub mod laws;
+pub mod tangential;
 
 use crate::math::{Real, Vec3};
 
-pub use laws::{select_contact_law, ContactLaw, CONTACT_LAWS};
+pub use laws::{select_contact_law, ContactLaw, ContactSide, CONTACT_LAWS};
 
 /// The geometry and motion of one contact, computed once and used by the laws.
 #[derive(Clone, Copy, Debug)]

@@ -91,6 +91,11 @@ impl CellGrid {
         c[0] + self.dims[0] * (c[1] + self.dims[1] * c[2])
     }
 
+    /// Particle indices in cell order (for reordering particles in memory).
+    pub fn cell_order(&self) -> &[usize] {
+        &self.sorted
+    }
+
     /// Call `f(i, j)` once for every pair i < j in the same or adjacent cells.
     pub fn for_each_candidate_pair(&self, mut f: impl FnMut(usize, usize)) {
         if self.dims[0] == 0 {

@@ -1,5 +1,7 @@
 //! Neighbour search: which particle pairs are close enough to touch.
 
 pub mod cell_grid;
+pub mod pair_list;
 
 pub use cell_grid::CellGrid;
+pub use pair_list::PairList;

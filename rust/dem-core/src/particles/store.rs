@@ -1,11 +1,27 @@
 //! Struct-of-arrays particle state, one entry per sphere.
 //!
 //! `id` is the global particle id, stable for the whole run (and across ranks
-//! in parallel runs); the array index `idx` may change when particles are
-//! removed or reordered.
+//! in parallel runs); the array index `idx` changes when particles are
+//! removed or reordered for memory locality.
 
 use crate::math::{Real, Vec3};
 use std::f64::consts::PI;
+
+/// Most wall contacts whose tangential history a particle keeps.
+pub const MAX_WALL_CONTACTS: usize = 6;
+
+/// Tangential springs of one particle's wall contacts, each tagged with its
+/// contact normal: the history belongs to the contact, not to a wall face,
+/// so it survives the contact point moving onto a neighbouring face.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct WallHistory {
+    /// Contacts in use.
+    pub len: u8,
+    /// Normal of each contact at the last step.
+    pub normal: [Vec3; MAX_WALL_CONTACTS],
+    /// Tangential spring of each contact [m].
+    pub xi: [Vec3; MAX_WALL_CONTACTS],
+}
 
 /// State of all particles on this engine.
 #[derive(Clone, Debug, Default)]
@@ -28,6 +44,8 @@ pub struct ParticleStore {
     pub force: Vec<Vec3>,
     /// Torque accumulated in the current step [N m].
     pub torque: Vec<Vec3>,
+    /// Tangential history of the wall contacts.
+    pub wall_history: Vec<WallHistory>,
 }
 
 impl ParticleStore {
@@ -61,6 +79,7 @@ impl ParticleStore {
         self.inertia.push(0.4 * mass * radius * radius);
         self.force.push(Vec3::zeros());
         self.torque.push(Vec3::zeros());
+        self.wall_history.push(WallHistory::default());
     }
 
     /// Remove every particle whose id is in `ids` (sorted or not); order of
@@ -86,7 +105,23 @@ impl ParticleStore {
         retain(&mut self.inertia, &keep);
         retain(&mut self.force, &keep);
         retain(&mut self.torque, &keep);
+        retain(&mut self.wall_history, &keep);
         before - self.len()
+    }
+
+    /// Reorder: the particle now at `order[k]` moves to index k.
+    pub fn permute(&mut self, order: &[usize]) {
+        debug_assert_eq!(order.len(), self.len());
+        permute(&mut self.id, order);
+        permute(&mut self.pos, order);
+        permute(&mut self.vel, order);
+        permute(&mut self.omega, order);
+        permute(&mut self.radius, order);
+        permute(&mut self.mass, order);
+        permute(&mut self.inertia, order);
+        permute(&mut self.force, order);
+        permute(&mut self.torque, order);
+        permute(&mut self.wall_history, order);
     }
 
     /// Translational plus rotational kinetic energy [J].
@@ -110,12 +145,17 @@ fn retain<T: Copy>(v: &mut Vec<T>, keep: &[bool]) {
     v.retain(|_| *k.next().unwrap_or(&false));
 }
 
+fn permute<T: Copy>(v: &mut Vec<T>, order: &[usize]) {
+    let reordered: Vec<T> = order.iter().map(|&i| v[i]).collect();
+    *v = reordered;
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
 
     #[test]
-    fn mass_inertia_and_removal() {
+    fn mass_inertia_removal_and_permutation() {
         let mut s = ParticleStore::default();
         for i in 0..4 {
             s.push(
@@ -134,5 +174,8 @@ mod tests {
         assert_eq!(s.id, vec![10, 12]);
         assert_eq!(s.pos[1].x, 2.0);
         assert!((s.kinetic_energy() - m).abs() < 1e-12);
+        s.permute(&[1, 0]);
+        assert_eq!(s.id, vec![12, 10]);
+        assert_eq!(s.pos[0].x, 2.0);
     }
 }

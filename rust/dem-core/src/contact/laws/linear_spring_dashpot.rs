@@ -1,18 +1,22 @@
-//! Linear spring–dashpot normal contact (`linearSpringDashpot`).
+//! Linear spring–dashpot contact with tangential spring and Coulomb friction
+//! (`linearSpringDashpot`), after Cundall & Strack (1979).
 //!
 //! F_n = (k_n δ − γ_n v_n) n̂,   γ_n = 2 √(m* k_n) (−ln e) / √(π² + ln² e)
-//! where δ is the overlap, v_n = v_rel · n̂ and e the coefficient of restitution.
+//! F_t = −k_t ξ − γ_t v_t,      |F_t| ≤ μ F_n   (ξ truncated when sliding; see `tangential`)
+//! where δ is the overlap, v_n = v_rel · n̂, e the coefficient of restitution,
+//! k_t = `tangentialStiffness` (default 2/7 k_n) and γ_t = `tangentialDamping` γ_n
+//! (default 0.5, as LAMMPS's gran/hooke/history).
 //! With this damping a binary collision lasts t_c = π / √(k_n/m* − (γ_n/2m*)²)
-//! and rebounds with exactly e times its impact speed, whatever the speed.
-//! NOTE: the force is not clipped at zero on separation, so e is exact; the
-//! short attractive tail is the price (Cundall & Strack 1979; see the README table).
-//! Tangential forces (friction, the tangential spring) are a later addition.
+//! and rebounds with exactly e times its normal impact speed, whatever the speed.
+//! NOTE: the normal force is not clipped at zero on separation, so e is exact;
+//! the short attractive tail is the price. Friction 0 (the default) switches
+//! the tangential part off.
 //!
-//! Example: `linearSpringDashpotCoeffs { stiffness 5000; restitution 0.5; }`
+//! Example: `linearSpringDashpotCoeffs { stiffness 5000; restitution 0.5; friction 0.3; }`
 
-use super::ContactLaw;
+use super::{check_range, ContactLaw, ContactSide};
 use crate::config::{ConfigError, DictSource};
-use crate::contact::ContactKinematics;
+use crate::contact::{tangential, ContactKinematics};
 use crate::math::{Real, Vec3};
 use serde::Deserialize;
 use serde_json::Value;
@@ -26,6 +30,19 @@ pub struct LinearSpringDashpotCoeffs {
     pub stiffness: Real,
     /// Normal coefficient of restitution e [-], 0 < e <= 1.
     pub restitution: Real,
+    /// Coulomb friction coefficient μ [-] (default 0: no tangential force).
+    #[serde(default)]
+    pub friction: Real,
+    /// Tangential spring stiffness k_t [N/m] (default 2/7 of `stiffness`).
+    #[serde(default)]
+    pub tangential_stiffness: Option<Real>,
+    /// Tangential dashpot as a fraction of the normal one [-] (default 0.5).
+    #[serde(default = "half")]
+    pub tangential_damping: Real,
+}
+
+fn half() -> Real {
+    0.5
 }
 
 /// The law with its derived constants.
@@ -37,6 +54,12 @@ pub struct LinearSpringDashpot {
     restitution: Real,
     /// γ_n / (2 √(m* k_n)) [-]: the damping ratio, independent of the mass.
     damping_ratio: Real,
+    /// Friction coefficient μ [-].
+    friction: Real,
+    /// Tangential stiffness k_t [N/m].
+    tangential_stiffness: Real,
+    /// γ_t / γ_n [-].
+    tangential_damping: Real,
 }
 
 /// Damping ratio ζ for restitution e: ζ = −ln e / √(π² + ln² e).
@@ -46,7 +69,12 @@ pub fn damping_ratio(restitution: Real) -> Real {
 }
 
 /// Build the law from its `Coeffs` tree.
-pub fn new(tree: &Value, path: &str, src: &DictSource) -> Result<Box<dyn ContactLaw>, ConfigError> {
+pub fn new(
+    tree: &Value,
+    path: &str,
+    _side: ContactSide,
+    src: &DictSource,
+) -> Result<Box<dyn ContactLaw>, ConfigError> {
     let c: LinearSpringDashpotCoeffs = src.parse(tree, path)?;
     Ok(Box::new(LinearSpringDashpot::from_coeffs(&c, path, src)?))
 }
@@ -58,28 +86,60 @@ impl LinearSpringDashpot {
         path: &str,
         src: &DictSource,
     ) -> Result<Self, ConfigError> {
-        if !(c.stiffness > 0.0 && c.stiffness.is_finite()) {
-            return Err(src.bad_value(
-                &format!("{path}.stiffness"),
-                format!(
-                    "{} is not allowed: the stiffness must be > 0 [N/m]",
-                    c.stiffness
-                ),
-            ));
-        }
-        if !(c.restitution > 0.0 && c.restitution <= 1.0) {
-            return Err(src.bad_value(
-                &format!("{path}.restitution"),
-                format!(
-                    "{} is not allowed: the restitution must be in (0, 1]",
-                    c.restitution
-                ),
-            ));
-        }
+        let at = |e: &str| format!("{path}.{e}");
+        check_range(
+            src,
+            &at("stiffness"),
+            c.stiffness,
+            0.0,
+            true,
+            Real::INFINITY,
+            "the stiffness [N/m]",
+        )?;
+        check_range(
+            src,
+            &at("restitution"),
+            c.restitution,
+            0.0,
+            true,
+            1.0,
+            "the restitution",
+        )?;
+        check_range(
+            src,
+            &at("friction"),
+            c.friction,
+            0.0,
+            false,
+            Real::INFINITY,
+            "the friction coefficient",
+        )?;
+        let k_t = c.tangential_stiffness.unwrap_or(2.0 / 7.0 * c.stiffness);
+        check_range(
+            src,
+            &at("tangentialStiffness"),
+            k_t,
+            0.0,
+            true,
+            Real::INFINITY,
+            "the tangential stiffness [N/m]",
+        )?;
+        check_range(
+            src,
+            &at("tangentialDamping"),
+            c.tangential_damping,
+            0.0,
+            false,
+            Real::INFINITY,
+            "the tangential damping",
+        )?;
         Ok(Self {
             stiffness: c.stiffness,
             restitution: c.restitution,
             damping_ratio: damping_ratio(c.restitution),
+            friction: c.friction,
+            tangential_stiffness: k_t,
+            tangential_damping: c.tangential_damping,
         })
     }
 
@@ -94,13 +154,28 @@ impl ContactLaw for LinearSpringDashpot {
         "linearSpringDashpot"
     }
 
-    fn force(&self, k: &ContactKinematics) -> Vec3 {
-        let f_n = self.stiffness * k.overlap - self.damping(k.m_eff) * k.normal_speed();
-        k.normal * f_n
+    fn force(&self, k: &ContactKinematics, xi: &mut Vec3, dt: Real) -> Vec3 {
+        let gamma_n = self.damping(k.m_eff);
+        let f_n = self.stiffness * k.overlap - gamma_n * k.normal_speed();
+        let mut f = k.normal * f_n;
+        if self.friction > 0.0 {
+            f += tangential::spring_force(
+                xi,
+                &k.normal,
+                &k.rel_vel,
+                f_n,
+                self.friction,
+                self.tangential_stiffness,
+                self.tangential_damping * gamma_n,
+                dt,
+            );
+        }
+        f
     }
 
-    fn elastic_energy(&self, k: &ContactKinematics) -> Real {
+    fn elastic_energy(&self, k: &ContactKinematics, xi: &Vec3) -> Real {
         0.5 * self.stiffness * k.overlap * k.overlap
+            + 0.5 * self.tangential_stiffness * xi.norm_squared()
     }
 
     fn contact_time(&self, m_eff: Real, _r_eff: Real, _speed: Real) -> Real {
@@ -109,11 +184,24 @@ impl ContactLaw for LinearSpringDashpot {
         PI / (omega0_sq * (1.0 - zeta * zeta)).sqrt()
     }
 
+    fn has_friction(&self) -> bool {
+        self.friction > 0.0
+    }
+
     fn describe(&self) -> String {
-        format!(
-            "linearSpringDashpot (stiffness {} N/m, restitution {})",
+        let mut s = format!(
+            "linearSpringDashpot (stiffness {} N/m, restitution {}",
             self.stiffness, self.restitution
-        )
+        );
+        if self.friction > 0.0 {
+            s += &format!(
+                ", friction {}, tangential stiffness {} N/m, tangential damping {}",
+                self.friction, self.tangential_stiffness, self.tangential_damping
+            );
+        } else {
+            s += ", frictionless";
+        }
+        s + ")"
     }
 }
 
@@ -127,6 +215,9 @@ mod tests {
             &LinearSpringDashpotCoeffs {
                 stiffness: k,
                 restitution: e,
+                friction: 0.0,
+                tangential_stiffness: None,
+                tangential_damping: 0.5,
             },
             "c",
             &src,
@@ -144,7 +235,8 @@ mod tests {
             let t_c = l.contact_time(m, 1.0e-3, 1.0);
             let dt = t_c / 200_000.0;
             let (mut x, mut v, mut t) = (0.0_f64, -1.0_f64, 0.0_f64);
-            let acc = |x: Real, v: Real| {
+            let mut xi = Vec3::zeros();
+            let mut acc = |x: Real, v: Real| {
                 let k = ContactKinematics {
                     overlap: -x,
                     normal: Vec3::z(),
@@ -152,7 +244,7 @@ mod tests {
                     r_eff: 1.0e-3,
                     m_eff: m,
                 };
-                l.force(&k).z / m
+                l.force(&k, &mut xi, dt).z / m
             };
             // velocity Verlet with the force at the half-step velocity
             let mut a = acc(x, v);
@@ -174,10 +266,18 @@ mod tests {
     #[test]
     fn refuses_bad_coefficients() {
         let src = DictSource::unnamed("constant/demProperties");
-        for (k, e) in [(-1.0, 0.5), (1.0, 0.0), (1.0, 1.5)] {
+        for (k, e, mu) in [
+            (-1.0, 0.5, 0.0),
+            (1.0, 0.0, 0.0),
+            (1.0, 1.5, 0.0),
+            (1.0, 0.5, -0.1),
+        ] {
             let c = LinearSpringDashpotCoeffs {
                 stiffness: k,
                 restitution: e,
+                friction: mu,
+                tangential_stiffness: None,
+                tangential_damping: 0.5,
             };
             assert!(LinearSpringDashpot::from_coeffs(&c, "collision.x", &src).is_err());
         }

@@ -2,8 +2,10 @@
 //!
 //! Adding a law: one file here and one line in [`CONTACT_LAWS`]. A dictionary
 //! selects a law with `contactModel <name>;` and gives its coefficients in
-//! `<name>Coeffs { ... }`.
+//! `<name>Coeffs { ... }`. The same law serves pairs and walls; a wall block
+//! may carry wall-material entries that a pair block refuses.
 
+pub mod hertz_mindlin;
 pub mod linear_spring_dashpot;
 
 use super::ContactKinematics;
@@ -11,27 +13,41 @@ use crate::config::{ConfigError, ConfigErrorKind, DictSource};
 use crate::math::{Real, Vec3};
 use serde_json::Value;
 
+/// Whether a law acts between two particles or between a particle and a wall.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ContactSide {
+    /// Two particles of the same material.
+    Pair,
+    /// A particle and a wall.
+    Wall,
+}
+
 /// A contact force law, shared by particle–particle and particle–wall contacts.
 pub trait ContactLaw: Send + Sync + std::fmt::Debug {
     /// Dictionary name of the law (`linearSpringDashpot`).
     fn name(&self) -> &'static str;
-    /// Force on i [N] for one contact.
-    fn force(&self, k: &ContactKinematics) -> Vec3;
+    /// Force on i [N] for one contact, advancing its tangential spring `xi` [m] over `dt` [s].
+    fn force(&self, k: &ContactKinematics, xi: &mut Vec3, dt: Real) -> Vec3;
     /// Elastic energy stored in the contact's springs [J] (for energy balances).
-    fn elastic_energy(&self, k: &ContactKinematics) -> Real;
+    fn elastic_energy(&self, k: &ContactKinematics, xi: &Vec3) -> Real;
     /// Duration of a binary collision [s] for effective mass `m_eff` [kg] and radius `r_eff` [m]
     /// at impact speed `speed` [m/s] (laws that do not depend on it ignore it).
     fn contact_time(&self, m_eff: Real, r_eff: Real, speed: Real) -> Real;
+    /// Whether the law has tangential forces (friction > 0), and so needs contact history.
+    fn has_friction(&self) -> bool;
     /// One line describing the law and its coefficients, for the log.
     fn describe(&self) -> String;
 }
 
 /// A constructor from the `<name>Coeffs` tree found at `path`.
-pub type NewContactLaw = fn(&Value, &str, &DictSource) -> Result<Box<dyn ContactLaw>, ConfigError>;
+pub type NewContactLaw =
+    fn(&Value, &str, ContactSide, &DictSource) -> Result<Box<dyn ContactLaw>, ConfigError>;
 
 /// Every contact law, by dictionary name.
-pub const CONTACT_LAWS: &[(&str, NewContactLaw)] =
-    &[("linearSpringDashpot", linear_spring_dashpot::new)];
+pub const CONTACT_LAWS: &[(&str, NewContactLaw)] = &[
+    ("hertzMindlin", hertz_mindlin::new),
+    ("linearSpringDashpot", linear_spring_dashpot::new),
+];
 
 /// Read `contactModel` and its `<name>Coeffs` from the dictionary `tree` at `path`.
 /// Entries other than those, `<anyLaw>Coeffs` blocks (kept for switching) and
@@ -39,6 +55,7 @@ pub const CONTACT_LAWS: &[(&str, NewContactLaw)] =
 pub fn select_contact_law(
     tree: &Value,
     path: &str,
+    side: ContactSide,
     other_entries: &[&str],
     src: &DictSource,
 ) -> Result<Box<dyn ContactLaw>, ConfigError> {
@@ -85,7 +102,34 @@ pub fn select_contact_law(
     let coeffs = dict
         .get(&coeffs_key)
         .ok_or_else(|| src.error(&coeffs_path, ConfigErrorKind::MissingEntry))?;
-    new(coeffs, &coeffs_path, src)
+    new(coeffs, &coeffs_path, side, src)
+}
+
+/// Check that `value` at `path` lies in `[lo, hi]` (or `(lo, hi]` when `open_lo`).
+pub(crate) fn check_range(
+    src: &DictSource,
+    path: &str,
+    value: Real,
+    lo: Real,
+    open_lo: bool,
+    hi: Real,
+    what: &str,
+) -> Result<(), ConfigError> {
+    let ok = value.is_finite() && (if open_lo { value > lo } else { value >= lo }) && value <= hi;
+    if ok {
+        Ok(())
+    } else {
+        let range = match (open_lo, hi.is_finite()) {
+            (true, true) => format!("in ({lo}, {hi}]"),
+            (false, true) => format!("in [{lo}, {hi}]"),
+            (true, false) => format!("> {lo}"),
+            (false, false) => format!(">= {lo}"),
+        };
+        Err(src.bad_value(
+            path,
+            format!("{value} is not allowed: {what} must be {range}"),
+        ))
+    }
 }
 
 #[cfg(test)]
@@ -97,11 +141,11 @@ mod tests {
     fn unknown_model_lists_the_registry() {
         let src = DictSource::unnamed("constant/demProperties");
         let tree = json!({"contactModel": "hertz"});
-        let e = select_contact_law(&tree, "collision", &[], &src).unwrap_err();
+        let e = select_contact_law(&tree, "collision", ContactSide::Pair, &[], &src).unwrap_err();
         assert_eq!(
             e.to_string(),
             "constant/demProperties: collision.contactModel: unknown type 'hertz'; \
-             valid: (linearSpringDashpot)"
+             valid: (hertzMindlin linearSpringDashpot)"
         );
     }
 
@@ -111,6 +155,7 @@ mod tests {
         let e = select_contact_law(
             &json!({"contactModel": "linearSpringDashpot"}),
             "walls",
+            ContactSide::Wall,
             &[],
             &src,
         )
@@ -118,7 +163,8 @@ mod tests {
         assert_eq!(e.path, "walls.linearSpringDashpotCoeffs");
         let tree = json!({"contactModel": "linearSpringDashpot", "frction": 0.3,
             "linearSpringDashpotCoeffs": {"stiffness": 1e3, "restitution": 0.9}});
-        let e = select_contact_law(&tree, "walls", &["method"], &src).unwrap_err();
+        let e =
+            select_contact_law(&tree, "walls", ContactSide::Wall, &["method"], &src).unwrap_err();
         assert_eq!(e.path, "walls.frction");
     }
 }

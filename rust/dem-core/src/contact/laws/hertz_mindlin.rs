@@ -1,0 +1,343 @@
+//! Hertz–Mindlin contact with viscous damping and Coulomb friction (`hertzMindlin`).
+//!
+//! F_n = K δ^(3/2) − c_n v_n,          K = (4/3) E* √R*
+//! F_t = −S_t ξ − c_t v_t,  |F_t| ≤ μ F_n,   S_t = 8 G* √(R* δ)   (ξ truncated when sliding)
+//! c_n = C √(K m*) δ^(1/4),  c_t = C √(2/3) √(S_t m*)
+//! This is the damping of Tsuji, Tanaka & Ishida (1992), Powder Technol.
+//! 71:239 (doi:10.1016/0032-5910(92)88030-L), c_n = 2√(5/6) β √(S_n m*) with
+//! S_n = 2E*√(R*δ), written as C = √5 β. Its restitution depends on C alone
+//! (not on speed, mass or stiffness). C is found once per law by integrating
+//! the dimensionless impact x'' = −x^(3/2) − C x^(1/4) x' and bisecting on the
+//! rebound speed, so a head-on impact rebounds with e; the usual closed form
+//! β = −ln e / √(ln² e + π²) agrees with it (the unit test compares both).
+//!
+//! Materials: for two particles of one material E* = E / (2(1−ν²)),
+//! G* = G / (2(2−ν)) with G = E / (2(1+ν)); against a wall,
+//! 1/E* = (1−ν²)/E + (1−ν_w²)/E_w and 1/G* = (2−ν)/G + (2−ν_w)/G_w, a rigid
+//! wall (the default) having E_w = ∞.
+//!
+//! Example: `hertzMindlinCoeffs { youngsModulus 1e8; poissonsRatio 0.3; restitution 0.9; friction 0.3; }`
+
+use super::{check_range, ContactLaw, ContactSide};
+use crate::config::{ConfigError, DictSource};
+use crate::contact::{tangential, ContactKinematics};
+use crate::math::{Real, Vec3};
+use serde::Deserialize;
+use serde_json::Value;
+
+/// Coefficients as written in `hertzMindlinCoeffs`.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(rename_all = "camelCase", deny_unknown_fields)]
+pub struct HertzMindlinCoeffs {
+    /// Young's modulus of the particles E [Pa].
+    pub youngs_modulus: Real,
+    /// Poisson's ratio of the particles ν [-].
+    pub poissons_ratio: Real,
+    /// Normal coefficient of restitution e [-], 0 < e <= 1.
+    pub restitution: Real,
+    /// Coulomb friction coefficient μ [-] (default 0: no tangential force).
+    #[serde(default)]
+    pub friction: Real,
+    /// Young's modulus of the wall E_w [Pa] (walls only; default: rigid).
+    #[serde(default)]
+    pub wall_youngs_modulus: Option<Real>,
+    /// Poisson's ratio of the wall ν_w [-] (walls only; default: the particles').
+    #[serde(default)]
+    pub wall_poissons_ratio: Option<Real>,
+}
+
+/// The law with its derived constants.
+#[derive(Clone, Debug)]
+pub struct HertzMindlin {
+    /// Effective Young's modulus E* [Pa].
+    e_eff: Real,
+    /// Effective shear modulus G* [Pa].
+    g_eff: Real,
+    /// Restitution e [-].
+    restitution: Real,
+    /// Dimensionless damping C [-] that gives `restitution`.
+    damping: Real,
+    /// Friction coefficient μ [-].
+    friction: Real,
+}
+
+/// Build the law from its `Coeffs` tree.
+pub fn new(
+    tree: &Value,
+    path: &str,
+    side: ContactSide,
+    src: &DictSource,
+) -> Result<Box<dyn ContactLaw>, ConfigError> {
+    let c: HertzMindlinCoeffs = src.parse(tree, path)?;
+    Ok(Box::new(HertzMindlin::from_coeffs(&c, side, path, src)?))
+}
+
+impl HertzMindlin {
+    /// Validate the coefficients and derive the effective moduli and damping.
+    pub fn from_coeffs(
+        c: &HertzMindlinCoeffs,
+        side: ContactSide,
+        path: &str,
+        src: &DictSource,
+    ) -> Result<Self, ConfigError> {
+        let at = |e: &str| format!("{path}.{e}");
+        let inf = Real::INFINITY;
+        check_range(
+            src,
+            &at("youngsModulus"),
+            c.youngs_modulus,
+            0.0,
+            true,
+            inf,
+            "Young's modulus [Pa]",
+        )?;
+        check_range(
+            src,
+            &at("poissonsRatio"),
+            c.poissons_ratio,
+            -1.0,
+            true,
+            0.5,
+            "Poisson's ratio",
+        )?;
+        check_range(
+            src,
+            &at("restitution"),
+            c.restitution,
+            0.0,
+            true,
+            1.0,
+            "the restitution",
+        )?;
+        check_range(
+            src,
+            &at("friction"),
+            c.friction,
+            0.0,
+            false,
+            inf,
+            "the friction coefficient",
+        )?;
+        let (e, nu) = (c.youngs_modulus, c.poissons_ratio);
+        let g = e / (2.0 * (1.0 + nu));
+        let (e_eff, g_eff) = match side {
+            ContactSide::Pair => {
+                for (name, v) in [
+                    ("wallYoungsModulus", c.wall_youngs_modulus),
+                    ("wallPoissonsRatio", c.wall_poissons_ratio),
+                ] {
+                    if v.is_some() {
+                        return Err(src.bad_value(
+                            &at(name),
+                            "is a wall property: give it in walls, not in collision",
+                        ));
+                    }
+                }
+                (e / (2.0 * (1.0 - nu * nu)), g / (2.0 * (2.0 - nu)))
+            }
+            ContactSide::Wall => {
+                let nu_w = c.wall_poissons_ratio.unwrap_or(nu);
+                check_range(
+                    src,
+                    &at("wallPoissonsRatio"),
+                    nu_w,
+                    -1.0,
+                    true,
+                    0.5,
+                    "Poisson's ratio",
+                )?;
+                match c.wall_youngs_modulus {
+                    None => (e / (1.0 - nu * nu), g / (2.0 - nu)),
+                    Some(e_w) => {
+                        check_range(
+                            src,
+                            &at("wallYoungsModulus"),
+                            e_w,
+                            0.0,
+                            true,
+                            inf,
+                            "Young's modulus [Pa]",
+                        )?;
+                        let g_w = e_w / (2.0 * (1.0 + nu_w));
+                        (
+                            1.0 / ((1.0 - nu * nu) / e + (1.0 - nu_w * nu_w) / e_w),
+                            1.0 / ((2.0 - nu) / g + (2.0 - nu_w) / g_w),
+                        )
+                    }
+                }
+            }
+        };
+        Ok(Self {
+            e_eff,
+            g_eff,
+            restitution: c.restitution,
+            damping: damping_for_restitution(c.restitution),
+            friction: c.friction,
+        })
+    }
+}
+
+/// Rebound speed of the dimensionless damped Hertz impact
+/// x'' = −x^(3/2) − C x^(1/4) x', x(0) = 0, x'(0) = 1 (RK4).
+pub fn rebound_speed(damping: Real) -> Real {
+    let rhs = |x: Real, v: Real| -> Real {
+        let xp = x.max(0.0);
+        -xp * xp.sqrt() - damping * xp.sqrt().sqrt() * v
+    };
+    let h = 2e-4;
+    let (mut x, mut v) = (0.0_f64, 1.0_f64);
+    // the elastic impact lasts about 3.2 time units; a damped one longer
+    for _ in 0..1_000_000 {
+        let (k1x, k1v) = (v, rhs(x, v));
+        let (k2x, k2v) = (v + 0.5 * h * k1v, rhs(x + 0.5 * h * k1x, v + 0.5 * h * k1v));
+        let (k3x, k3v) = (v + 0.5 * h * k2v, rhs(x + 0.5 * h * k2x, v + 0.5 * h * k2v));
+        let (k4x, k4v) = (v + h * k3v, rhs(x + h * k3x, v + h * k3v));
+        let x_new = x + h / 6.0 * (k1x + 2.0 * k2x + 2.0 * k3x + k4x);
+        let v_new = v + h / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
+        if x_new <= 0.0 && v_new < 0.0 {
+            // interpolate the speed at the crossing of x = 0
+            let s = x / (x - x_new);
+            return -(v + s * (v_new - v));
+        }
+        if v_new >= 0.0 && v < 0.0 && x_new > 0.0 && rhs(x_new, 0.0) >= 0.0 {
+            return 0.0; // stuck: the damping has eaten the rebound
+        }
+        x = x_new;
+        v = v_new;
+    }
+    0.0
+}
+
+/// The damping C whose impact rebounds with `restitution` (bisection).
+pub fn damping_for_restitution(restitution: Real) -> Real {
+    if restitution >= 1.0 {
+        return 0.0;
+    }
+    let (mut lo, mut hi) = (0.0_f64, 1.0_f64);
+    while rebound_speed(hi) > restitution {
+        hi *= 2.0;
+    }
+    for _ in 0..60 {
+        let mid = 0.5 * (lo + hi);
+        if rebound_speed(mid) > restitution {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+        if hi - lo < 1e-12 * hi {
+            break;
+        }
+    }
+    0.5 * (lo + hi)
+}
+
+impl HertzMindlin {
+    /// Hertz constant K = (4/3) E* √R* [N/m^(3/2)].
+    fn hertz_constant(&self, r_eff: Real) -> Real {
+        4.0 / 3.0 * self.e_eff * r_eff.sqrt()
+    }
+}
+
+impl ContactLaw for HertzMindlin {
+    fn name(&self) -> &'static str {
+        "hertzMindlin"
+    }
+
+    fn force(&self, k: &ContactKinematics, xi: &mut Vec3, dt: Real) -> Vec3 {
+        let delta = k.overlap.max(0.0);
+        let kh = self.hertz_constant(k.r_eff);
+        let root = delta.sqrt();
+        let c_n = self.damping * (kh * k.m_eff).sqrt() * root.sqrt();
+        let f_n = kh * delta * root - c_n * k.normal_speed();
+        let mut f = k.normal * f_n;
+        if self.friction > 0.0 {
+            let s_t = 8.0 * self.g_eff * (k.r_eff * delta).sqrt();
+            let c_t = self.damping * (2.0 / 3.0 * s_t * k.m_eff).sqrt();
+            if s_t > 0.0 {
+                f += tangential::spring_force(
+                    xi,
+                    &k.normal,
+                    &k.rel_vel,
+                    f_n,
+                    self.friction,
+                    s_t,
+                    c_t,
+                    dt,
+                );
+            }
+        }
+        f
+    }
+
+    fn elastic_energy(&self, k: &ContactKinematics, xi: &Vec3) -> Real {
+        let delta = k.overlap.max(0.0);
+        let s_t = 8.0 * self.g_eff * (k.r_eff * delta).sqrt();
+        0.4 * self.hertz_constant(k.r_eff) * delta * delta * delta.sqrt()
+            + 0.5 * s_t * xi.norm_squared()
+    }
+
+    fn contact_time(&self, m_eff: Real, r_eff: Real, speed: Real) -> Real {
+        // elastic Hertz: t_c = 2.868 (m*^2 / (R* E*^2 v))^(1/5); damping only lengthens it
+        2.868 * (m_eff * m_eff / (r_eff * self.e_eff * self.e_eff * speed)).powf(0.2)
+    }
+
+    fn has_friction(&self) -> bool {
+        self.friction > 0.0
+    }
+
+    fn describe(&self) -> String {
+        format!(
+            "hertzMindlin (E* {:e} Pa, G* {:e} Pa, restitution {}, friction {})",
+            self.e_eff, self.g_eff, self.restitution, self.friction
+        )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn elastic_dimensionless_impact_rebounds_fully() {
+        assert!((rebound_speed(0.0) - 1.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn calibrated_damping_gives_the_restitution() {
+        for e in [0.05, 0.3, 0.5, 0.7, 0.9, 0.99] {
+            let c = damping_for_restitution(e);
+            assert!((rebound_speed(c) - e).abs() < 1e-9, "e {e}");
+        }
+        // a second, independent route: the closed form used with Tsuji's damping
+        for e in [0.1_f64, 0.3, 0.5, 0.7, 0.9] {
+            let beta = -e.ln() / (e.ln().powi(2) + std::f64::consts::PI.powi(2)).sqrt();
+            let c = damping_for_restitution(e);
+            println!(
+                "e {e}: calibrated C {c:.9}, closed form {:.9}",
+                5.0_f64.sqrt() * beta
+            );
+            assert!((c - 5.0_f64.sqrt() * beta).abs() < 1e-3 * c, "e {e}");
+        }
+    }
+
+    #[test]
+    fn wall_entries_are_refused_between_particles() {
+        let src = DictSource::unnamed("constant/demProperties");
+        let c = HertzMindlinCoeffs {
+            youngs_modulus: 1e8,
+            poissons_ratio: 0.3,
+            restitution: 0.9,
+            friction: 0.3,
+            wall_youngs_modulus: Some(2e11),
+            wall_poissons_ratio: None,
+        };
+        let e =
+            HertzMindlin::from_coeffs(&c, ContactSide::Pair, "collision.hertzMindlinCoeffs", &src)
+                .unwrap_err();
+        assert_eq!(e.path, "collision.hertzMindlinCoeffs.wallYoungsModulus");
+        assert!(
+            HertzMindlin::from_coeffs(&c, ContactSide::Wall, "walls.hertzMindlinCoeffs", &src)
+                .is_ok()
+        );
+    }
+}

@@ -1,0 +1,181 @@
+//! The Verlet pair list with a skin, and the tangential history of each pair.
+//!
+//! Pairs closer than r_i + r_j + skin are listed when the list is built; it is
+//! rebuilt only when some particle has moved more than half the skin since,
+//! so no touching pair can be missing in between. Each pair carries the
+//! tangential spring ξ of its contact, oriented as the force on the particle
+//! with the smaller global id. History is keyed by the two global ids, so it
+//! survives rebuilds, reordering and removal of other particles.
+
+use super::CellGrid;
+use crate::math::{Real, Vec3};
+
+/// Pairs that may touch, their history, and each particle's pairs.
+#[derive(Clone, Debug, Default)]
+pub struct PairList {
+    /// Particle indices [a, b] of each pair, with id[a] < id[b].
+    pub pairs: Vec<[u32; 2]>,
+    /// Tangential spring of each pair [m], oriented as the force on a.
+    pub history: Vec<Vec3>,
+    /// Start of each particle's run in `incident` (length particles + 1).
+    incident_start: Vec<u32>,
+    /// For each particle, its pairs: pair index * 2 + (1 if it is b).
+    incident: Vec<u32>,
+    /// Positions when the list was built [m].
+    ref_pos: Vec<Vec3>,
+    /// History kept by id pair while the list is invalid (after removals).
+    detached: Option<Vec<((i64, i64), Vec3)>>,
+    /// Skin distance [m].
+    skin: Real,
+    /// Number of builds so far.
+    pub builds: usize,
+}
+
+impl PairList {
+    /// An empty list with skin `skin` [m].
+    pub fn new(skin: Real) -> Self {
+        Self {
+            skin,
+            ..Self::default()
+        }
+    }
+
+    /// Skin distance [m].
+    pub fn skin(&self) -> Real {
+        self.skin
+    }
+
+    /// Whether the list must be rebuilt for positions `pos`.
+    pub fn needs_rebuild(&self, pos: &[Vec3]) -> bool {
+        if self.detached.is_some() || self.ref_pos.len() != pos.len() {
+            return true;
+        }
+        let limit = 0.25 * self.skin * self.skin;
+        pos.iter()
+            .zip(&self.ref_pos)
+            .any(|(p, r)| (p - r).norm_squared() > limit)
+    }
+
+    /// Keep the history by id pairs and drop the list: call before particles
+    /// are removed or reordered (indices change), `ids` being the current ids.
+    pub fn detach(&mut self, ids: &[i64]) {
+        if self.detached.is_none() {
+            self.detached = Some(self.keyed_history(ids));
+        }
+        self.pairs.clear();
+        self.history.clear();
+        self.ref_pos.clear();
+    }
+
+    fn keyed_history(&self, ids: &[i64]) -> Vec<((i64, i64), Vec3)> {
+        let mut keyed: Vec<((i64, i64), Vec3)> = self
+            .pairs
+            .iter()
+            .zip(&self.history)
+            .filter(|(_, xi)| **xi != Vec3::zeros())
+            .map(|(&[a, b], xi)| ((ids[a as usize], ids[b as usize]), *xi))
+            .collect();
+        keyed.sort_unstable_by_key(|x| x.0);
+        keyed
+    }
+
+    /// Build the list for the current positions, carrying the history over.
+    pub fn rebuild(&mut self, grid: &mut CellGrid, pos: &[Vec3], radius: &[Real], ids: &[i64]) {
+        let old = match self.detached.take() {
+            Some(keyed) => keyed,
+            None => self.keyed_history(ids),
+        };
+        let r_max = radius.iter().copied().fold(0.0, Real::max);
+        grid.rebuild(pos, 2.0 * r_max + self.skin);
+        self.pairs.clear();
+        let skin = self.skin;
+        let pairs = &mut self.pairs;
+        grid.for_each_candidate_pair(|i, j| {
+            let reach = radius[i] + radius[j] + skin;
+            if (pos[i] - pos[j]).norm_squared() < reach * reach {
+                let (a, b) = if ids[i] < ids[j] { (i, j) } else { (j, i) };
+                pairs.push([a as u32, b as u32]);
+            }
+        });
+        self.history.clear();
+        self.history.extend(self.pairs.iter().map(|&[a, b]| {
+            let key = (ids[a as usize], ids[b as usize]);
+            old.binary_search_by(|x| x.0.cmp(&key))
+                .map_or(Vec3::zeros(), |k| old[k].1)
+        }));
+        // each particle's pairs, in pair order (a fixed order: sums are reproducible)
+        let n = pos.len();
+        self.incident_start.clear();
+        self.incident_start.resize(n + 1, 0);
+        for &[a, b] in &self.pairs {
+            self.incident_start[a as usize + 1] += 1;
+            self.incident_start[b as usize + 1] += 1;
+        }
+        for i in 0..n {
+            self.incident_start[i + 1] += self.incident_start[i];
+        }
+        let mut fill: Vec<u32> = self.incident_start[..n].to_vec();
+        self.incident.clear();
+        self.incident.resize(2 * self.pairs.len(), 0);
+        for (k, &[a, b]) in self.pairs.iter().enumerate() {
+            self.incident[fill[a as usize] as usize] = 2 * k as u32;
+            fill[a as usize] += 1;
+            self.incident[fill[b as usize] as usize] = 2 * k as u32 + 1;
+            fill[b as usize] += 1;
+        }
+        self.ref_pos.clear();
+        self.ref_pos.extend_from_slice(pos);
+        self.builds += 1;
+    }
+
+    /// The pairs and their (mutable) history, borrowed together.
+    pub fn pairs_and_history_mut(&mut self) -> (&[[u32; 2]], &mut [Vec3]) {
+        (&self.pairs, &mut self.history)
+    }
+
+    /// Pairs of particle `i`: (pair index, whether i is the pair's b).
+    pub fn incident(&self, i: usize) -> impl Iterator<Item = (usize, bool)> + '_ {
+        let (s, e) = (
+            self.incident_start[i] as usize,
+            self.incident_start[i + 1] as usize,
+        );
+        self.incident[s..e]
+            .iter()
+            .map(|&k| ((k >> 1) as usize, k & 1 == 1))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::math::SplitMix64;
+
+    #[test]
+    fn history_survives_rebuild_by_id() {
+        let mut rng = SplitMix64::new(9);
+        let pos: Vec<Vec3> = (0..200)
+            .map(|_| Vec3::new(rng.next_unit(), rng.next_unit(), rng.next_unit()) * 0.1)
+            .collect();
+        let radius = vec![0.005; 200];
+        let ids: Vec<i64> = (0..200).map(|i| 1000 - 3 * i).collect();
+        let mut grid = CellGrid::default();
+        let mut list = PairList::new(0.002);
+        list.rebuild(&mut grid, &pos, &radius, &ids);
+        assert!(!list.pairs.is_empty());
+        for (k, xi) in list.history.iter_mut().enumerate() {
+            *xi = Vec3::new(k as Real, 0.0, 0.0);
+        }
+        let before: Vec<((i64, i64), Vec3)> = list.keyed_history(&ids);
+        // reorder the particles: history follows the ids
+        let order: Vec<usize> = (0..200).rev().collect();
+        list.detach(&ids);
+        let pos2: Vec<Vec3> = order.iter().map(|&i| pos[i]).collect();
+        let ids2: Vec<i64> = order.iter().map(|&i| ids[i]).collect();
+        list.rebuild(&mut grid, &pos2, &radius, &ids2);
+        let after = list.keyed_history(&ids2);
+        assert_eq!(before, after);
+        // every particle sees each of its pairs once
+        let total: usize = (0..200).map(|i| list.incident(i).count()).sum();
+        assert_eq!(total, 2 * list.pairs.len());
+    }
+}
