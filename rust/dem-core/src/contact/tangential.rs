@@ -4,10 +4,17 @@
 //! 1. ξ is rotated onto the current tangent plane (its normal part removed,
 //!    its length kept), so it follows a contact that rolls or turns;
 //! 2. ξ += v_t dt, with v_t the tangential slip velocity at the contact;
-//! 3. F_t = −k_t ξ − γ_t v_t;
-//! 4. when |F_t| > μ F_n the contact slides: F_t is scaled to μ F_n and ξ is
-//!    truncated to the elongation that gives that force, ξ = −(F_t + γ_t v_t)/k_t,
-//!    not reset to zero (Cundall & Strack 1979; as LAMMPS's gran/hooke/history).
+//! 3. when the spring alone exceeds the Coulomb limit, |k_t ξ| > μ F_n, the
+//!    contact slides: ξ is truncated to the elongation that gives the limit
+//!    (not reset to zero) and F_t = −k_t ξ, the dashpot idle while sliding;
+//! 4. otherwise it sticks: F_t = −k_t ξ − γ_t v_t, capped at μ F_n without
+//!    touching ξ (the dashpot alone never turns the spring against the slip).
+//!
+//! NOTE: truncating ξ to −(F_t + γ_t v_t)/k_t instead (as LAMMPS's
+//! gran/hooke/history does) lets a strong dashpot point the spring along the
+//! slip; with a stiffening Mindlin spring the friction force then reverses for
+//! a while early in a sliding impact (seen: 12 % less tangential impulse in
+//! Chung & Ooi's test 6).
 
 use crate::math::{Real, Vec3};
 
@@ -38,20 +45,27 @@ pub fn spring_force(
     // 2. integrate the slip
     let v_t = rel_vel - normal * rel_vel.dot(normal);
     *xi += v_t * dt;
-    // 3. spring and dashpot
-    let mut f_t = -(*xi * k_t) - v_t * gamma_t;
-    // 4. Coulomb
     let limit = friction * normal_force.max(0.0);
-    let magnitude = f_t.norm();
-    if magnitude > limit {
-        f_t *= if magnitude > 0.0 {
-            limit / magnitude
+    let spring = *xi * k_t;
+    let spring_magnitude = spring.norm();
+    if spring_magnitude > limit {
+        // 3. sliding: the spring is held at the limit
+        let scale = if spring_magnitude > 0.0 {
+            limit / spring_magnitude
         } else {
             0.0
         };
-        *xi = -(f_t + v_t * gamma_t) / k_t;
+        *xi *= scale;
+        return -spring * scale;
     }
-    f_t
+    // 4. sticking: spring and dashpot, never beyond the limit
+    let f_t = -spring - v_t * gamma_t;
+    let magnitude = f_t.norm();
+    if magnitude > limit {
+        f_t * (limit / magnitude)
+    } else {
+        f_t
+    }
 }
 
 #[cfg(test)]

@@ -85,3 +85,110 @@ pub fn add_gas(s: &mut Scene, n: usize, d: Real, l: Real, speed: Real, seed: u64
         .expect("valid particle");
     }
 }
+
+/// Settings with `hertzMindlin` for pairs and a rigid wall, a fixed DEM step `dt` [s].
+pub fn hertz_settings(
+    youngs: Real,
+    poisson: Real,
+    density: Real,
+    restitution: Real,
+    friction: Real,
+    dt: Real,
+    speed: Real,
+) -> Value {
+    let coeffs = json!({"youngsModulus": youngs, "poissonsRatio": poisson, "restitution": restitution, "friction": friction});
+    json!({
+        "solution": {"timeStep": dt, "impactSpeed": speed},
+        "particles": {"density": density},
+        "collision": {"contactModel": "hertzMindlin", "hertzMindlinCoeffs": coeffs},
+        "walls": {"contactModel": "hertzMindlin", "hertzMindlinCoeffs": coeffs},
+        "injection": {"none": {"type": "file", "file": "unused"}}
+    })
+}
+
+/// A scene whose only wall is the plane z = 0 (one square face of side 2 `half`), domain above.
+pub fn floor_scene(settings: &Value, half: Real) -> Scene {
+    let mut s = Scene::from_tree(settings, DictSource::unnamed("test")).expect("valid settings");
+    let pts = [
+        -half, -half, 0.0, -half, half, 0.0, half, half, 0.0, half, -half, 0.0,
+    ];
+    s.add_wall_patch("floor", &pts, &[0, 4], &[0, 1, 2, 3])
+        .expect("valid floor");
+    s
+}
+
+/// What one impact did.
+#[derive(Debug, Clone, Copy)]
+pub struct Impact {
+    /// Largest contact force on particle 0 [N].
+    pub force_max: Real,
+    /// Largest overlap [m].
+    pub overlap_max: Real,
+    /// Duration of the contact [s].
+    pub duration: Real,
+    /// Velocity of each particle after the impact [m/s].
+    pub vel: [Vec3; 2],
+    /// Angular velocity of each particle after the impact [rad/s].
+    pub omega: [Vec3; 2],
+}
+
+/// Run a finalised scene step by step until the contact that starts now has ended.
+pub fn run_impact(s: &mut Scene, dt: Real) -> Impact {
+    let (mut force_max, mut overlap_max, mut steps, mut started) =
+        (0.0_f64, 0.0_f64, 0usize, false);
+    let d_min = 2.0
+        * s.particles
+            .radius
+            .iter()
+            .copied()
+            .fold(Real::INFINITY, Real::min);
+    for _ in 0..10_000_000 {
+        s.evolve(dt).expect("runs");
+        let st = s.stats();
+        let touching = st.pair_contacts + st.wall_contacts > 0;
+        if touching {
+            started = true;
+            steps += 1;
+            force_max = force_max.max(s.particles.force[0].norm());
+            overlap_max = overlap_max.max(st.max_overlap_fraction * d_min);
+        } else if started {
+            break;
+        }
+    }
+    let idx = |id: i64| s.particles.id.iter().position(|&i| i == id);
+    let get = |id: i64| {
+        idx(id).map_or((Vec3::zeros(), Vec3::zeros()), |k| {
+            (s.particles.vel[k], s.particles.omega[k])
+        })
+    };
+    let (v0, w0) = get(0);
+    let (v1, w1) = get(1);
+    Impact {
+        force_max,
+        overlap_max,
+        duration: steps as Real * dt,
+        vel: [v0, v1],
+        omega: [w0, w1],
+    }
+}
+
+/// Add particle `id` of diameter `d` at `pos` with velocity and spin.
+pub fn add(s: &mut Scene, id: i64, pos: Vec3, d: Real, vel: Vec3, omega: Vec3) {
+    s.add_particle(
+        id,
+        pos,
+        d,
+        vel,
+        omega,
+        dem_core::particles::Origin::Box {
+            name: "test".into(),
+            index: id as usize,
+        },
+    )
+    .expect("valid particle");
+}
+
+/// Mass of a sphere of radius `r` and density `rho` [kg].
+pub fn sphere_mass(r: Real, rho: Real) -> Real {
+    rho * 4.0 / 3.0 * std::f64::consts::PI * r.powi(3)
+}

@@ -1,15 +1,20 @@
 //! Hertz–Mindlin contact with viscous damping and Coulomb friction (`hertzMindlin`).
 //!
-//! F_n = K δ^(3/2) − c_n v_n,          K = (4/3) E* √R*
+//! F_n = max(K δ^(3/2) − c_n v_n, 0),  K = (4/3) E* √R*
 //! F_t = −S_t ξ − c_t v_t,  |F_t| ≤ μ F_n,   S_t = 8 G* √(R* δ)   (ξ truncated when sliding)
 //! c_n = C √(K m*) δ^(1/4),  c_t = C √(2/3) √(S_t m*)
 //! This is the damping of Tsuji, Tanaka & Ishida (1992), Powder Technol.
 //! 71:239 (doi:10.1016/0032-5910(92)88030-L), c_n = 2√(5/6) β √(S_n m*) with
 //! S_n = 2E*√(R*δ), written as C = √5 β. Its restitution depends on C alone
-//! (not on speed, mass or stiffness). C is found once per law by integrating
-//! the dimensionless impact x'' = −x^(3/2) − C x^(1/4) x' and bisecting on the
-//! rebound speed, so a head-on impact rebounds with e; the usual closed form
-//! β = −ln e / √(ln² e + π²) agrees with it (the unit test compares both).
+//! (not on speed, mass or stiffness). The normal force is never attractive:
+//! without the clip, the dashpot pulls the spheres together for the last
+//! ~15 % of a contact at e = 0.5, where friction cannot act, and sliding
+//! impacts then miss the Coulomb impulse μ(1+e)m*v_n. The clip changes the
+//! restitution that a given C gives, so C is found once per law by
+//! integrating the dimensionless impact x'' = min(−x^(3/2) − C x^(1/4) x', 0)
+//! and bisecting on the rebound speed: a head-on impact rebounds with e.
+//! (Without the clip the usual closed form β = −ln e / √(ln² e + π²) is
+//! exact; the unit test checks that too, as a test of the integrator.)
 //!
 //! Materials: for two particles of one material E* = E / (2(1−ν²)),
 //! G* = G / (2(2−ν)) with G = E / (2(1+ν)); against a wall,
@@ -178,11 +183,17 @@ impl HertzMindlin {
 }
 
 /// Rebound speed of the dimensionless damped Hertz impact
-/// x'' = −x^(3/2) − C x^(1/4) x', x(0) = 0, x'(0) = 1 (RK4).
-pub fn rebound_speed(damping: Real) -> Real {
+/// x'' = −x^(3/2) − C x^(1/4) x', x(0) = 0, x'(0) = 1 (RK4), with the force
+/// clipped at zero (never attractive) when `clip`.
+pub fn rebound_speed(damping: Real, clip: bool) -> Real {
     let rhs = |x: Real, v: Real| -> Real {
         let xp = x.max(0.0);
-        -xp * xp.sqrt() - damping * xp.sqrt().sqrt() * v
+        let a = -xp * xp.sqrt() - damping * xp.sqrt().sqrt() * v;
+        if clip {
+            a.min(0.0)
+        } else {
+            a
+        }
     };
     let h = 2e-4;
     let (mut x, mut v) = (0.0_f64, 1.0_f64);
@@ -199,27 +210,25 @@ pub fn rebound_speed(damping: Real) -> Real {
             let s = x / (x - x_new);
             return -(v + s * (v_new - v));
         }
-        if v_new >= 0.0 && v < 0.0 && x_new > 0.0 && rhs(x_new, 0.0) >= 0.0 {
-            return 0.0; // stuck: the damping has eaten the rebound
-        }
         x = x_new;
         v = v_new;
     }
     0.0
 }
 
-/// The damping C whose impact rebounds with `restitution` (bisection).
+/// The damping C whose impact, with the force clipped at zero, rebounds with
+/// `restitution` (bisection).
 pub fn damping_for_restitution(restitution: Real) -> Real {
     if restitution >= 1.0 {
         return 0.0;
     }
     let (mut lo, mut hi) = (0.0_f64, 1.0_f64);
-    while rebound_speed(hi) > restitution {
+    while rebound_speed(hi, true) > restitution {
         hi *= 2.0;
     }
     for _ in 0..60 {
         let mid = 0.5 * (lo + hi);
-        if rebound_speed(mid) > restitution {
+        if rebound_speed(mid, true) > restitution {
             lo = mid;
         } else {
             hi = mid;
@@ -248,7 +257,7 @@ impl ContactLaw for HertzMindlin {
         let kh = self.hertz_constant(k.r_eff);
         let root = delta.sqrt();
         let c_n = self.damping * (kh * k.m_eff).sqrt() * root.sqrt();
-        let f_n = kh * delta * root - c_n * k.normal_speed();
+        let f_n = (kh * delta * root - c_n * k.normal_speed()).max(0.0);
         let mut f = k.normal * f_n;
         if self.friction > 0.0 {
             let s_t = 8.0 * self.g_eff * (k.r_eff * delta).sqrt();
@@ -299,7 +308,7 @@ mod tests {
 
     #[test]
     fn elastic_dimensionless_impact_rebounds_fully() {
-        assert!((rebound_speed(0.0) - 1.0).abs() < 1e-9);
+        assert!((rebound_speed(0.0, true) - 1.0).abs() < 1e-9);
     }
 
     #[test]
