@@ -224,6 +224,7 @@ fn sphere_on_plane(
 }
 
 /// Gross sliding on a plane: Δv_t = −μ(1+e)v_n along the slip, |Δω| = 5μ(1+e)v_n/(2R).
+#[allow(clippy::too_many_arguments)]
 fn check_sliding(
     name: &str,
     out: &Impact,
