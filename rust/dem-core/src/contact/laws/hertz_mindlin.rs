@@ -315,17 +315,14 @@ mod tests {
     fn calibrated_damping_gives_the_restitution() {
         for e in [0.05, 0.3, 0.5, 0.7, 0.9, 0.99] {
             let c = damping_for_restitution(e);
-            assert!((rebound_speed(c) - e).abs() < 1e-9, "e {e}");
+            assert!((rebound_speed(c, true) - e).abs() < 1e-9, "e {e}");
         }
-        // a second, independent route: the closed form used with Tsuji's damping
+        // the integrator against an independent closed form: without the clip,
+        // Tsuji's damping with beta = -ln e / sqrt(ln^2 e + pi^2) rebounds with e
         for e in [0.1_f64, 0.3, 0.5, 0.7, 0.9] {
             let beta = -e.ln() / (e.ln().powi(2) + std::f64::consts::PI.powi(2)).sqrt();
-            let c = damping_for_restitution(e);
-            println!(
-                "e {e}: calibrated C {c:.9}, closed form {:.9}",
-                5.0_f64.sqrt() * beta
-            );
-            assert!((c - 5.0_f64.sqrt() * beta).abs() < 1e-3 * c, "e {e}");
+            let got = rebound_speed(5.0_f64.sqrt() * beta, false);
+            assert!((got - e).abs() < 1e-5, "e {e}: {got}");
         }
     }
 

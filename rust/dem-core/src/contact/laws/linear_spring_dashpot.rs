@@ -226,14 +226,15 @@ mod tests {
     }
 
     /// Integrate a head-on wall impact with a fine step: the rebound speed is
-    /// e times the impact speed and the duration is t_c, as the closed forms say.
+    /// e times the impact speed and the duration is t_c, as the closed forms
+    /// say, to 1e-6.
     #[test]
     fn restitution_and_contact_time_match_closed_forms() {
         for &e in &[0.1, 0.5, 0.9, 1.0] {
             let l = law(1.0e4, e);
             let m = 1.0e-3;
             let t_c = l.contact_time(m, 1.0e-3, 1.0);
-            let dt = t_c / 200_000.0;
+            let dt = t_c / 20_000.0;
             let (mut x, mut v, mut t) = (0.0_f64, -1.0_f64, 0.0_f64);
             let mut xi = Vec3::zeros();
             let mut acc = |x: Real, v: Real| {
@@ -246,20 +247,30 @@ mod tests {
                 };
                 l.force(&k, &mut xi, dt).z / m
             };
-            // velocity Verlet with the force at the half-step velocity
-            let mut a = acc(x, v);
+            // RK4: the law is under test here, not the DEM integrator
+            let (mut x_prev, mut v_prev) = (x, v);
             while x <= 0.0 || t == 0.0 {
-                let vh = v + 0.5 * dt * a;
-                x += dt * vh;
-                a = acc(x, vh);
-                v = vh + 0.5 * dt * a;
+                x_prev = x;
+                v_prev = v;
+                let (k1x, k1v) = (v, acc(x, v));
+                let (k2x, k2v) = (
+                    v + 0.5 * dt * k1v,
+                    acc(x + 0.5 * dt * k1x, v + 0.5 * dt * k1v),
+                );
+                let (k3x, k3v) = (
+                    v + 0.5 * dt * k2v,
+                    acc(x + 0.5 * dt * k2x, v + 0.5 * dt * k2v),
+                );
+                let (k4x, k4v) = (v + dt * k3v, acc(x + dt * k3x, v + dt * k3v));
+                x += dt / 6.0 * (k1x + 2.0 * k2x + 2.0 * k3x + k4x);
+                v += dt / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
                 t += dt;
             }
-            assert!((v - e).abs() < 1e-5 * (1.0 + e), "e {e}: rebound {v}");
-            assert!(
-                (t - t_c).abs() < 2.0 * dt + 1e-6 * t_c,
-                "e {e}: {t} vs {t_c}"
-            );
+            // the moment the overlap returns to zero, interpolated within the last step
+            let s = -x_prev / (x - x_prev);
+            let (t_end, v_end) = (t - dt + s * dt, v_prev + s * (v - v_prev));
+            assert!((v_end - e).abs() < 1e-6 * e, "e {e}: rebound {v_end}");
+            assert!((t_end - t_c).abs() < 1e-6 * t_c, "e {e}: {t_end} vs {t_c}");
         }
     }
 

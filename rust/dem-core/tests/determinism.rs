@@ -1,0 +1,32 @@
+//! Results are bitwise identical for one and two threads, and from run to run.
+
+mod common;
+use common::*;
+use dem_core::math::Vec3;
+
+/// 3000 frictional spheres poured into a box for 2000 steps, with `threads`.
+fn settle(threads: usize) -> (Vec<i64>, Vec<Vec3>, Vec<Vec3>, Vec<Vec3>) {
+    let mut settings = linear_settings(1.0e4, 0.5, 0.05);
+    settings["solution"]["threads"] = threads.into();
+    settings["collision"]["linearSpringDashpotCoeffs"]["friction"] = 0.5.into();
+    settings["walls"]["linearSpringDashpotCoeffs"]["friction"] = 0.3.into();
+    let mut s = boxed_scene(&settings, 0.04, 0.2);
+    add_gas(&mut s, 3000, 0.0025, 0.04, 0.3, 21);
+    s.set_gravity(Vec3::new(0.0, 0.0, -9.81));
+    s.finalise().expect("valid scene");
+    for _ in 0..200 {
+        s.evolve(50.0 * s.time_step()).expect("runs");
+    }
+    assert!(s.stats().pair_contacts > 10, "the test must have contacts");
+    let p = &s.particles;
+    (p.id.clone(), p.pos.clone(), p.vel.clone(), p.omega.clone())
+}
+
+#[test]
+fn one_and_two_threads_agree_bitwise() {
+    let one = settle(1);
+    let two = settle(2);
+    let again = settle(2);
+    assert_eq!(one, two, "1 vs 2 threads");
+    assert_eq!(two, again, "run to run");
+}
