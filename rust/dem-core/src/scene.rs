@@ -8,13 +8,13 @@
 
 use crate::config::{ConfigError, ConfigErrorKind, DemProperties, DictSource, Injector};
 use crate::contact::{effective, select_contact_law, ContactLaw, ContactSide};
-use crate::forces::{self, PairOutput, WallOutput};
+use crate::forces::{PairOutput, WallCandidates, WallOutput};
 use crate::integrate;
 use crate::math::{Real, Vec3};
 use crate::neighbour::{CellGrid, PairList};
 use crate::particles::injection::{fill_box, read_positions_file};
 use crate::particles::{InitialParticle, Origin, ParticleStore};
-use crate::wall::{find_face_interior_contacts, FaceBins, WallSet};
+use crate::wall::{find_face_interior_contacts, near_faces, FaceBins, WallSet};
 use serde_json::Value;
 use std::fmt;
 use std::path::Path;
@@ -73,8 +73,10 @@ pub struct StepStats {
     pub max_overlap_fraction: Real,
     /// DEM steps taken by the last evolve call.
     pub steps: usize,
-    /// Elastic energy stored in all contacts at the last step [J].
+    /// Elastic energy stored in all contacts at the last step [J] (with energy tracking on).
     pub elastic_energy: Real,
+    /// Mean overlap of the particle–particle contacts over the smaller diameter [-].
+    pub mean_pair_overlap_fraction: Real,
 }
 
 /// Everything the DEM advances.
@@ -104,6 +106,8 @@ pub struct Scene {
     pair_out: Vec<PairOutput>,
     /// Wall contacts of each particle in the current step.
     wall_out: Vec<WallOutput>,
+    /// Wall faces near each particle, listed with the pair list.
+    wall_candidates: WallCandidates,
     /// Threads of the force and integration passes.
     pool: Arc<rayon::ThreadPool>,
     /// Gravitational acceleration [m/s^2].
@@ -127,6 +131,8 @@ pub struct Scene {
     stats: StepStats,
     /// Whether finalise has run.
     ready: bool,
+    /// Whether contacts' elastic energy is summed every step (for energy balances).
+    track_energy: bool,
 }
 
 impl Scene {
@@ -258,6 +264,7 @@ impl Scene {
             pairs: PairList::default(),
             pair_out: Vec::new(),
             wall_out: Vec::new(),
+            wall_candidates: WallCandidates::default(),
             pool: Arc::new(pool),
             gravity: Vec3::zeros(),
             dt: 0.0,
@@ -269,6 +276,7 @@ impl Scene {
             patch_impulse: Vec::new(),
             stats: StepStats::default(),
             ready: false,
+            track_energy: false,
         })
     }
 
@@ -526,29 +534,34 @@ impl Scene {
             self.rebuild_pairs();
         }
         let p = &mut self.particles;
-        forces::pair_forces(&mut self.pairs, p, &*self.pair_law, h, &mut self.pair_out);
-        forces::gather(p, &self.pairs, &self.pair_out, self.gravity);
+        let totals = self.pair_law.pair_pass(
+            &mut self.pairs,
+            p,
+            h,
+            self.gravity,
+            self.track_energy,
+            &mut self.pair_out,
+        );
         match self.wall_method {
-            WallMethod::FaceInterior => forces::wall_forces(
+            WallMethod::FaceInterior => self.wall_law.wall_pass(
                 p,
                 &self.walls,
-                &self.bins,
-                &*self.wall_law,
+                &self.wall_candidates,
                 h,
+                self.track_energy,
                 &mut self.wall_out,
             ),
         }
         // totals, serially in index order
         let mut stats = StepStats {
             steps: self.stats.steps,
+            pair_contacts: totals.contacts,
+            elastic_energy: totals.energy,
+            max_overlap_fraction: totals.overlap_max,
             ..StepStats::default()
         };
-        for o in &self.pair_out {
-            if o.overlap_fraction > 0.0 {
-                stats.pair_contacts += 1;
-                stats.elastic_energy += o.energy;
-                stats.max_overlap_fraction = stats.max_overlap_fraction.max(o.overlap_fraction);
-            }
+        if totals.contacts > 0 {
+            stats.mean_pair_overlap_fraction = totals.overlap_sum / totals.contacts as Real;
         }
         self.patch_loads.iter_mut().for_each(|x| *x = 0.0);
         for o in &self.wall_out {
@@ -579,6 +592,24 @@ impl Scene {
         let order = self.grid.cell_order().to_vec();
         p.permute(&order);
         self.pairs.rebuild(&mut self.grid, &p.pos, &p.radius, &p.id);
+        // faces a particle can reach before the next rebuild (it moves < skin/2)
+        let skin = self.pairs.skin();
+        let c = &mut self.wall_candidates;
+        c.start.clear();
+        c.faces.clear();
+        c.start.push(0);
+        let mut near = Vec::new();
+        for i in 0..p.len() {
+            near_faces(
+                &self.walls,
+                &self.bins,
+                &p.pos[i],
+                p.radius[i] + skin,
+                &mut near,
+            );
+            c.faces.extend_from_slice(&near);
+            c.start.push(c.faces.len() as u32);
+        }
     }
 
     /// Remove particles by global id (those that left the domain). Returns how many.
@@ -603,6 +634,16 @@ impl Scene {
     /// DEM time advanced so far [s].
     pub fn time(&self) -> Real {
         self.time
+    }
+
+    /// How many times the pair list has been built.
+    pub fn neighbour_builds(&self) -> usize {
+        self.pairs.builds
+    }
+
+    /// Sum the contacts' elastic energy into [`StepStats::elastic_energy`] every step.
+    pub fn set_energy_tracking(&mut self, on: bool) {
+        self.track_energy = on;
     }
 
     /// Gravitational potential energy of the particles, zero at the origin [J].

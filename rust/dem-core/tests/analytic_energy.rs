@@ -11,6 +11,7 @@ fn elastic_box_conserves_energy_to_second_order() {
     for fraction in [0.04, 0.02] {
         let mut s = boxed_scene(&linear_settings(1.0e3, 1.0, fraction), 0.02, 0.02);
         add_gas(&mut s, 200, 0.002, 0.02, 0.5, 11);
+        s.set_energy_tracking(true);
         s.finalise().expect("valid scene");
         let e0 = total_energy(&s);
         let mut worst: f64 = 0.0;
@@ -38,6 +39,7 @@ fn damped_settling_only_dissipates() {
     let mut s = boxed_scene(&linear_settings(1.0e4, 0.5, 0.05), 0.02, 0.06);
     add_gas(&mut s, 400, 0.0025, 0.02, 0.2, 5);
     s.set_gravity(dem_core::math::Vec3::new(0.0, 0.0, -9.81));
+    s.set_energy_tracking(true);
     s.finalise().expect("valid scene");
     let e0 = total_energy(&s);
     let mut previous = e0;

@@ -25,6 +25,7 @@ use crate::math::{Real, Vec3};
 /// limit is `friction * max(normal_force, 0)`), `k_t` [N/m] and `gamma_t`
 /// [kg/s] the spring and dashpot, `dt` the step [s].
 #[allow(clippy::too_many_arguments)]
+#[inline]
 pub fn spring_force(
     xi: &mut Vec3,
     normal: &Vec3,
@@ -36,33 +37,32 @@ pub fn spring_force(
     dt: Real,
 ) -> Vec3 {
     // 1. onto the current tangent plane, keeping the length
-    let length = xi.norm();
-    *xi -= normal * xi.dot(normal);
-    let projected = xi.norm();
-    if projected > 0.0 && projected != length {
-        *xi *= length / projected;
+    let xi_n = xi.dot(normal);
+    if xi_n != 0.0 {
+        let length2 = xi.norm_squared();
+        *xi -= normal * xi_n;
+        let projected2 = length2 - xi_n * xi_n;
+        if projected2 > 0.0 {
+            *xi *= (length2 / projected2).sqrt();
+        }
     }
     // 2. integrate the slip
     let v_t = rel_vel - normal * rel_vel.dot(normal);
     *xi += v_t * dt;
     let limit = friction * normal_force.max(0.0);
     let spring = *xi * k_t;
-    let spring_magnitude = spring.norm();
-    if spring_magnitude > limit {
+    let spring2 = spring.norm_squared();
+    if spring2 > limit * limit {
         // 3. sliding: the spring is held at the limit
-        let scale = if spring_magnitude > 0.0 {
-            limit / spring_magnitude
-        } else {
-            0.0
-        };
+        let scale = limit / spring2.sqrt();
         *xi *= scale;
         return -spring * scale;
     }
     // 4. sticking: spring and dashpot, never beyond the limit
     let f_t = -spring - v_t * gamma_t;
-    let magnitude = f_t.norm();
-    if magnitude > limit {
-        f_t * (limit / magnitude)
+    let magnitude2 = f_t.norm_squared();
+    if magnitude2 > limit * limit {
+        f_t * (limit / magnitude2.sqrt())
     } else {
         f_t
     }

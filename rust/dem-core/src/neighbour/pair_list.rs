@@ -67,6 +67,28 @@ impl PairList {
         self.ref_pos.clear();
     }
 
+    /// Follow a reordering of the particles (the one now at `order[k]` moves to
+    /// index k): pairs and history keep their ids, the list stays sorted.
+    pub fn renumber(&mut self, order: &[usize]) {
+        if self.detached.is_some() {
+            return;
+        }
+        let mut new_index = vec![0u32; order.len()];
+        for (k, &old) in order.iter().enumerate() {
+            new_index[old] = k as u32;
+        }
+        let mut renumbered: Vec<([u32; 2], Vec3)> = self
+            .pairs
+            .iter()
+            .zip(&self.history)
+            .map(|(&[a, b], xi)| ([new_index[a as usize], new_index[b as usize]], *xi))
+            .collect();
+        renumbered.sort_unstable_by_key(|(p, _)| (u64::from(p[0]) << 32) | u64::from(p[1]));
+        self.pairs = renumbered.iter().map(|(p, _)| *p).collect();
+        self.history = renumbered.iter().map(|(_, xi)| *xi).collect();
+        self.ref_pos.clear();
+    }
+
     fn keyed_history(&self, ids: &[i64]) -> Vec<((i64, i64), Vec3)> {
         let mut keyed: Vec<((i64, i64), Vec3)> = self
             .pairs
@@ -81,15 +103,14 @@ impl PairList {
 
     /// Build the list for the current positions, carrying the history over.
     pub fn rebuild(&mut self, grid: &mut CellGrid, pos: &[Vec3], radius: &[Real], ids: &[i64]) {
-        let old = match self.detached.take() {
-            Some(keyed) => keyed,
-            None => self.keyed_history(ids),
-        };
+        let detached = self.detached.take();
+        // the old list (sorted by index pair), for the history
+        let old_pairs = std::mem::take(&mut self.pairs);
+        let old_history = std::mem::take(&mut self.history);
         let r_max = radius.iter().copied().fold(0.0, Real::max);
         grid.rebuild(pos, 2.0 * r_max + self.skin);
-        self.pairs.clear();
         let skin = self.skin;
-        let pairs = &mut self.pairs;
+        let mut pairs = Vec::with_capacity(old_pairs.len() + old_pairs.len() / 8);
         grid.for_each_candidate_pair(|i, j| {
             let reach = radius[i] + radius[j] + skin;
             if (pos[i] - pos[j]).norm_squared() < reach * reach {
@@ -97,12 +118,34 @@ impl PairList {
                 pairs.push([a as u32, b as u32]);
             }
         });
+        // sorted by (a, b): each particle's pairs are contiguous in memory, and
+        // the history is carried over by one merge with the old sorted list
+        pairs.sort_unstable_by_key(|&[a, b]| (u64::from(a) << 32) | u64::from(b));
+        self.pairs = pairs;
         self.history.clear();
-        self.history.extend(self.pairs.iter().map(|&[a, b]| {
-            let key = (ids[a as usize], ids[b as usize]);
-            old.binary_search_by(|x| x.0.cmp(&key))
-                .map_or(Vec3::zeros(), |k| old[k].1)
-        }));
+        match detached {
+            Some(old) => {
+                self.history.extend(self.pairs.iter().map(|&[a, b]| {
+                    let key = (ids[a as usize], ids[b as usize]);
+                    old.binary_search_by(|x| x.0.cmp(&key))
+                        .map_or(Vec3::zeros(), |k| old[k].1)
+                }));
+            }
+            None => {
+                let mut k = 0;
+                for &pair in &self.pairs {
+                    while k < old_pairs.len() && old_pairs[k] < pair {
+                        k += 1;
+                    }
+                    let xi = if k < old_pairs.len() && old_pairs[k] == pair {
+                        old_history[k]
+                    } else {
+                        Vec3::zeros()
+                    };
+                    self.history.push(xi);
+                }
+            }
+        }
         // each particle's pairs, in pair order (a fixed order: sums are reproducible)
         let n = pos.len();
         self.incident_start.clear();

@@ -5,5 +5,7 @@ pub mod wall_contact;
 pub mod wall_set;
 
 pub use face_bins::FaceBins;
-pub use wall_contact::{find_face_interior_contacts, WallContact};
+pub use wall_contact::{
+    face_interior_contacts, find_face_interior_contacts, near_faces, WallContact,
+};
 pub use wall_set::{WallFace, WallSet};

@@ -37,10 +37,41 @@ pub fn find_face_interior_contacts(
     scratch: &mut Vec<u32>,
     out: &mut Vec<WallContact>,
 ) {
-    out.clear();
     let reach = Vec3::repeat(radius);
     bins.candidates(&(centre - reach), &(centre + reach), scratch);
-    for &fi in scratch.iter() {
+    face_interior_contacts(walls, scratch, centre, radius, out);
+}
+
+/// Faces whose bins meet the sphere (`centre`, `reach`) and whose plane it
+/// reaches, into `out`: the wall candidates of a particle for as long as it
+/// moves less than `reach` minus its radius.
+pub fn near_faces(
+    walls: &WallSet,
+    bins: &FaceBins,
+    centre: &Vec3,
+    reach: Real,
+    out: &mut Vec<u32>,
+) {
+    let r = Vec3::repeat(reach);
+    bins.candidates(&(centre - r), &(centre + r), out);
+    out.retain(|&fi| {
+        let face = &walls.faces[fi as usize];
+        let plane_distance = (centre - face.centre).dot(&face.normal);
+        reach + plane_distance + face.warp > 0.0 && plane_distance - face.warp < reach
+    });
+}
+
+/// Contacts of the sphere (`centre`, `radius`) with the listed wall `faces`,
+/// into `out` (cleared first).
+pub fn face_interior_contacts(
+    walls: &WallSet,
+    faces: &[u32],
+    centre: &Vec3,
+    radius: Real,
+    out: &mut Vec<WallContact>,
+) {
+    out.clear();
+    for &fi in faces {
         let face = &walls.faces[fi as usize];
         // quick reject: the sphere does not reach the face's (warp-widened) plane
         let plane_distance = (centre - face.centre).dot(&face.normal);

@@ -10,7 +10,11 @@ pub mod linear_spring_dashpot;
 
 use super::ContactKinematics;
 use crate::config::{ConfigError, ConfigErrorKind, DictSource};
+use crate::forces::{self, PairOutput, PairTotals, WallCandidates, WallOutput};
 use crate::math::{Real, Vec3};
+use crate::neighbour::PairList;
+use crate::particles::ParticleStore;
+use crate::wall::WallSet;
 use serde_json::Value;
 
 /// Whether a law acts between two particles or between a particle and a wall.
@@ -37,6 +41,36 @@ pub trait ContactLaw: Send + Sync + std::fmt::Debug {
     fn has_friction(&self) -> bool;
     /// One line describing the law and its coefficients, for the log.
     fn describe(&self) -> String;
+
+    /// The pair pass of a step with this law (see [`crate::forces::pair_forces`]).
+    // NOTE: a default method is compiled for each law's concrete type, so the
+    // per-contact force calls inside are static and inlined.
+    #[allow(clippy::too_many_arguments)]
+    fn pair_pass(
+        &self,
+        list: &mut PairList,
+        p: &mut ParticleStore,
+        dt: Real,
+        gravity: Vec3,
+        with_energy: bool,
+        out: &mut Vec<PairOutput>,
+    ) -> PairTotals {
+        forces::pair_forces(list, p, self, dt, gravity, with_energy, out)
+    }
+
+    /// The wall pass of a step with this law (see [`crate::forces::wall_forces`]).
+    #[allow(clippy::too_many_arguments)]
+    fn wall_pass(
+        &self,
+        p: &mut ParticleStore,
+        walls: &WallSet,
+        candidates: &WallCandidates,
+        dt: Real,
+        with_energy: bool,
+        out: &mut Vec<WallOutput>,
+    ) {
+        forces::wall_forces(p, walls, candidates, self, dt, with_energy, out)
+    }
 }
 
 /// A constructor from the `<name>Coeffs` tree found at `path`.

@@ -1,0 +1,274 @@
+//! `dem-settle`: the controlled settling case of `shared/peers` on our engine.
+//!
+//! Reads the same LAMMPS data file as LAMMPS and LIGGGHTS (atoms: id type
+//! diameter density x y z; optional Velocities: id vx vy vz wx wy wz), uses the
+//! same parameters (`params.in`: linear spring 25 N/m, e 0.9, μ 0.3,
+//! dt = t_c/50, box of side 20 d with floor, open top), runs NSTEPS steps and
+//! prints particle-steps per second and the final statistics that the peers
+//! print: particle–particle contacts, mean and largest overlap over d,
+//! translational and rotational kinetic energy.
+//!
+//! usage: dem-settle DATAFILE NSTEPS [--threads N] [--faces-per-side K]
+
+use dem_core::math::{Real, Vec3};
+use dem_core::particles::Origin;
+use dem_core::{DictSource, Scene};
+use serde_json::json;
+use std::f64::consts::PI;
+use std::time::Instant;
+
+/// The peers' parameters (params.in), derived the same way.
+struct Params {
+    d: Real,
+    rho: Real,
+    e: Real,
+    mu: Real,
+    kn: Real,
+    dt: Real,
+    wall: Real,
+    /// Restitution of a wall contact with the peers' damping per unit reduced mass.
+    e_wall: Real,
+}
+
+fn params() -> Params {
+    let (d, rho, e, mu, kn) = (1.0e-3, 2500.0, 0.9, 0.3, 25.0);
+    let m = rho * PI / 6.0 * d * d * d;
+    let meff = 0.5 * m;
+    let w0 = (kn / meff).sqrt();
+    let zeta = -(e as Real).ln() / (PI * PI + (e as Real).ln().powi(2)).sqrt();
+    let tc = PI / (w0 * (1.0 - zeta * zeta).sqrt());
+    // LAMMPS damps F = -m_eff gamma_n v_n with gamma_n = 2 zeta w0 for walls too
+    // (m_eff = m): our restitution-based dashpot 2 zeta_w sqrt(m k) matches that
+    // when zeta_w = sqrt(2) zeta.
+    let zeta_w = 2.0_f64.sqrt() * zeta;
+    let e_wall = (-PI * zeta_w / (1.0 - zeta_w * zeta_w).sqrt()).exp();
+    Params {
+        d,
+        rho,
+        e,
+        mu,
+        kn,
+        dt: tc / 50.0,
+        wall: 20.0 * d,
+        e_wall,
+    }
+}
+
+struct Data {
+    id: Vec<i64>,
+    diameter: Vec<Real>,
+    pos: Vec<Vec3>,
+    vel: Vec<Vec3>,
+    omega: Vec<Vec3>,
+    zhi: Real,
+}
+
+fn read_data(path: &str) -> Result<Data, String> {
+    let text = std::fs::read_to_string(path).map_err(|e| format!("{path}: {e}"))?;
+    let mut data = Data {
+        id: vec![],
+        diameter: vec![],
+        pos: vec![],
+        vel: vec![],
+        omega: vec![],
+        zhi: 0.0,
+    };
+    let mut section = "";
+    let mut index = std::collections::HashMap::new();
+    for line in text.lines() {
+        let line = line.split('#').next().unwrap_or("").trim();
+        if line.is_empty() {
+            continue;
+        }
+        if line.ends_with("zlo zhi") {
+            data.zhi = line
+                .split_whitespace()
+                .nth(1)
+                .and_then(|w| w.parse().ok())
+                .unwrap_or(0.0);
+            continue;
+        }
+        if line.chars().next().is_some_and(|c| c.is_alphabetic()) {
+            section = if line.starts_with("Atoms") {
+                "atoms"
+            } else if line.starts_with("Velocities") {
+                "velocities"
+            } else {
+                "other"
+            };
+            continue;
+        }
+        let w: Vec<Real> = line
+            .split_whitespace()
+            .filter_map(|x| x.parse().ok())
+            .collect();
+        match section {
+            "atoms" if w.len() >= 7 => {
+                index.insert(w[0] as i64, data.id.len());
+                data.id.push(w[0] as i64);
+                data.diameter.push(w[2]);
+                data.pos.push(Vec3::new(w[4], w[5], w[6]));
+                data.vel.push(Vec3::zeros());
+                data.omega.push(Vec3::zeros());
+            }
+            "velocities" if w.len() >= 7 => {
+                if let Some(&i) = index.get(&(w[0] as i64)) {
+                    data.vel[i] = Vec3::new(w[1], w[2], w[3]);
+                    data.omega[i] = Vec3::new(w[4], w[5], w[6]);
+                }
+            }
+            _ => {}
+        }
+    }
+    if data.id.is_empty() {
+        return Err(format!("{path}: no Atoms"));
+    }
+    Ok(data)
+}
+
+/// The box: floor z = 0 and four side walls up to `top`, each side split into
+/// `k` x `k` quads (k = 1: 5 faces).
+fn add_box(scene: &mut Scene, l: Real, top: Real, k: usize) -> Result<(), String> {
+    // (origin, u, v): faces spanned by u and v with outward normal u x v
+    let sides: [(Vec3, Vec3, Vec3); 5] = [
+        (
+            Vec3::zeros(),
+            Vec3::new(0.0, l, 0.0),
+            Vec3::new(l, 0.0, 0.0),
+        ), // floor, normal -z
+        (
+            Vec3::zeros(),
+            Vec3::new(0.0, 0.0, top),
+            Vec3::new(0.0, l, 0.0),
+        ), // x = 0, normal -x
+        (
+            Vec3::new(l, 0.0, 0.0),
+            Vec3::new(0.0, l, 0.0),
+            Vec3::new(0.0, 0.0, top),
+        ), // x = l, +x
+        (
+            Vec3::zeros(),
+            Vec3::new(l, 0.0, 0.0),
+            Vec3::new(0.0, 0.0, top),
+        ), // y = 0, normal -y
+        (
+            Vec3::new(0.0, l, 0.0),
+            Vec3::new(0.0, 0.0, top),
+            Vec3::new(l, 0.0, 0.0),
+        ), // y = l, +y
+    ];
+    let (mut pts, mut offsets, mut labels) = (Vec::new(), vec![0i32], Vec::new());
+    for (o, u, v) in sides {
+        for a in 0..k {
+            for b in 0..k {
+                let base = (pts.len() / 3) as i32;
+                for (da, db) in [(0, 0), (1, 0), (1, 1), (0, 1)] {
+                    let p =
+                        o + u * ((a + da) as Real / k as Real) + v * ((b + db) as Real / k as Real);
+                    pts.extend_from_slice(&[p.x, p.y, p.z]);
+                }
+                labels.extend_from_slice(&[base, base + 1, base + 2, base + 3]);
+                offsets.push(labels.len() as i32);
+            }
+        }
+    }
+    scene
+        .add_wall_patch("box", &pts, &offsets, &labels)
+        .map_err(|e| e.to_string())
+}
+
+fn main() {
+    if let Err(e) = run() {
+        eprintln!("dem-settle: {e}");
+        std::process::exit(1);
+    }
+}
+
+fn run() -> Result<(), String> {
+    let args: Vec<String> = std::env::args().collect();
+    if args.len() < 3 {
+        return Err("usage: dem-settle DATAFILE NSTEPS [--threads N] [--faces-per-side K]".into());
+    }
+    let nsteps: usize = args[2]
+        .parse()
+        .map_err(|_| "NSTEPS must be a whole number")?;
+    let opt = |name: &str, default: usize| -> usize {
+        args.iter()
+            .position(|a| a == name)
+            .and_then(|i| args.get(i + 1))
+            .and_then(|v| v.parse().ok())
+            .unwrap_or(default)
+    };
+    let (threads, k) = (opt("--threads", 1), opt("--faces-per-side", 1));
+    let p = params();
+    let data = read_data(&args[1])?;
+    let law = |e: Real| {
+        json!({"contactModel": "linearSpringDashpot", "linearSpringDashpotCoeffs": {
+            "stiffness": p.kn, "restitution": e, "friction": p.mu,
+            "tangentialStiffness": 2.0 / 7.0 * p.kn, "tangentialDamping": 0.5}})
+    };
+    let settings = json!({
+        "solution": {"timeStep": p.dt, "skin": 0.1, "threads": threads},
+        "particles": {"density": p.rho},
+        "collision": law(p.e),
+        "walls": law(p.e_wall),
+        "injection": {"peers": {"type": "file", "file": "unused"}}
+    });
+    let mut scene = Scene::from_tree(&settings, DictSource::unnamed("dem-settle"))
+        .map_err(|e| e.to_string())?;
+    add_box(&mut scene, p.wall, data.zhi.max(p.wall), k)?;
+    scene.set_gravity(Vec3::new(0.0, 0.0, -9.81));
+    for i in 0..data.id.len() {
+        let origin = Origin::File {
+            file: args[1].clone(),
+            line: i,
+        };
+        scene
+            .add_particle(
+                data.id[i],
+                data.pos[i],
+                data.diameter[i],
+                data.vel[i],
+                data.omega[i],
+                origin,
+            )
+            .map_err(|e| e.to_string())?;
+    }
+    let n = data.id.len();
+    let _ = p.d;
+    scene.finalise().map_err(|e| e.to_string())?;
+    let start = Instant::now();
+    scene
+        .evolve(nsteps as Real * p.dt)
+        .map_err(|e| e.to_string())?;
+    let seconds = start.elapsed().as_secs_f64();
+    let st = scene.stats();
+    let ps = &scene.particles;
+    let ke: Real = (0..ps.len())
+        .map(|i| 0.5 * ps.mass[i] * ps.vel[i].norm_squared())
+        .sum();
+    let rke: Real = (0..ps.len())
+        .map(|i| 0.5 * ps.inertia[i] * ps.omega[i].norm_squared())
+        .sum();
+    let zmax = ps.pos.iter().map(|x| x.z).fold(Real::MIN, Real::max);
+    println!(
+        "engine rigid-dem threads {threads} particles {n} steps {nsteps} faces {}",
+        5 * k * k
+    );
+    println!("seconds {seconds:.4}");
+    println!(
+        "particle_steps_per_second {:.4e}",
+        (n * nsteps) as Real / seconds
+    );
+    println!("pair_contacts {}", st.pair_contacts);
+    println!(
+        "mean_overlap_fraction {:.6e}",
+        st.mean_pair_overlap_fraction
+    );
+    println!("max_overlap_fraction {:.6e}", st.max_overlap_fraction);
+    println!("kinetic_energy {ke:.6e}");
+    println!("rotational_energy {rke:.6e}");
+    println!("zmax {zmax:.6e}");
+    println!("neighbour_builds {}", scene.neighbour_builds());
+    Ok(())
+}
