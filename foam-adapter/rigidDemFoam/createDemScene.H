@@ -51,6 +51,37 @@ if (returnReduce(cloud.size(), sumOp<label>()) > 0)
         ++i;
     }
     engine.addParticles(ids, pos, d, U, omega);
+
+    // The tangential springs of the contacts, when the restart time has them
+    IOobject historyHeader
+    (
+        "demContactHistory",
+        runTime.timeName(),
+        "uniform",
+        runTime,
+        IOobject::MUST_READ,
+        IOobject::NO_WRITE,
+        false
+    );
+    if (historyHeader.typeHeaderOk<IOdictionary>(true))
+    {
+        const IOdictionary history(historyHeader);
+        engine.setContactHistory
+        (
+            labelList(history.lookup("pairIds")),
+            vectorField(history.lookup("pairSprings")),
+            labelList(history.lookup("wallIds")),
+            vectorField(history.lookup("wallNormals")),
+            vectorField(history.lookup("wallSprings"))
+        );
+        Info<< "Read the contact history of " << runTime.timeName()
+            << "/uniform/demContactHistory" << nl << endl;
+    }
+    else
+    {
+        Info<< "No " << runTime.timeName() << "/uniform/demContactHistory:"
+            << " contacts restart without tangential springs" << nl << endl;
+    }
 }
 else
 {

@@ -14,6 +14,8 @@ License
 #include "rust/cxx.h"
 #include "dem-bridge/src/lib.rs.h"
 
+#include <cfenv>
+
 // Vectors cross the bridge as flat xyz arrays of doubles.
 static_assert
 (
@@ -25,6 +27,29 @@ static_assert
 
 namespace
 {
+
+//- Floating-point traps off while the engine runs, restored afterwards.
+//  OpenFOAM traps division by zero and invalid operations (FOAM_SIGFPE);
+//  compiled Rust assumes the default, untrapped environment and may compute
+//  a quotient it then discards (a speculated branch). The engine checks its
+//  own results for non-finite values. Its worker threads are created inside
+//  the first call, so they inherit the untrapped environment too.
+class engineFpEnvironment
+{
+    std::fenv_t saved_;
+
+public:
+
+    engineFpEnvironment()
+    {
+        std::feholdexcept(&saved_);
+    }
+
+    ~engineFpEnvironment()
+    {
+        std::fesetenv(&saved_);
+    }
+};
 
 //- Report an engine error as OpenFOAM's fatal error and stop. The engine's
 //  message names the file and entry; 'stage' says what the solver was doing.
@@ -80,6 +105,7 @@ Foam::demEngine::demEngine(const dictionary& dict, const fileName& dictFile)
 {
     const std::string tree = dictionaryToJson(dict);
     const std::string lines = dictionaryEntryLines(dict);
+    const engineFpEnvironment fpEnvironment;
     try
     {
         handle_.reset
@@ -117,6 +143,7 @@ void Foam::demEngine::addWallPatch(const polyPatch& patch)
         offsets[facei + 1] = int32_t(labels.size());
     }
 
+    const engineFpEnvironment fpEnvironment;
     try
     {
         handle_->engine->add_wall_patch
@@ -137,6 +164,7 @@ void Foam::demEngine::addWallPatch(const polyPatch& patch)
 void Foam::demEngine::setGravity(const vector& g)
 {
     const double xyz[3] = {g.x(), g.y(), g.z()};
+    const engineFpEnvironment fpEnvironment;
     try
     {
         handle_->engine->set_gravity(rust::Slice<const double>(xyz, 3));
@@ -150,6 +178,7 @@ void Foam::demEngine::setGravity(const vector& g)
 
 Foam::label Foam::demEngine::inject(const fileName& caseDir)
 {
+    const engineFpEnvironment fpEnvironment;
     try
     {
         return label(handle_->engine->inject(caseDir));
@@ -171,6 +200,7 @@ void Foam::demEngine::addParticles
 )
 {
     std::vector<int64_t> id64(ids.begin(), ids.end());
+    const engineFpEnvironment fpEnvironment;
     try
     {
         handle_->engine->add_particles
@@ -191,6 +221,7 @@ void Foam::demEngine::addParticles
 
 void Foam::demEngine::finalise()
 {
+    const engineFpEnvironment fpEnvironment;
     try
     {
         handle_->engine->finalise();
@@ -204,6 +235,7 @@ void Foam::demEngine::finalise()
 
 void Foam::demEngine::evolve(const scalar deltaT)
 {
+    const engineFpEnvironment fpEnvironment;
     try
     {
         handle_->engine->evolve(deltaT);
@@ -217,6 +249,7 @@ void Foam::demEngine::evolve(const scalar deltaT)
 
 Foam::label Foam::demEngine::removeParticles(const labelUList& ids)
 {
+    const engineFpEnvironment fpEnvironment;
     std::vector<int64_t> id64(ids.begin(), ids.end());
     return label
     (
@@ -348,6 +381,77 @@ Foam::scalar Foam::demEngine::maxOverlapFraction() const
 std::string Foam::demEngine::summary() const
 {
     return std::string(handle_->engine->summary());
+}
+
+
+namespace
+{
+
+Foam::labelList toLabels(const rust::Vec<int64_t>& v)
+{
+    Foam::labelList result(Foam::label(v.size()));
+    forAll(result, i)
+    {
+        result[i] = Foam::label(v[i]);
+    }
+    return result;
+}
+
+Foam::vectorField toVectors(const rust::Vec<double>& v)
+{
+    return toVectorField(rust::Slice<const double>(v.data(), v.size()))();
+}
+
+} // End anonymous namespace
+
+
+void Foam::demEngine::pairHistory(labelList& ids, vectorField& springs) const
+{
+    ids = toLabels(handle_->engine->history_pair_ids());
+    springs = toVectors(handle_->engine->history_pair_springs_m());
+}
+
+
+void Foam::demEngine::wallHistory
+(
+    labelList& ids,
+    vectorField& normals,
+    vectorField& springs
+) const
+{
+    ids = toLabels(handle_->engine->history_wall_ids());
+    normals = toVectors(handle_->engine->history_wall_normals());
+    springs = toVectors(handle_->engine->history_wall_springs_m());
+}
+
+
+void Foam::demEngine::setContactHistory
+(
+    const labelUList& pairIds,
+    const UList<vector>& pairSprings,
+    const labelUList& wallIds,
+    const UList<vector>& wallNormals,
+    const UList<vector>& wallSprings
+)
+{
+    const std::vector<int64_t> pairs64(pairIds.begin(), pairIds.end());
+    const std::vector<int64_t> walls64(wallIds.begin(), wallIds.end());
+    const engineFpEnvironment fpEnvironment;
+    try
+    {
+        handle_->engine->set_contact_history
+        (
+            rust::Slice<const int64_t>(pairs64.data(), pairs64.size()),
+            flat(pairSprings),
+            rust::Slice<const int64_t>(walls64.data(), walls64.size()),
+            flat(wallNormals),
+            flat(wallSprings)
+        );
+    }
+    catch (const rust::Error& e)
+    {
+        engineFailed("reading the contact history of the restart", e);
+    }
 }
 
 

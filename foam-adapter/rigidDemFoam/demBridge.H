@@ -123,6 +123,32 @@ public:
 
             //- Active models and settings, for the log
             std::string summary() const;
+
+
+        // Contact history (restart files)
+
+            //- Tangential springs [m] of the particle pairs in contact, and
+            //  the global ids of each pair (two per contact)
+            void pairHistory(labelList& ids, vectorField& springs) const;
+
+            //- Tangential springs [m] of the wall contacts, with the
+            //  particle's global id and the contact normal
+            void wallHistory
+            (
+                labelList& ids,
+                vectorField& normals,
+                vectorField& springs
+            ) const;
+
+            //- Restore the springs of a restart (before finalise)
+            void setContactHistory
+            (
+                const labelUList& pairIds,
+                const UList<vector>& pairSprings,
+                const labelUList& wallIds,
+                const UList<vector>& wallNormals,
+                const UList<vector>& wallSprings
+            );
 };
 
 

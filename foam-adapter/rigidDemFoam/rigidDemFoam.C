@@ -63,6 +63,7 @@ int main(int argc, char *argv[])
         #include "trackParcels.H"
         #include "writeWallLoads.H"
         #include "reportProgress.H"
+        #include "writeContactHistory.H"
 
         runTime.write();
     }

@@ -209,7 +209,8 @@ fn run() -> Result<(), String> {
     };
     let settings = json!({
         "solution": {"timeStep": p.dt, "skin": 0.1, "threads": threads},
-        "particles": {"density": p.rho},
+        // a settled (dense) state overlaps by a few per cent of d
+        "particles": {"density": p.rho, "overlapTolerance": 0.2},
         "collision": law(p.e),
         "walls": law(p.e_wall),
         "injection": {"peers": {"type": "file", "file": "unused"}}

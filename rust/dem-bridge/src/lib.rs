@@ -74,6 +74,24 @@ mod ffi {
         fn max_overlap_fraction(self: &Engine) -> f64;
         /// Active models and settings, for the log.
         fn summary(self: &Engine) -> String;
+
+        /// Tangential springs of the contacts, for restart files: pairs as
+        /// id pairs (2 per contact) and springs [m] (3 per contact), walls as
+        /// particle ids, contact normals (3) and springs [m] (3).
+        fn history_pair_ids(self: &Engine) -> Vec<i64>;
+        fn history_pair_springs_m(self: &Engine) -> Vec<f64>;
+        fn history_wall_ids(self: &Engine) -> Vec<i64>;
+        fn history_wall_normals(self: &Engine) -> Vec<f64>;
+        fn history_wall_springs_m(self: &Engine) -> Vec<f64>;
+        /// Restore the springs of a restart (after add_particles, before finalise).
+        fn set_contact_history(
+            self: &mut Engine,
+            pair_ids: &[i64],
+            pair_springs_m: &[f64],
+            wall_ids: &[i64],
+            wall_normals: &[f64],
+            wall_springs_m: &[f64],
+        ) -> Result<()>;
     }
 }
 
@@ -237,6 +255,89 @@ impl Engine {
 
     fn summary(&self) -> String {
         self.scene.summary()
+    }
+
+    fn history_pair_ids(&self) -> Vec<i64> {
+        self.scene
+            .contact_history()
+            .0
+            .iter()
+            .flat_map(|((a, b), _)| [*a, *b])
+            .collect()
+    }
+
+    fn history_pair_springs_m(&self) -> Vec<f64> {
+        self.scene
+            .contact_history()
+            .0
+            .iter()
+            .flat_map(|(_, xi)| [xi.x, xi.y, xi.z])
+            .collect()
+    }
+
+    fn history_wall_ids(&self) -> Vec<i64> {
+        self.scene
+            .contact_history()
+            .1
+            .iter()
+            .map(|(id, _, _)| *id)
+            .collect()
+    }
+
+    fn history_wall_normals(&self) -> Vec<f64> {
+        self.scene
+            .contact_history()
+            .1
+            .iter()
+            .flat_map(|(_, n, _)| [n.x, n.y, n.z])
+            .collect()
+    }
+
+    fn history_wall_springs_m(&self) -> Vec<f64> {
+        self.scene
+            .contact_history()
+            .1
+            .iter()
+            .flat_map(|(_, _, xi)| [xi.x, xi.y, xi.z])
+            .collect()
+    }
+
+    fn set_contact_history(
+        &mut self,
+        pair_ids: &[i64],
+        pair_springs_m: &[f64],
+        wall_ids: &[i64],
+        wall_normals: &[f64],
+        wall_springs_m: &[f64],
+    ) -> Result<(), String> {
+        let n = pair_ids.len() / 2;
+        if pair_ids.len() != 2 * n {
+            return Err("contact history: pair ids must come in twos".into());
+        }
+        three("contact history: pair springs", pair_springs_m, n)?;
+        let m = wall_ids.len();
+        three("contact history: wall normals", wall_normals, m)?;
+        three("contact history: wall springs", wall_springs_m, m)?;
+        let pairs = (0..n)
+            .map(|k| {
+                (
+                    (pair_ids[2 * k], pair_ids[2 * k + 1]),
+                    vec_at(pair_springs_m, k),
+                )
+            })
+            .collect();
+        let walls: Vec<_> = (0..m)
+            .map(|k| {
+                (
+                    wall_ids[k],
+                    vec_at(wall_normals, k),
+                    vec_at(wall_springs_m, k),
+                )
+            })
+            .collect();
+        self.scene
+            .set_contact_history(pairs, &walls)
+            .map_err(|e| e.to_string())
     }
 }
 

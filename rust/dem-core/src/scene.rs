@@ -383,7 +383,10 @@ impl Scene {
         let bin_size = 2.0 * self.particles.max_radius();
         self.bins = FaceBins::build(&self.walls.faces, bin_size);
         let skin = self.props.solution.skin * 2.0 * self.particles.max_radius();
+        let restored = std::mem::take(&mut self.pairs);
         self.pairs = PairList::new(skin);
+        self.pairs
+            .set_history_by_ids(restored.history_by_ids(&self.particles.id));
         let pool = Arc::clone(&self.pool);
         pool.install(|| self.compute_forces(0.0));
         self.ready = true;
@@ -634,6 +637,50 @@ impl Scene {
     /// DEM time advanced so far [s].
     pub fn time(&self) -> Real {
         self.time
+    }
+
+    /// The tangential springs of every contact, for a restart file:
+    /// pairs as (id_a, id_b, ξ) with id_a < id_b, walls as (id, normal, ξ).
+    pub fn contact_history(&self) -> (Vec<((i64, i64), Vec3)>, Vec<(i64, Vec3, Vec3)>) {
+        let p = &self.particles;
+        let pairs = self.pairs.history_by_ids(&p.id);
+        let mut walls = Vec::new();
+        for (i, h) in p.wall_history.iter().enumerate() {
+            for k in 0..h.len as usize {
+                walls.push((p.id[i], h.normal[k], h.xi[k]));
+            }
+        }
+        (pairs, walls)
+    }
+
+    /// Restore the springs written by [`Scene::contact_history`] (before finalise).
+    pub fn set_contact_history(
+        &mut self,
+        pairs: Vec<((i64, i64), Vec3)>,
+        walls: &[(i64, Vec3, Vec3)],
+    ) -> Result<(), StepError> {
+        let index: std::collections::HashMap<i64, usize> = self
+            .particles
+            .id
+            .iter()
+            .enumerate()
+            .map(|(i, &id)| (id, i))
+            .collect();
+        for &(id, normal, xi) in walls {
+            let i = *index.get(&id).ok_or_else(|| {
+                StepError::Setup(format!(
+                    "contact history: wall contact of particle {id}, which is not in the cloud"
+                ))
+            })?;
+            let h = &mut self.particles.wall_history[i];
+            if (h.len as usize) < crate::particles::store::MAX_WALL_CONTACTS {
+                h.normal[h.len as usize] = normal;
+                h.xi[h.len as usize] = xi;
+                h.len += 1;
+            }
+        }
+        self.pairs.set_history_by_ids(pairs);
+        Ok(())
     }
 
     /// How many times the pair list has been built.

@@ -13,14 +13,14 @@
    the range of random packings of equal frictionless spheres.
 5. foamToVTK wrote the cloud with every particle and the fields d, U, omega.
 6. (with a second case) a restart from the second-last write reads the cloud
-   back: same particles, the kinetic energy of its first steps equals the
+   and the contacts' tangential springs (uniform/demContactHistory) back:
+   same particles, the kinetic energy of its first steps equals the
    continuous run's to 1e-4, and the final positions agree with the
-   continuous run's to 1e-2 d in the median. They are not identical: the
-   first force evaluation after a restart sees the full-step velocity where
-   the continuous run saw the half-step one (velocity Verlet), and the bed's
-   contact network amplifies that (seen: median 2e-6 m, largest 2e-5 m). A
-   restart that lost the velocities would be off by about v * 0.03 s = 1.5e-4
-   m = 6 % of d.
+   continuous run's to 1e-4 d in the median. They are not bitwise equal: the
+   files hold 12 digits, and the first force evaluation after a restart sees
+   the full-step velocity where the continuous run saw the half-step one
+   (velocity Verlet); seen: median 2e-11 m. A restart that lost the springs
+   was off by 3e-7 m, one that lost the velocities would be off by ~1e-4 m.
 Prints 'PASS ...'/'FAIL ...' per check and a summary line; exit 1 on failure.
 """
 import glob
@@ -117,7 +117,7 @@ if len(sys.argv) > 2:
 
     a, b = by_id(case), by_id(restart)
     dev = np.linalg.norm(a - b, axis=1) if len(a) == len(b) else np.array([np.inf])
-    check("restart reaches the same state", np.median(dev) < 1e-2 * D,
+    check("restart reaches the same state", np.median(dev) < 1e-4 * D,
           "median deviation of final positions %.3g m, largest %.3g m" % (np.median(dev), dev.max()))
 
 print("%d passed, %d failed" % (sum(results), len(results) - sum(results)))

@@ -89,6 +89,23 @@ impl PairList {
         self.ref_pos.clear();
     }
 
+    /// Tangential springs by id pair (id_a < id_b), for a restart file.
+    pub fn history_by_ids(&self, ids: &[i64]) -> Vec<((i64, i64), Vec3)> {
+        match &self.detached {
+            Some(keyed) => keyed.clone(),
+            None => self.keyed_history(ids),
+        }
+    }
+
+    /// Springs by id pair from a restart: used by the next build.
+    pub fn set_history_by_ids(&mut self, mut keyed: Vec<((i64, i64), Vec3)>) {
+        keyed.sort_unstable_by_key(|x| x.0);
+        self.pairs.clear();
+        self.history.clear();
+        self.ref_pos.clear();
+        self.detached = Some(keyed);
+    }
+
     fn keyed_history(&self, ids: &[i64]) -> Vec<((i64, i64), Vec3)> {
         let mut keyed: Vec<((i64, i64), Vec3)> = self
             .pairs

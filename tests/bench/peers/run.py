@@ -1,0 +1,126 @@
+#!/usr/bin/python3
+"""Run the controlled settling case with LAMMPS, LIGGGHTS and our engine.
+
+Cases (shared/peers/README.md): N = 10,000 spheres settling for 10,000 steps,
+then the dense continuation (the settled state written by LAMMPS, 2,000
+steps; every engine starts from the same data file). Times are the engines'
+own loop times (set-up excluded), the median of --repeats runs. Prints
+particle-steps per second and ratios, and the final statistics of the
+settling run side by side: particle-particle contacts, mean overlap / d,
+kinetic energy; ours must agree with LAMMPS within a few per cent.
+"""
+import argparse
+import hashlib
+import os
+import re
+import shutil
+import statistics
+import subprocess
+import sys
+
+ap = argparse.ArgumentParser()
+ap.add_argument("--peers", required=True)
+ap.add_argument("--engine", required=True)
+ap.add_argument("--work", required=True)
+ap.add_argument("--repeats", type=int, default=3)
+ap.add_argument("--quick", action="store_true", help="one repeat, skip LIGGGHTS")
+ap.add_argument("--threads", default="1,2")
+args = ap.parse_args()
+repeats = 1 if args.quick else args.repeats
+
+os.makedirs(args.work, exist_ok=True)
+for f in os.listdir(args.peers):
+    shutil.copy(os.path.join(args.peers, f), args.work)
+os.chdir(args.work)
+N, NSTEPS, NDENSE = 10000, 10000, 2000
+
+
+def run(cmd, log=None):
+    r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    if r.returncode != 0:
+        sys.exit("failed: %s\n%s" % (" ".join(cmd), r.stdout[-3000:]))
+    return open(log).read() if log else r.stdout
+
+
+subprocess.run([sys.executable, "gen_lattice.py", str(N), "data.N10k"], check=True, stdout=subprocess.DEVNULL)
+md5 = hashlib.md5(open("data.N10k", "rb").read()).hexdigest()
+if md5 != "e1b18cb35dfdc764c5bf4947be119ecf":
+    sys.exit("data.N10k has md5 %s, not the reference" % md5)
+subprocess.run([sys.executable, "gen_box_stl.py", "0.02", "0.058875", "box_N10k.stl"], check=True, stdout=subprocess.DEVNULL)
+
+
+def loop_time(log):
+    """The first 'Loop time' of a LAMMPS/LIGGGHTS log: the timed run."""
+    return float(re.search(r"Loop time of (\S+) on", log).group(1))
+
+
+def last_thermo(log, columns):
+    """Values of the last thermo line that has `columns` fields."""
+    rows = [l.split() for l in log.splitlines() if re.match(r"^\s*\d+\s+\d+\s", l)]
+    rows = [r for r in rows if len(r) == columns]
+    return [float(x) for x in rows[-1]]
+
+
+def lammps(data, steps):
+    log = run(["lmp", "-in", "in.settle.lammps", "-var", "datafile", data, "-var", "nsteps", str(steps),
+               "-log", "log.lammps", "-screen", "none"], "log.lammps")
+    step, atoms, ke, rke, zmax, npp, maxov, meanov = last_thermo(log, 8)
+    return loop_time(log), {"contacts": npp, "mean_overlap": meanov, "kinetic": ke, "rotational": rke}
+
+
+def liggghts(data, steps, walls):
+    log = run(["liggghts", "-in", "in.settle.liggghts", "-var", "datafile", data, "-var", "nsteps", str(steps),
+               "-var", "walls", walls, "-var", "diag", "0", "-var", "stl", "box_N10k.stl",
+               "-log", "log.liggghts", "-screen", "/dev/null"], "log.liggghts")
+    step, atoms, ke, rke, zmax, npp = last_thermo(log, 6)
+    return loop_time(log), {"contacts": npp, "kinetic": ke, "rotational": rke}
+
+
+def ours(data, steps, threads):
+    out = run([args.engine, data, str(steps), "--threads", str(threads)])
+    v = dict(l.split()[:2] for l in out.splitlines() if len(l.split()) >= 2)
+    return float(v["seconds"]), {"contacts": float(v["pair_contacts"]), "mean_overlap": float(v["mean_overlap_fraction"]),
+                                 "kinetic": float(v["kinetic_energy"]), "rotational": float(v["rotational_energy"])}
+
+
+def median_of(fn, *a):
+    results = [fn(*a) for _ in range(repeats)]
+    return statistics.median(r[0] for r in results), results[-1][1]
+
+
+engines = [("LAMMPS 2021 gran/hooke/history", lambda d, s: lammps(d, s))]
+if not args.quick:
+    engines += [("LIGGGHTS 3.8 flat walls", lambda d, s: liggghts(d, s, "primitive")),
+                ("LIGGGHTS 3.8 STL walls", lambda d, s: liggghts(d, s, "mesh"))]
+for t in args.threads.split(","):
+    engines.append(("ours, %s thread%s" % (t, "s" if t != "1" else ""), lambda d, s, t=int(t): ours(d, s, t)))
+
+# the dense state: LAMMPS's settled configuration, the same file for everyone
+run(["lmp", "-in", "in.writedense.lammps", "-var", "datafile", "data.N10k", "-var", "nsteps", str(NSTEPS),
+     "-log", "log.writedense", "-screen", "none"])
+
+table = []
+for name, fn in engines:
+    t_settle, stats = median_of(fn, "data.N10k", NSTEPS)
+    t_dense, _ = median_of(fn, "dense.N10k.data", NDENSE)
+    table.append((name, N * NSTEPS / t_settle, N * NDENSE / t_dense, stats))
+    print("%-32s settle %.3e  dense %.3e particle-steps/s" % (name, table[-1][1], table[-1][2]), flush=True)
+
+print("\nparticle-steps per second (serial unless stated; median of %d; this machine, this run)" % repeats)
+print("%-32s %12s %12s %10s %10s" % ("engine", "settle 10k", "dense 2k", "vs LAMMPS", "(dense)"))
+ref = table[0]
+for name, s, d, _ in table:
+    print("%-32s %12.3e %12.3e %9.2fx %9.2fx" % (name, s, d, s / ref[1], d / ref[2]))
+ours_rows = [r for r in table if r[0].startswith("ours")]
+if len(ours_rows) >= 2:
+    print("ours: %s vs 1 thread: settle %.2fx, dense %.2fx" % (ours_rows[1][0].split(", ")[1],
+          ours_rows[1][1] / ours_rows[0][1], ours_rows[1][2] / ours_rows[0][2]))
+
+print("\nfinal state of the settling run (statistics must agree)")
+print("%-32s %10s %14s %14s %14s" % ("engine", "contacts", "mean overlap/d", "kinetic [J]", "rotational [J]"))
+for name, _, _, st in table:
+    print("%-32s %10.0f %14s %14.4e %14.4e" % (name, st["contacts"],
+          "%.4e" % st["mean_overlap"] if "mean_overlap" in st else "-", st["kinetic"], st["rotational"]))
+lam, our = ref[3], ours_rows[0][3]
+for key in ("contacts", "mean_overlap", "kinetic"):
+    print("ours vs LAMMPS %-13s %+.2f %%" % (key, 100 * (our[key] - lam[key]) / lam[key]))
