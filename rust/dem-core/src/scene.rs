@@ -53,6 +53,12 @@ impl From<ConfigError> for StepError {
     }
 }
 
+/// The tangential spring of a particle pair: (id_a, id_b) with id_a < id_b, ξ on a [m].
+pub type PairSpring = ((i64, i64), Vec3);
+
+/// The tangential spring of a wall contact: particle id, contact normal, ξ [m].
+pub type WallSpring = (i64, Vec3, Vec3);
+
 /// How walls are detected.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum WallMethod {
@@ -641,7 +647,7 @@ impl Scene {
 
     /// The tangential springs of every contact, for a restart file:
     /// pairs as (id_a, id_b, ξ) with id_a < id_b, walls as (id, normal, ξ).
-    pub fn contact_history(&self) -> (Vec<((i64, i64), Vec3)>, Vec<(i64, Vec3, Vec3)>) {
+    pub fn contact_history(&self) -> (Vec<PairSpring>, Vec<WallSpring>) {
         let p = &self.particles;
         let pairs = self.pairs.history_by_ids(&p.id);
         let mut walls = Vec::new();
