@@ -1,15 +1,14 @@
 //! The force passes of one DEM step: pairs (with their sum onto particles), walls.
 //!
 //! Every pass is parallel (rayon) and gives bitwise the same result for any
-//! number of threads: each pair's force is computed once into its own slot,
-//! each particle then sums its pairs in the fixed order of the pair list, and
-//! each particle's wall contacts are its own. Totals (contact counts,
-//! energies, wall loads) are summed serially in index order afterwards.
+//! number of threads: pairs are summed in fixed blocks of particles (see
+//! [`pair_forces`]), each particle's wall contacts are its own, and totals
+//! (contact counts, energies, wall loads) are summed in a fixed order.
 
 use crate::contact::{effective, ContactKinematics, ContactLaw};
 use crate::math::{Real, Vec3};
 use crate::neighbour::PairList;
-use crate::particles::store::MAX_WALL_CONTACTS;
+use crate::particles::store::{WallHistory, MAX_WALL_CONTACTS};
 use crate::particles::ParticleStore;
 use crate::wall::{face_interior_contacts, WallSet};
 use rayon::prelude::*;
@@ -46,17 +45,22 @@ pub struct PairTotals {
 /// The contact of one listed pair: its force, or `None` when not touching (the
 /// history is then cleared).
 #[inline(always)]
+#[allow(clippy::too_many_arguments)]
 fn pair_contact<L: ContactLaw + ?Sized>(
     i: usize,
     j: usize,
     xi: &mut Vec3,
-    p: &ParticleStore,
+    pos: &[Vec3],
+    vel: &[Vec3],
+    omega: &[Vec3],
+    radius: &[Real],
+    mass: &[Real],
     law: &L,
     dt: Real,
     with_energy: bool,
 ) -> Option<PairOutput> {
-    let d = p.pos[i] - p.pos[j];
-    let reach = p.radius[i] + p.radius[j];
+    let d = pos[i] - pos[j];
+    let reach = radius[i] + radius[j];
     let dist2 = d.norm_squared();
     if dist2 >= reach * reach || dist2 == 0.0 {
         *xi = Vec3::zeros();
@@ -64,15 +68,15 @@ fn pair_contact<L: ContactLaw + ?Sized>(
     }
     let dist = dist2.sqrt();
     let normal = d / dist;
-    let (ri, rj) = (p.radius[i], p.radius[j]);
+    let (ri, rj) = (radius[i], radius[j]);
     // velocity of i's surface relative to j's at the contact point
-    let rel_vel = p.vel[i] - p.vel[j] - (p.omega[i] * ri + p.omega[j] * rj).cross(&normal);
+    let rel_vel = vel[i] - vel[j] - (omega[i] * ri + omega[j] * rj).cross(&normal);
     let k = ContactKinematics {
         overlap: reach - dist,
         normal,
         rel_vel,
         r_eff: effective(ri, rj),
-        m_eff: effective(p.mass[i], p.mass[j]),
+        m_eff: effective(mass[i], mass[j]),
     };
     let force = law.force(&k, xi, dt);
     Some(PairOutput {
@@ -87,15 +91,33 @@ fn pair_contact<L: ContactLaw + ?Sized>(
     })
 }
 
+/// Particles per block of the pair pass. Fixed, so that the order in which
+/// each particle's forces are summed, and so the result to the last bit, does
+/// not depend on the number of threads.
+pub const PAIR_BLOCK: usize = 2048;
+
+/// A pair force owed to a particle of another block.
+#[derive(Clone, Copy, Debug)]
+pub struct DeferredForce {
+    /// Index of the particle that receives it.
+    pub particle: u32,
+    /// Force on it [N].
+    pub force: Vec3,
+    /// n̂ × f of the pair [N].
+    pub arm: Vec3,
+}
+
 /// Gravity plus every listed pair's contact force and torque onto the particles.
+///
+/// Particles are split in fixed blocks of [`PAIR_BLOCK`] indices; pairs are
+/// sorted by their first particle, so each block owns a contiguous run of
+/// pairs. Blocks run in parallel and add each force onto both particles when
+/// both are theirs; a force owed to another block's particle is deferred and
+/// added afterwards, block by block. The additions happen in the same order
+/// for any number of threads.
 ///
 /// Generic over the law so that each law's pass is compiled with its force
 /// inlined; [`ContactLaw::pair_pass`] is the one dynamic call per step.
-///
-/// On one thread the forces are added straight onto both particles of each
-/// pair, in pair order. On several, each pair's force goes into its own slot
-/// of `out` and each particle then sums its pairs in pair order: the same
-/// additions in the same order, so both give bitwise the same result.
 pub fn pair_forces<L: ContactLaw + ?Sized>(
     list: &mut PairList,
     p: &mut ParticleStore,
@@ -103,78 +125,78 @@ pub fn pair_forces<L: ContactLaw + ?Sized>(
     dt: Real,
     gravity: Vec3,
     with_energy: bool,
-    out: &mut Vec<PairOutput>,
+    deferred: &mut Vec<Vec<DeferredForce>>,
 ) -> PairTotals {
-    let mut totals = PairTotals::default();
-    let mut tally = |o: &PairOutput| {
-        totals.contacts += 1;
-        totals.overlap_sum += o.overlap_fraction;
-        totals.overlap_max = totals.overlap_max.max(o.overlap_fraction);
-        totals.energy += o.energy;
-    };
-    if rayon::current_num_threads() == 1 {
-        for i in 0..p.len() {
-            p.force[i] = gravity * p.mass[i];
-            p.torque[i] = Vec3::zeros();
-        }
-        let (pairs, history) = list.pairs_and_history_mut();
-        for (&[a, b], xi) in pairs.iter().zip(history.iter_mut()) {
-            let (i, j) = (a as usize, b as usize);
-            if let Some(o) = pair_contact(i, j, xi, p, law, dt, with_energy) {
-                p.force[i] += o.force;
-                p.force[j] -= o.force;
-                p.torque[i] += o.arm;
-                p.torque[j] += o.arm;
-                tally(&o);
-            }
-        }
-        for i in 0..p.len() {
-            p.torque[i] = -p.torque[i] * p.radius[i];
-        }
-        return totals;
+    let n = p.len();
+    let n_blocks = n.div_ceil(PAIR_BLOCK).max(1);
+    deferred.resize_with(n_blocks, Vec::new);
+    let (pairs, history) = list.pairs_and_history_mut();
+    // each block's run of pairs (pairs are sorted by their first index)
+    let mut runs = Vec::with_capacity(n_blocks);
+    let mut rest: &mut [Vec3] = history;
+    let mut first = 0;
+    for blk in 0..n_blocks {
+        let end = pairs.partition_point(|pair| (pair[0] as usize) < (blk + 1) * PAIR_BLOCK);
+        let (mine, tail) = std::mem::take(&mut rest).split_at_mut(end - first);
+        runs.push((first, mine));
+        rest = tail;
+        first = end;
     }
-
-    out.resize(list.pairs.len(), PairOutput::default());
-    {
-        let (pairs, history) = list.pairs_and_history_mut();
-        let store = &*p;
-        pairs
-            .par_iter()
-            .zip(history.par_iter_mut())
-            .zip(out.par_iter_mut())
-            .with_min_len(MIN_TASK)
-            .for_each(|((&[a, b], xi), o)| {
-                *o = pair_contact(a as usize, b as usize, xi, store, law, dt, with_energy)
-                    .unwrap_or_default();
-            });
-    }
-    let (mass, radius) = (&p.mass, &p.radius);
-    let list = &*list;
-    p.force
-        .par_iter_mut()
-        .zip(p.torque.par_iter_mut())
+    let ParticleStore { pos, vel, omega, radius, mass, force, torque, .. } = p;
+    let store = (&*pos, &*vel, &*omega, &*radius, &*mass);
+    let block_totals: Vec<PairTotals> = force
+        .par_chunks_mut(PAIR_BLOCK)
+        .zip(torque.par_chunks_mut(PAIR_BLOCK))
+        .zip(runs.into_par_iter())
+        .zip(deferred.par_iter_mut())
         .enumerate()
-        .with_min_len(MIN_TASK)
-        .for_each(|(i, (f, t))| {
-            let mut force = gravity * mass[i];
-            let mut arm = Vec3::zeros();
-            for (k, is_b) in list.incident(i) {
-                let o = &out[k];
-                if o.overlap_fraction == 0.0 {
-                    continue; // not touching: skipped, as on one thread
-                }
-                if is_b {
-                    force -= o.force;
-                } else {
-                    force += o.force;
-                }
-                arm += o.arm;
+        .map(|(blk, (((f, t), (first, xis)), owed))| {
+            let (pos, vel, omega, radius, mass) = store;
+            let lo = blk * PAIR_BLOCK;
+            for (k, (fi, ti)) in f.iter_mut().zip(t.iter_mut()).enumerate() {
+                *fi = gravity * mass[lo + k];
+                *ti = Vec3::zeros();
             }
-            *f = force;
-            *t = -arm * radius[i];
-        });
-    for o in out.iter().filter(|o| o.overlap_fraction > 0.0) {
-        tally(o);
+            owed.clear();
+            let mut totals = PairTotals::default();
+            for (pair, xi) in pairs[first..first + xis.len()].iter().zip(xis.iter_mut()) {
+                let (i, j) = (pair[0] as usize, pair[1] as usize);
+                let Some(o) = pair_contact(i, j, xi, pos, vel, omega, radius, mass, law, dt, with_energy) else {
+                    continue;
+                };
+                f[i - lo] += o.force;
+                t[i - lo] += o.arm;
+                if (lo..lo + f.len()).contains(&j) {
+                    f[j - lo] -= o.force;
+                    t[j - lo] += o.arm;
+                } else {
+                    owed.push(DeferredForce { particle: j as u32, force: -o.force, arm: o.arm });
+                }
+                totals.contacts += 1;
+                totals.overlap_sum += o.overlap_fraction;
+                totals.overlap_max = totals.overlap_max.max(o.overlap_fraction);
+                totals.energy += o.energy;
+            }
+            totals
+        })
+        .collect();
+    for owed in deferred.iter() {
+        for d in owed {
+            force[d.particle as usize] += d.force;
+            torque[d.particle as usize] += d.arm;
+        }
+    }
+    torque
+        .par_iter_mut()
+        .zip(radius.par_iter())
+        .with_min_len(MIN_TASK)
+        .for_each(|(t, r)| *t = -*t * *r);
+    let mut totals = PairTotals::default();
+    for b in &block_totals {
+        totals.contacts += b.contacts;
+        totals.overlap_sum += b.overlap_sum;
+        totals.overlap_max = totals.overlap_max.max(b.overlap_max);
+        totals.energy += b.energy;
     }
     totals
 }
@@ -194,25 +216,35 @@ pub struct WallOutput {
     pub overlap_fraction: Real,
     /// Elastic energy in the contacts [J].
     pub energy: Real,
+    /// Sum of the wall forces on the particle [N].
+    force_total: Vec3,
+    /// Sum of their torques [N m].
+    torque_total: Vec3,
+    /// The particle's wall-contact springs after this step.
+    history: WallHistory,
 }
 
-/// The wall faces near each particle, listed when the pair list is built
-/// (CSR: particle i's faces are `faces[start[i]..start[i + 1]]`).
+/// The particles near a wall and their wall faces, listed when the pair list
+/// is built: a particle moves less than the skin until the next build, so
+/// no other particle can touch a wall, and no other face can be touched.
 #[derive(Clone, Debug, Default)]
 pub struct WallCandidates {
-    /// Start of each particle's run (length particles + 1).
+    /// Indices of the particles with faces near them.
+    pub active: Vec<u32>,
+    /// Start of each active particle's run of faces (length active + 1).
     pub start: Vec<u32>,
     /// Face indices.
     pub faces: Vec<u32>,
 }
 
 impl WallCandidates {
-    fn of(&self, i: usize) -> &[u32] {
-        &self.faces[self.start[i] as usize..self.start[i + 1] as usize]
+    fn of(&self, k: usize) -> &[u32] {
+        &self.faces[self.start[k] as usize..self.start[k + 1] as usize]
     }
 }
 
-/// Wall forces added onto each particle; records in `out` (one per particle).
+/// Wall forces added onto the particles near walls; records in `out` (one per
+/// entry of `candidates.active`).
 pub fn wall_forces<L: ContactLaw + ?Sized>(
     p: &mut ParticleStore,
     walls: &WallSet,
@@ -222,87 +254,73 @@ pub fn wall_forces<L: ContactLaw + ?Sized>(
     with_energy: bool,
     out: &mut Vec<WallOutput>,
 ) {
-    out.resize(p.len(), WallOutput::default());
-    let ParticleStore {
-        pos,
-        vel,
-        omega,
-        radius,
-        mass,
-        force,
-        torque,
-        wall_history,
-        ..
-    } = p;
-    let (pos, vel, omega, radius, mass) = (&*pos, &*vel, &*omega, &*radius, &*mass);
-    force
-        .par_iter_mut()
-        .zip(torque.par_iter_mut())
-        .zip(wall_history.par_iter_mut())
-        .zip(out.par_iter_mut())
-        .enumerate()
-        .with_min_len(MIN_TASK)
-        .for_each_init(Vec::new, |contacts, (i, (((f, t), hist), o))| {
-            let near = candidates.of(i);
-            // most particles are far from every wall: touch nothing
-            o.len = 0;
-            o.overlap_fraction = 0.0;
-            o.energy = 0.0;
-            if near.is_empty() && hist.len == 0 {
-                return;
-            }
-            face_interior_contacts(walls, near, &pos[i], radius[i], contacts);
-            if contacts.is_empty() && hist.len == 0 {
-                return;
-            }
-            let old = *hist;
-            let mut taken = [false; MAX_WALL_CONTACTS];
-            hist.len = 0;
-            for c in contacts.iter().take(MAX_WALL_CONTACTS) {
-                // the spring of the old contact whose normal is closest (within ~35°)
-                let mut xi = Vec3::zeros();
-                let mut best = 0.8;
-                let mut pick = None;
-                for (k, (n_old, used)) in old
-                    .normal
-                    .iter()
-                    .zip(&taken)
-                    .take(old.len as usize)
-                    .enumerate()
-                {
-                    let cos = n_old.dot(&c.normal);
-                    if !used && cos > best {
-                        best = cos;
-                        pick = Some(k);
+    out.resize(candidates.active.len(), WallOutput::default());
+    {
+        let store = &*p;
+        candidates
+            .active
+            .par_iter()
+            .zip(out.par_iter_mut())
+            .enumerate()
+            .with_min_len(64)
+            .for_each_init(Vec::new, |contacts, (k, (&i, o))| {
+                let i = i as usize;
+                let (pos, vel, omega, radius, mass) = (&store.pos, &store.vel, &store.omega, &store.radius, &store.mass);
+                face_interior_contacts(walls, candidates.of(k), &pos[i], radius[i], contacts);
+                let old = store.wall_history[i];
+                o.len = 0;
+                o.overlap_fraction = 0.0;
+                o.energy = 0.0;
+                o.force_total = Vec3::zeros();
+                o.torque_total = Vec3::zeros();
+                o.history.len = 0;
+                let mut taken = [false; MAX_WALL_CONTACTS];
+                for c in contacts.iter().take(MAX_WALL_CONTACTS) {
+                    // the spring of the old contact whose normal is closest (within ~35°)
+                    let mut xi = Vec3::zeros();
+                    let mut best = 0.8;
+                    let mut pick = None;
+                    for (m, (n_old, used)) in old.normal.iter().zip(&taken).take(old.len as usize).enumerate() {
+                        let cos = n_old.dot(&c.normal);
+                        if !used && cos > best {
+                            best = cos;
+                            pick = Some(m);
+                        }
+                    }
+                    if let Some(m) = pick {
+                        taken[m] = true;
+                        xi = old.xi[m];
+                    }
+                    let kin = ContactKinematics {
+                        overlap: c.overlap,
+                        normal: c.normal,
+                        rel_vel: vel[i] - omega[i].cross(&c.normal) * radius[i],
+                        r_eff: radius[i],
+                        m_eff: mass[i],
+                    };
+                    let fw = law.force(&kin, &mut xi, dt);
+                    o.force_total += fw;
+                    o.torque_total += (-c.normal * radius[i]).cross(&fw);
+                    let h = o.history.len as usize;
+                    o.history.normal[h] = c.normal;
+                    o.history.xi[h] = xi;
+                    o.history.len += 1;
+                    let m = o.len as usize;
+                    o.patch[m] = c.patch as u32;
+                    o.force[m] = fw;
+                    o.point[m] = c.point;
+                    o.len += 1;
+                    o.overlap_fraction = o.overlap_fraction.max(c.overlap / (2.0 * radius[i]));
+                    if with_energy {
+                        o.energy += law.elastic_energy(&kin, &xi);
                     }
                 }
-                if let Some(k) = pick {
-                    taken[k] = true;
-                    xi = old.xi[k];
-                }
-                let k = ContactKinematics {
-                    overlap: c.overlap,
-                    normal: c.normal,
-                    rel_vel: vel[i] - omega[i].cross(&c.normal) * radius[i],
-                    r_eff: radius[i],
-                    m_eff: mass[i],
-                };
-                let fw = law.force(&k, &mut xi, dt);
-                *f += fw;
-                *t += (-c.normal * radius[i]).cross(&fw);
-                let n = hist.len as usize;
-                hist.normal[n] = c.normal;
-                hist.xi[n] = xi;
-                hist.len += 1;
-                let m = o.len as usize;
-                o.patch[m] = c.patch as u32;
-                o.force[m] = fw;
-                o.point[m] = c.point;
-                o.len += 1;
-                o.overlap_fraction = o.overlap_fraction.max(c.overlap / (2.0 * radius[i]));
-                if with_energy {
-                    o.energy += law.elastic_energy(&k, &xi);
-                }
-            }
-        });
+            });
+    }
+    for (&i, o) in candidates.active.iter().zip(out.iter()) {
+        let i = i as usize;
+        p.force[i] += o.force_total;
+        p.torque[i] += o.torque_total;
+        p.wall_history[i] = o.history;
+    }
 }

@@ -8,7 +8,7 @@
 
 use crate::config::{ConfigError, ConfigErrorKind, DemProperties, DictSource, Injector};
 use crate::contact::{effective, select_contact_law, ContactLaw, ContactSide};
-use crate::forces::{PairOutput, WallCandidates, WallOutput};
+use crate::forces::{DeferredForce, WallCandidates, WallOutput};
 use crate::integrate;
 use crate::math::{Real, Vec3};
 use crate::neighbour::{CellGrid, PairList};
@@ -108,8 +108,8 @@ pub struct Scene {
     grid: CellGrid,
     /// Verlet list of pairs with their tangential history.
     pairs: PairList,
-    /// Force of each listed pair in the current step.
-    pair_out: Vec<PairOutput>,
+    /// Pair forces owed across blocks, per block (scratch of the pair pass).
+    pair_deferred: Vec<Vec<DeferredForce>>,
     /// Wall contacts of each particle in the current step.
     wall_out: Vec<WallOutput>,
     /// Wall faces near each particle, listed with the pair list.
@@ -268,7 +268,7 @@ impl Scene {
             bins: FaceBins::default(),
             grid: CellGrid::default(),
             pairs: PairList::default(),
-            pair_out: Vec::new(),
+            pair_deferred: Vec::new(),
             wall_out: Vec::new(),
             wall_candidates: WallCandidates::default(),
             pool: Arc::new(pool),
@@ -549,7 +549,7 @@ impl Scene {
             h,
             self.gravity,
             self.track_energy,
-            &mut self.pair_out,
+            &mut self.pair_deferred,
         );
         match self.wall_method {
             WallMethod::FaceInterior => self.wall_law.wall_pass(
@@ -604,18 +604,18 @@ impl Scene {
         // faces a particle can reach before the next rebuild (it moves < skin/2)
         let skin = self.pairs.skin();
         let c = &mut self.wall_candidates;
+        c.active.clear();
         c.start.clear();
         c.faces.clear();
         c.start.push(0);
         let mut near = Vec::new();
         for i in 0..p.len() {
-            near_faces(
-                &self.walls,
-                &self.bins,
-                &p.pos[i],
-                p.radius[i] + skin,
-                &mut near,
-            );
+            near_faces(&self.walls, &self.bins, &p.pos[i], p.radius[i] + skin, &mut near);
+            if near.is_empty() {
+                p.wall_history[i].len = 0; // no wall within reach: no contact to remember
+                continue;
+            }
+            c.active.push(i as u32);
             c.faces.extend_from_slice(&near);
             c.start.push(c.faces.len() as u32);
         }
@@ -741,7 +741,8 @@ impl Scene {
              pair contact       : {}\n    wall contact       : {} with {}\n    \
              wall patches       : {} ({} faces)\n    gravity            : ({} {} {}) m/s^2\n    \
              DEM time step      : {:e} s (shortest contact time {:e} s, {})\n    \
-             models off         : friction, rolling resistance, cohesion, gas phase",
+             neighbour list     : skin {:e} m, {} thread(s)\n    \
+             models off         : rolling resistance, cohesion, gas phase{}",
             self.src.file,
             p.len(), dmin, dmax, self.props.particles.density,
             self.pair_law.describe(),
@@ -749,6 +750,8 @@ impl Scene {
             self.walls.patch_names.join(" "), self.walls.faces.len(),
             self.gravity.x, self.gravity.y, self.gravity.z,
             self.dt, self.contact_time.0, self.contact_time.1,
+            self.pairs.skin(), self.pool.current_num_threads(),
+            if self.pair_law.has_friction() || self.wall_law.has_friction() { "" } else { ", friction" },
         )
     }
 }

@@ -44,8 +44,10 @@ pub struct SolutionSettings {
     /// Neighbour-list skin as a fraction of the largest diameter [-] (default 0.1).
     #[serde(default = "default_skin")]
     pub skin: f64,
-    /// Threads of the DEM (0: all cores, or RAYON_NUM_THREADS) (default 0).
-    #[serde(default)]
+    /// Threads of the DEM (0: all cores, or RAYON_NUM_THREADS) (default 1).
+    // NOTE: default 1: on the 2-core machines measured so far two threads were
+    // slower than one at 1e4-1e5 particles (see the DEM-core issue's note).
+    #[serde(default = "one")]
     pub threads: usize,
 }
 
@@ -55,6 +57,10 @@ fn default_impact_speed() -> f64 {
 
 fn default_skin() -> f64 {
     0.1
+}
+
+fn one() -> usize {
+    1
 }
 
 fn default_time_step_fraction() -> f64 {
@@ -68,7 +74,7 @@ impl Default for SolutionSettings {
             time_step_fraction: default_time_step_fraction(),
             impact_speed: default_impact_speed(),
             skin: default_skin(),
-            threads: 0,
+            threads: one(),
         }
     }
 }

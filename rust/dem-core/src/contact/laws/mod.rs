@@ -10,7 +10,7 @@ pub mod linear_spring_dashpot;
 
 use super::ContactKinematics;
 use crate::config::{ConfigError, ConfigErrorKind, DictSource};
-use crate::forces::{self, PairOutput, PairTotals, WallCandidates, WallOutput};
+use crate::forces::{self, DeferredForce, PairTotals, WallCandidates, WallOutput};
 use crate::math::{Real, Vec3};
 use crate::neighbour::PairList;
 use crate::particles::ParticleStore;
@@ -53,9 +53,9 @@ pub trait ContactLaw: Send + Sync + std::fmt::Debug {
         dt: Real,
         gravity: Vec3,
         with_energy: bool,
-        out: &mut Vec<PairOutput>,
+        deferred: &mut Vec<Vec<DeferredForce>>,
     ) -> PairTotals {
-        forces::pair_forces(list, p, self, dt, gravity, with_energy, out)
+        forces::pair_forces(list, p, self, dt, gravity, with_energy, deferred)
     }
 
     /// The wall pass of a step with this law (see [`crate::forces::wall_forces`]).
