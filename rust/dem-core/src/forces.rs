@@ -10,7 +10,7 @@ use crate::math::{Real, Vec3};
 use crate::neighbour::PairList;
 use crate::particles::store::{WallHistory, MAX_WALL_CONTACTS};
 use crate::particles::ParticleStore;
-use crate::wall::{face_interior_contacts, WallSet};
+use crate::wall::WallContact;
 use rayon::prelude::*;
 
 /// Smallest number of items a rayon task takes (keeps tiny scenes serial).
@@ -142,7 +142,16 @@ pub fn pair_forces<L: ContactLaw + ?Sized>(
         rest = tail;
         first = end;
     }
-    let ParticleStore { pos, vel, omega, radius, mass, force, torque, .. } = p;
+    let ParticleStore {
+        pos,
+        vel,
+        omega,
+        radius,
+        mass,
+        force,
+        torque,
+        ..
+    } = p;
     let store = (&*pos, &*vel, &*omega, &*radius, &*mass);
     let block_totals: Vec<PairTotals> = force
         .par_chunks_mut(PAIR_BLOCK)
@@ -161,7 +170,19 @@ pub fn pair_forces<L: ContactLaw + ?Sized>(
             let mut totals = PairTotals::default();
             for (pair, xi) in pairs[first..first + xis.len()].iter().zip(xis.iter_mut()) {
                 let (i, j) = (pair[0] as usize, pair[1] as usize);
-                let Some(o) = pair_contact(i, j, xi, pos, vel, omega, radius, mass, law, dt, with_energy) else {
+                let Some(o) = pair_contact(
+                    i,
+                    j,
+                    xi,
+                    pos,
+                    vel,
+                    omega,
+                    radius,
+                    mass,
+                    law,
+                    dt,
+                    with_energy,
+                ) else {
                     continue;
                 };
                 f[i - lo] += o.force;
@@ -170,7 +191,11 @@ pub fn pair_forces<L: ContactLaw + ?Sized>(
                     f[j - lo] -= o.force;
                     t[j - lo] += o.arm;
                 } else {
-                    owed.push(DeferredForce { particle: j as u32, force: -o.force, arm: o.arm });
+                    owed.push(DeferredForce {
+                        particle: j as u32,
+                        force: -o.force,
+                        arm: o.arm,
+                    });
                 }
                 totals.contacts += 1;
                 totals.overlap_sum += o.overlap_fraction;
@@ -243,11 +268,16 @@ impl WallCandidates {
     }
 }
 
+/// A wall contact detector: the contacts of a sphere (centre, radius) with
+/// the listed faces, into the vector (RIGID, or face interiors only).
+pub type WallDetector<'a> = &'a (dyn Fn(&[u32], &Vec3, Real, &mut Vec<WallContact>) + Sync);
+
 /// Wall forces added onto the particles near walls; records in `out` (one per
 /// entry of `candidates.active`).
+#[allow(clippy::too_many_arguments)]
 pub fn wall_forces<L: ContactLaw + ?Sized>(
     p: &mut ParticleStore,
-    walls: &WallSet,
+    detect: WallDetector<'_>,
     candidates: &WallCandidates,
     law: &L,
     dt: Real,
@@ -265,8 +295,14 @@ pub fn wall_forces<L: ContactLaw + ?Sized>(
             .with_min_len(64)
             .for_each_init(Vec::new, |contacts, (k, (&i, o))| {
                 let i = i as usize;
-                let (pos, vel, omega, radius, mass) = (&store.pos, &store.vel, &store.omega, &store.radius, &store.mass);
-                face_interior_contacts(walls, candidates.of(k), &pos[i], radius[i], contacts);
+                let (pos, vel, omega, radius, mass) = (
+                    &store.pos,
+                    &store.vel,
+                    &store.omega,
+                    &store.radius,
+                    &store.mass,
+                );
+                detect(candidates.of(k), &pos[i], radius[i], contacts);
                 let old = store.wall_history[i];
                 o.len = 0;
                 o.overlap_fraction = 0.0;
@@ -280,7 +316,13 @@ pub fn wall_forces<L: ContactLaw + ?Sized>(
                     let mut xi = Vec3::zeros();
                     let mut best = 0.8;
                     let mut pick = None;
-                    for (m, (n_old, used)) in old.normal.iter().zip(&taken).take(old.len as usize).enumerate() {
+                    for (m, (n_old, used)) in old
+                        .normal
+                        .iter()
+                        .zip(&taken)
+                        .take(old.len as usize)
+                        .enumerate()
+                    {
                         let cos = n_old.dot(&c.normal);
                         if !used && cos > best {
                             best = cos;

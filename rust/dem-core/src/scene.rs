@@ -14,7 +14,9 @@ use crate::math::{Real, Vec3};
 use crate::neighbour::{CellGrid, PairList};
 use crate::particles::injection::{fill_box, read_positions_file};
 use crate::particles::{InitialParticle, Origin, ParticleStore};
-use crate::wall::{find_face_interior_contacts, near_faces, FaceBins, WallSet};
+use crate::wall::{
+    face_interior_contacts, near_faces, FaceBins, RigidSurface, WallContact, WallSet,
+};
 use serde_json::Value;
 use std::fmt;
 use std::path::Path;
@@ -62,11 +64,34 @@ pub type WallSpring = (i64, Vec3, Vec3);
 /// How walls are detected.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum WallMethod {
-    /// Face interiors only (exact inside concave boundaries).
+    /// Face interiors only (exact inside concave boundaries; misses convex
+    /// edges and vertices): the naive baseline.
     FaceInterior,
+    /// RIGID: faces, edges and vertices, contacts at the local minima of the
+    /// distance to the wall surface (see `wall::rigid`).
+    Rigid,
 }
 
-const WALL_METHODS: &[(&str, WallMethod)] = &[("faceInterior", WallMethod::FaceInterior)];
+const WALL_METHODS: &[(&str, WallMethod)] = &[
+    ("faceInterior", WallMethod::FaceInterior),
+    ("rigid", WallMethod::Rigid),
+];
+
+/// Contacts of a sphere with the listed wall faces: RIGID when its surface
+/// is given, face interiors otherwise.
+fn detect_wall_contacts(
+    walls: &WallSet,
+    rigid: Option<&RigidSurface>,
+    faces: &[u32],
+    centre: &Vec3,
+    radius: Real,
+    out: &mut Vec<WallContact>,
+) {
+    match rigid {
+        Some(surface) => surface.contacts(walls, faces, centre, radius, out),
+        None => face_interior_contacts(walls, faces, centre, radius, out),
+    }
+}
 
 /// Counts from the last evolve call.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -104,6 +129,8 @@ pub struct Scene {
     walls: WallSet,
     /// Broad phase for walls.
     bins: FaceBins,
+    /// The wall surface with its edge and vertex adjacency (method rigid).
+    rigid: Option<RigidSurface>,
     /// Broad phase for pairs.
     grid: CellGrid,
     /// Verlet list of pairs with their tangential history.
@@ -241,7 +268,7 @@ impl Scene {
             &src,
         )?;
         let wall_method = match props.walls.tree.get("method") {
-            None => WallMethod::FaceInterior,
+            None => WallMethod::Rigid,
             Some(Value::String(name)) => WALL_METHODS
                 .iter()
                 .find(|(n, _)| n == name)
@@ -266,6 +293,7 @@ impl Scene {
             wall_method,
             walls: WallSet::default(),
             bins: FaceBins::default(),
+            rigid: None,
             grid: CellGrid::default(),
             pairs: PairList::default(),
             pair_deferred: Vec::new(),
@@ -384,6 +412,9 @@ impl Scene {
                 "the mesh has no wall patch: rigidDemFoam needs at least one boundary patch of type wall".into(),
             ));
         }
+        if self.wall_method == WallMethod::Rigid {
+            self.rigid = Some(RigidSurface::build(&self.walls));
+        }
         self.check_initial_overlaps()?;
         self.choose_time_step()?;
         let bin_size = 2.0 * self.particles.max_radius();
@@ -424,12 +455,14 @@ impl Scene {
         let mut scratch = Vec::new();
         let mut contacts = Vec::new();
         for i in 0..p.len() {
-            find_face_interior_contacts(
+            let reach = Vec3::repeat(p.radius[i]);
+            bins.candidates(&(p.pos[i] - reach), &(p.pos[i] + reach), &mut scratch);
+            detect_wall_contacts(
                 &self.walls,
-                &bins,
+                self.rigid.as_ref(),
+                &scratch,
                 &p.pos[i],
                 p.radius[i],
-                &mut scratch,
                 &mut contacts,
             );
             if let Some(c) = contacts
@@ -551,16 +584,18 @@ impl Scene {
             self.track_energy,
             &mut self.pair_deferred,
         );
-        match self.wall_method {
-            WallMethod::FaceInterior => self.wall_law.wall_pass(
-                p,
-                &self.walls,
-                &self.wall_candidates,
-                h,
-                self.track_energy,
-                &mut self.wall_out,
-            ),
-        }
+        let (walls, rigid) = (&self.walls, self.rigid.as_ref());
+        let detect = |faces: &[u32], c: &Vec3, r: Real, out: &mut Vec<WallContact>| {
+            detect_wall_contacts(walls, rigid, faces, c, r, out)
+        };
+        self.wall_law.wall_pass(
+            p,
+            &detect,
+            &self.wall_candidates,
+            h,
+            self.track_energy,
+            &mut self.wall_out,
+        );
         // totals, serially in index order
         let mut stats = StepStats {
             steps: self.stats.steps,
@@ -610,7 +645,13 @@ impl Scene {
         c.start.push(0);
         let mut near = Vec::new();
         for i in 0..p.len() {
-            near_faces(&self.walls, &self.bins, &p.pos[i], p.radius[i] + skin, &mut near);
+            near_faces(
+                &self.walls,
+                &self.bins,
+                &p.pos[i],
+                p.radius[i] + skin,
+                &mut near,
+            );
             if near.is_empty() {
                 p.wall_history[i].len = 0; // no wall within reach: no contact to remember
                 continue;

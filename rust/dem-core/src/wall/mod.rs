@@ -1,10 +1,12 @@
 //! Walls: the mesh's wall patches as polygon faces, and sphere–wall contact.
 
 pub mod face_bins;
+pub mod rigid;
 pub mod wall_contact;
 pub mod wall_set;
 
 pub use face_bins::FaceBins;
+pub use rigid::RigidSurface;
 pub use wall_contact::{
     face_interior_contacts, find_face_interior_contacts, near_faces, WallContact,
 };

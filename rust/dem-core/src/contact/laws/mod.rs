@@ -10,11 +10,10 @@ pub mod linear_spring_dashpot;
 
 use super::ContactKinematics;
 use crate::config::{ConfigError, ConfigErrorKind, DictSource};
-use crate::forces::{self, DeferredForce, PairTotals, WallCandidates, WallOutput};
+use crate::forces::{self, DeferredForce, PairTotals, WallCandidates, WallDetector, WallOutput};
 use crate::math::{Real, Vec3};
 use crate::neighbour::PairList;
 use crate::particles::ParticleStore;
-use crate::wall::WallSet;
 use serde_json::Value;
 
 /// Whether a law acts between two particles or between a particle and a wall.
@@ -63,13 +62,13 @@ pub trait ContactLaw: Send + Sync + std::fmt::Debug {
     fn wall_pass(
         &self,
         p: &mut ParticleStore,
-        walls: &WallSet,
+        detect: WallDetector<'_>,
         candidates: &WallCandidates,
         dt: Real,
         with_energy: bool,
         out: &mut Vec<WallOutput>,
     ) {
-        forces::wall_forces(p, walls, candidates, self, dt, with_energy, out)
+        forces::wall_forces(p, detect, candidates, self, dt, with_energy, out)
     }
 }
 

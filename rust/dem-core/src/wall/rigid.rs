@@ -1,0 +1,474 @@
+//! RIGID: exact contact of a sphere with an arbitrary wall surface.
+//!
+//! The wall surface is the union of the wall faces, each split into its fan of
+//! triangles about the face centre (as in [`WallFace::triangles`]). For a
+//! sphere of centre c and radius R, every triangle within reach gives its
+//! closest point p and the feature p lies on (interior, edge or vertex). A
+//! candidate is a contact only if it is a local minimum of the distance from
+//! c to the whole surface, i.e. no direction along the surface from p leads
+//! closer to c:
+//! - interior of a triangle: always;
+//! - on an edge: (c − p) · t ≤ 0 for the in-plane direction t (perpendicular
+//!   to the edge, pointing into the triangle) of every triangle sharing it;
+//! - at a vertex: (c − p) · e ≤ 0 for every edge direction e leaving it.
+//! Candidates whose points coincide (within 1e-6 R) are one contact. So a
+//! tessellated plane gives one contact wherever the sphere sits, a convex edge
+//! or vertex one contact with the normal along c − p, a concave valley or
+//! corner one per face, and nothing is counted twice.
+//! Overlap δ = R − |c − p|, normal (c − p)/|c − p|.
+
+use super::wall_contact::WallContact;
+use super::wall_set::{WallFace, WallSet};
+use crate::math::{Real, Vec3};
+use std::collections::HashMap;
+
+/// Where on a triangle its closest point lies.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Feature {
+    /// Interior of the triangle.
+    Face,
+    /// On edge k (from vertex k to vertex k+1 mod 3).
+    Edge(u8),
+    /// At vertex k.
+    Vertex(u8),
+}
+
+/// Closest point of triangle (a, b, c) to `x`, and its feature (Voronoi regions,
+/// after Ericson, Real-Time Collision Detection, §5.1.5).
+pub fn closest_point_on_triangle(x: &Vec3, a: &Vec3, b: &Vec3, c: &Vec3) -> (Vec3, Feature) {
+    let ab = b - a;
+    let ac = c - a;
+    let ap = x - a;
+    let d1 = ab.dot(&ap);
+    let d2 = ac.dot(&ap);
+    if d1 <= 0.0 && d2 <= 0.0 {
+        return (*a, Feature::Vertex(0));
+    }
+    let bp = x - b;
+    let d3 = ab.dot(&bp);
+    let d4 = ac.dot(&bp);
+    if d3 >= 0.0 && d4 <= d3 {
+        return (*b, Feature::Vertex(1));
+    }
+    let vc = d1 * d4 - d3 * d2;
+    if vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0 {
+        let v = d1 / (d1 - d3);
+        return (a + ab * v, Feature::Edge(0));
+    }
+    let cp = x - c;
+    let d5 = ab.dot(&cp);
+    let d6 = ac.dot(&cp);
+    if d6 >= 0.0 && d5 <= d6 {
+        return (*c, Feature::Vertex(2));
+    }
+    let vb = d5 * d2 - d1 * d6;
+    if vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0 {
+        let w = d2 / (d2 - d6);
+        return (a + ac * w, Feature::Edge(2));
+    }
+    let va = d3 * d6 - d5 * d4;
+    if va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0 {
+        let w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+        return (b + (c - b) * w, Feature::Edge(1));
+    }
+    let denom = 1.0 / (va + vb + vc);
+    let v = vb * denom;
+    let w = vc * denom;
+    (a + ab * v + ac * w, Feature::Face)
+}
+
+/// The wall surface as triangles with shared vertices, and its adjacency.
+#[derive(Clone, Debug, Default)]
+pub struct RigidSurface {
+    /// Vertex positions [m]: mesh points first, then face centres.
+    vertices: Vec<Vec3>,
+    /// Vertex indices of each triangle (the fan of its polygon face).
+    triangles: Vec<[u32; 3]>,
+    /// Polygon face of each triangle.
+    face_of: Vec<u32>,
+    /// First triangle of each polygon face (length faces + 1).
+    face_start: Vec<u32>,
+    /// Triangles sharing each edge (keyed by the sorted vertex pair).
+    edge_triangles: HashMap<(u32, u32), Vec<u32>>,
+    /// Vertices joined to each vertex by an edge (CSR).
+    neighbour_start: Vec<u32>,
+    neighbours: Vec<u32>,
+}
+
+impl RigidSurface {
+    /// Build from the wall faces. Coincident points of different faces are
+    /// merged (to 1e-9 of the surface's extent) so that faces of different
+    /// patches share their edges.
+    pub fn build(walls: &WallSet) -> Self {
+        let mut s = Self::default();
+        let (lo, hi) = walls.faces.iter().fold(
+            (
+                Vec3::repeat(Real::INFINITY),
+                Vec3::repeat(Real::NEG_INFINITY),
+            ),
+            |(lo, hi), f| (lo.inf(&f.bb_min), hi.sup(&f.bb_max)),
+        );
+        let tol = 1e-9 * (hi - lo).norm().max(Real::MIN_POSITIVE);
+        let mut index: HashMap<[i64; 3], u32> = HashMap::new();
+        let mut vertex = |p: Vec3, s: &mut Self| -> u32 {
+            let key = [
+                (p.x / tol).round() as i64,
+                (p.y / tol).round() as i64,
+                (p.z / tol).round() as i64,
+            ];
+            *index.entry(key).or_insert_with(|| {
+                s.vertices.push(p);
+                (s.vertices.len() - 1) as u32
+            })
+        };
+        s.face_start.push(0);
+        for (fi, face) in walls.faces.iter().enumerate() {
+            let ids: Vec<u32> = face.vertices.iter().map(|v| vertex(*v, &mut s)).collect();
+            if ids.len() == 3 {
+                s.triangles.push([ids[0], ids[1], ids[2]]);
+                s.face_of.push(fi as u32);
+            } else {
+                let centre = vertex(face.centre, &mut s);
+                for k in 0..ids.len() {
+                    s.triangles.push([centre, ids[k], ids[(k + 1) % ids.len()]]);
+                    s.face_of.push(fi as u32);
+                }
+            }
+            s.face_start.push(s.triangles.len() as u32);
+        }
+        let mut links: Vec<(u32, u32)> = Vec::new();
+        for (t, tri) in s.triangles.iter().enumerate() {
+            for k in 0..3 {
+                let (u, w) = (tri[k], tri[(k + 1) % 3]);
+                s.edge_triangles
+                    .entry((u.min(w), u.max(w)))
+                    .or_default()
+                    .push(t as u32);
+                links.push((u, w));
+                links.push((w, u));
+            }
+        }
+        links.sort_unstable();
+        links.dedup();
+        s.neighbour_start = vec![0; s.vertices.len() + 1];
+        for &(u, _) in &links {
+            s.neighbour_start[u as usize + 1] += 1;
+        }
+        for v in 0..s.vertices.len() {
+            s.neighbour_start[v + 1] += s.neighbour_start[v];
+        }
+        s.neighbours = links.iter().map(|&(_, w)| w).collect();
+        s
+    }
+
+    fn corner(&self, t: usize, k: usize) -> Vec3 {
+        self.vertices[self.triangles[t][k] as usize]
+    }
+
+    /// Whether no direction along the surface from `p` (on edge (u, w))
+    /// leads closer to `x`.
+    fn edge_is_minimum(&self, x: &Vec3, p: &Vec3, u: u32, w: u32, tol: Real) -> bool {
+        let (pu, pw) = (self.vertices[u as usize], self.vertices[w as usize]);
+        let along = pw - pu;
+        for &t in self
+            .edge_triangles
+            .get(&(u.min(w), u.max(w)))
+            .map_or(&[][..], |v| &v[..])
+        {
+            let tri = self.triangles[t as usize];
+            let third = tri.iter().copied().find(|&v| v != u && v != w).unwrap_or(u);
+            let q = self.vertices[third as usize] - pu;
+            // in-plane direction from the edge into triangle t
+            let into = q - along * (q.dot(&along) / along.norm_squared());
+            let Some(into) = into.try_normalize(0.0) else {
+                continue;
+            };
+            if (x - p).dot(&into) > tol {
+                return false;
+            }
+        }
+        true
+    }
+
+    /// Whether no edge leaving vertex `v` leads closer to `x`.
+    fn vertex_is_minimum(&self, x: &Vec3, v: u32, tol: Real) -> bool {
+        let pv = self.vertices[v as usize];
+        let (s, e) = (
+            self.neighbour_start[v as usize] as usize,
+            self.neighbour_start[v as usize + 1] as usize,
+        );
+        self.neighbours[s..e].iter().all(|&u| {
+            match (self.vertices[u as usize] - pv).try_normalize(0.0) {
+                Some(dir) => (x - pv).dot(&dir) <= tol,
+                None => true,
+            }
+        })
+    }
+
+    /// RIGID contacts of the sphere (`centre`, `radius`) with the triangles of
+    /// the listed polygon `faces`, into `out` (cleared first).
+    pub fn contacts(
+        &self,
+        walls: &WallSet,
+        faces: &[u32],
+        centre: &Vec3,
+        radius: Real,
+        out: &mut Vec<WallContact>,
+    ) {
+        out.clear();
+        let tol = 1e-9 * radius;
+        for &fi in faces {
+            let face: &WallFace = &walls.faces[fi as usize];
+            for t in
+                self.face_start[fi as usize] as usize..self.face_start[fi as usize + 1] as usize
+            {
+                let (a, b, c) = (self.corner(t, 0), self.corner(t, 1), self.corner(t, 2));
+                let (p, feature) = closest_point_on_triangle(centre, &a, &b, &c);
+                let gap = centre - p;
+                let dist2 = gap.norm_squared();
+                if dist2 >= radius * radius || dist2 == 0.0 {
+                    continue;
+                }
+                let tri = self.triangles[t];
+                let minimum = match feature {
+                    Feature::Face => true,
+                    Feature::Edge(k) => self.edge_is_minimum(
+                        centre,
+                        &p,
+                        tri[k as usize],
+                        tri[(k as usize + 1) % 3],
+                        tol,
+                    ),
+                    Feature::Vertex(k) => self.vertex_is_minimum(centre, tri[k as usize], tol),
+                };
+                // NOTE: a centre behind the wall (on the outer side of this
+                // triangle) is not pushed further out.
+                let n_out = (b - a).cross(&(c - a));
+                if !minimum || gap.dot(&n_out) > 0.0 {
+                    continue;
+                }
+                let dist = dist2.sqrt();
+                let contact = WallContact {
+                    face: fi,
+                    patch: face.patch,
+                    point: p,
+                    normal: gap / dist,
+                    overlap: radius - dist,
+                };
+                let merge2 = (1e-6 * radius).powi(2);
+                if !out.iter().any(|k| (k.point - p).norm_squared() <= merge2) {
+                    out.push(contact);
+                }
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::wall::{face_interior_contacts, wall_contact::WallContact};
+
+    fn patch(w: &mut WallSet, name: &str, pts: &[[Real; 3]], faces: &[&[i32]]) {
+        let flat: Vec<Real> = pts.iter().flatten().copied().collect();
+        let mut offsets = vec![0];
+        let mut labels = Vec::new();
+        for f in faces {
+            labels.extend_from_slice(f);
+            offsets.push(labels.len() as i32);
+        }
+        w.add_patch(name, &flat, &offsets, &labels)
+            .expect("valid patch");
+    }
+
+    fn all_faces(w: &WallSet) -> Vec<u32> {
+        (0..w.faces.len() as u32).collect()
+    }
+
+    fn rigid(w: &WallSet, c: Vec3, r: Real) -> Vec<WallContact> {
+        let s = RigidSurface::build(w);
+        let mut out = Vec::new();
+        s.contacts(w, &all_faces(w), &c, r, &mut out);
+        out
+    }
+
+    /// The plane z = 0 meshed as triangles, quads and an irregular pentagon
+    /// (domain above): one contact wherever the sphere sits, normal +z.
+    fn mixed_plane() -> WallSet {
+        let mut w = WallSet::default();
+        // vertices seen from above, faces ordered clockwise (outward normal −z)
+        let pts = [
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [2.0, 0.0, 0.0],
+            [0.0, 1.0, 0.0],
+            [1.0, 1.0, 0.0],
+            [2.0, 1.0, 0.0],
+            [0.0, 2.0, 0.0],
+            [1.3, 2.0, 0.0],
+            [2.0, 2.0, 0.0],
+            [0.6, 1.5, 0.0],
+        ];
+        patch(
+            &mut w,
+            "floor",
+            &pts,
+            &[
+                &[0, 3, 4, 1],
+                &[1, 4, 5],
+                &[1, 5, 2],
+                &[3, 6, 9],
+                &[6, 7, 9],
+                &[3, 9, 7, 8, 4],
+                &[4, 8, 5],
+            ],
+        );
+        w
+    }
+
+    #[test]
+    fn tessellated_plane_gives_one_contact_everywhere() {
+        let w = mixed_plane();
+        for f in &w.faces {
+            assert!(
+                (f.normal - Vec3::new(0.0, 0.0, -1.0)).norm() < 1e-12,
+                "{:?}",
+                f.normal
+            );
+        }
+        // face interiors, shared edges, shared vertices, face centres
+        for (x, y) in [
+            (0.5, 0.5),
+            (1.0, 0.5),
+            (1.0, 1.0),
+            (1.5, 1.0),
+            (0.6, 1.5),
+            (1.3, 1.8),
+            (1.7, 0.3),
+            (0.0, 1.0),
+        ] {
+            let out = rigid(&w, Vec3::new(x, y, 0.08), 0.1);
+            assert_eq!(out.len(), 1, "at ({x}, {y}): {out:?}");
+            assert!((out[0].overlap - 0.02).abs() < 1e-12);
+            assert!((out[0].normal - Vec3::z()).norm() < 1e-12);
+        }
+    }
+
+    /// A ridge: faces z = 0 (x < 0) and x = 0 (z < 0) meeting at a convex edge
+    /// along y; the domain is the outside (x > 0 or z > 0 quadrants' union).
+    fn ridge() -> WallSet {
+        let mut w = WallSet::default();
+        let pts = [
+            [-1.0, 0.0, 0.0],
+            [-1.0, 1.0, 0.0],
+            [0.0, 1.0, 0.0],
+            [0.0, 0.0, 0.0],
+            [0.0, 1.0, -1.0],
+            [0.0, 0.0, -1.0],
+        ];
+        // top face (normal out of domain is −z), side face (normal −x)
+        patch(&mut w, "step", &pts, &[&[0, 1, 2, 3], &[3, 2, 4, 5]]);
+        w
+    }
+
+    #[test]
+    fn convex_edge_gives_one_contact_along_the_feature() {
+        let w = ridge();
+        assert!((w.faces[0].normal - Vec3::new(0.0, 0.0, -1.0)).norm() < 1e-12);
+        assert!((w.faces[1].normal - Vec3::new(-1.0, 0.0, 0.0)).norm() < 1e-12);
+        let s = 0.07 / 2.0_f64.sqrt();
+        let c = Vec3::new(s, 0.5, s);
+        let out = rigid(&w, c, 0.1);
+        assert_eq!(out.len(), 1, "{out:?}");
+        let n = Vec3::new(1.0, 0.0, 1.0).normalize();
+        assert!((out[0].normal - n).norm() < 1e-12);
+        assert!((out[0].overlap - 0.03).abs() < 1e-12);
+        // face interiors alone miss it: the sphere would sink into the edge
+        let bins = crate::wall::FaceBins::build(&w.faces, 0.5);
+        let mut scratch = Vec::new();
+        let mut naive = Vec::new();
+        bins.candidates(
+            &(c - Vec3::repeat(0.1)),
+            &(c + Vec3::repeat(0.1)),
+            &mut scratch,
+        );
+        face_interior_contacts(&w, &scratch, &c, 0.1, &mut naive);
+        assert!(naive.is_empty(), "{naive:?}");
+        // on the top face, past the edge: the face contact only
+        let out = rigid(&w, Vec3::new(-0.2, 0.5, 0.09), 0.1);
+        assert_eq!(out.len(), 1);
+        assert!((out[0].normal - Vec3::z()).norm() < 1e-12);
+    }
+
+    #[test]
+    fn convex_vertex_gives_one_contact() {
+        // the corner x, y, z <= 0 of a solid block: three faces, domain outside
+        let mut w = WallSet::default();
+        let pts = [
+            [0.0, 0.0, 0.0],
+            [-1.0, 0.0, 0.0],
+            [-1.0, -1.0, 0.0],
+            [0.0, -1.0, 0.0],
+            [0.0, 0.0, -1.0],
+            [0.0, -1.0, -1.0],
+            [-1.0, 0.0, -1.0],
+        ];
+        patch(
+            &mut w,
+            "block",
+            &pts,
+            &[&[0, 3, 2, 1], &[0, 4, 5, 3], &[0, 1, 6, 4]],
+        );
+        for f in &w.faces {
+            assert!(f.normal.dot(&Vec3::repeat(1.0)) < 0.0, "{:?}", f.normal);
+        }
+        let c = Vec3::repeat(0.05 / 3.0_f64.sqrt());
+        let out = rigid(&w, c, 0.1);
+        assert_eq!(out.len(), 1, "{out:?}");
+        assert!((out[0].normal - Vec3::repeat(1.0).normalize()).norm() < 1e-12);
+        assert!((out[0].overlap - 0.05).abs() < 1e-12);
+    }
+
+    #[test]
+    fn v_groove_and_concave_corner_give_one_contact_per_face() {
+        // V-groove: planes through the y axis at 30° to the horizontal, domain above
+        let a = 30.0_f64.to_radians();
+        let (ca, sa) = (a.cos(), a.sin());
+        let mut w = WallSet::default();
+        let pts = [
+            [0.0, 0.0, 0.0],
+            [0.0, 1.0, 0.0],
+            [-ca, 1.0, sa],
+            [-ca, 0.0, sa],
+            [ca, 1.0, sa],
+            [ca, 0.0, sa],
+        ];
+        patch(&mut w, "groove", &pts, &[&[0, 3, 2, 1], &[0, 1, 4, 5]]);
+        let r = 0.1;
+        let c = Vec3::new(0.0, 0.5, 0.099 / ca);
+        let out = rigid(&w, c, r);
+        assert_eq!(out.len(), 2, "{out:?}");
+        for k in &out {
+            assert!((k.overlap - 0.001).abs() < 1e-9, "{k:?}");
+        }
+        // corner of a box (x, y, z >= 0): three faces
+        let mut w = WallSet::default();
+        let pts = [
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [1.0, 1.0, 0.0],
+            [0.0, 1.0, 0.0],
+            [0.0, 0.0, 1.0],
+            [0.0, 1.0, 1.0],
+            [1.0, 0.0, 1.0],
+        ];
+        patch(
+            &mut w,
+            "box",
+            &pts,
+            &[&[0, 3, 2, 1], &[0, 4, 5, 3], &[0, 1, 6, 4]],
+        );
+        let out = rigid(&w, Vec3::repeat(0.09), 0.1);
+        assert_eq!(out.len(), 3, "{out:?}");
+    }
+}

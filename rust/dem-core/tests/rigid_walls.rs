@@ -1,0 +1,241 @@
+//! RIGID through the whole engine: walls of several faces behave as the
+//! smooth surfaces they tessellate, convex edges are felt, grooves share the
+//! load as statics says.
+
+mod common;
+use common::*;
+use dem_core::math::{Real, Vec3};
+use dem_core::{DictSource, Scene};
+use serde_json::Value;
+
+/// Linear law with friction, walls detected by `method`.
+fn settings(method: &str, friction: Real, restitution: Real, dt: Real) -> Value {
+    let mut s = linear_settings(1.0e4, restitution, 0.05);
+    s["solution"]["timeStep"] = dt.into();
+    s["collision"]["linearSpringDashpotCoeffs"]["friction"] = friction.into();
+    s["walls"]["linearSpringDashpotCoeffs"]["friction"] = friction.into();
+    s["walls"]["method"] = method.into();
+    s
+}
+
+fn scene(settings: &Value, patches: &[(&str, Vec<[Real; 3]>, Vec<Vec<i32>>)]) -> Scene {
+    let mut s = Scene::from_tree(settings, DictSource::unnamed("test")).expect("valid");
+    for (name, pts, faces) in patches {
+        let flat: Vec<Real> = pts.iter().flatten().copied().collect();
+        let mut offsets = vec![0];
+        let mut labels = Vec::new();
+        for f in faces {
+            labels.extend_from_slice(f);
+            offsets.push(labels.len() as i32);
+        }
+        s.add_wall_patch(name, &flat, &offsets, &labels)
+            .expect("valid patch");
+    }
+    s.set_gravity(Vec3::new(0.0, 0.0, -9.81));
+    s
+}
+
+/// The floor z = 0 over [0, 0.1]^2 as one quad, or as an n x n grid whose
+/// cells are alternately quads, two triangles, and a pentagon with a split
+/// edge (unstructured-looking, all in the plane). Domain above.
+fn floor(n: usize) -> (&'static str, Vec<[Real; 3]>, Vec<Vec<i32>>) {
+    let l = 0.1;
+    if n == 1 {
+        return (
+            "floor",
+            vec![[0.0, 0.0, 0.0], [0.0, l, 0.0], [l, l, 0.0], [l, 0.0, 0.0]],
+            vec![vec![0, 1, 2, 3]],
+        );
+    }
+    let h = l / n as Real;
+    let mut pts = Vec::new();
+    for j in 0..=n {
+        for i in 0..=n {
+            // a small in-plane jitter of interior points keeps the mesh irregular
+            let (mut x, mut y) = (i as Real * h, j as Real * h);
+            if i > 0 && i < n && j > 0 && j < n {
+                x += 0.2 * h * ((i * 7 + j * 3) % 5) as Real / 5.0;
+                y += 0.2 * h * ((i * 3 + j * 11) % 5) as Real / 5.0;
+            }
+            pts.push([x, y, 0.0]);
+        }
+    }
+    let id = |i: usize, j: usize| (i + (n + 1) * j) as i32;
+    let mut faces = Vec::new();
+    for j in 0..n {
+        for i in 0..n {
+            let (a, b, c, d) = (id(i, j), id(i, j + 1), id(i + 1, j + 1), id(i + 1, j));
+            match (i + 2 * j) % 3 {
+                0 => faces.push(vec![a, b, c, d]),
+                1 => {
+                    faces.push(vec![a, b, c]);
+                    faces.push(vec![a, c, d]);
+                }
+                _ => {
+                    // the cell's right edge split by its midpoint: a pentagon
+                    let (p, q) = (pts[c as usize], pts[d as usize]);
+                    pts.push([(p[0] + q[0]) / 2.0, (p[1] + q[1]) / 2.0, 0.0]);
+                    let m = (pts.len() - 1) as i32;
+                    faces.push(vec![a, b, c, m, d]);
+                }
+            }
+        }
+    }
+    ("floor", pts, faces)
+}
+
+/// A sphere sliding and rolling (with friction) across a floor: its
+/// trajectory on an unstructured tessellation is the one-quad trajectory.
+#[test]
+fn rolling_across_a_tessellated_plane_is_the_single_plane_trajectory() {
+    let (r, dt) = (0.002, 2e-6);
+    let run = |n: usize| {
+        let mut s = scene(&settings("rigid", 0.4, 0.5, dt), &[floor(n)]);
+        let m = sphere_mass(r, 2500.0);
+        let z0 = r - m * 9.81 / 1.0e4; // at static overlap
+        add(
+            &mut s,
+            0,
+            Vec3::new(0.01, 0.013, z0),
+            2.0 * r,
+            Vec3::new(0.3, 0.17, 0.0),
+            Vec3::new(0.0, 0.0, 0.0),
+        );
+        s.finalise().expect("valid");
+        let mut path = Vec::new();
+        for _ in 0..1000 {
+            s.evolve(100.0 * dt).expect("runs");
+            assert_eq!(s.stats().wall_contacts, 1, "exactly one contact");
+            path.push((s.particles.pos[0], s.particles.omega[0]));
+        }
+        path
+    };
+    let smooth = run(1);
+    let meshed = run(12);
+    let mut worst: Real = 0.0;
+    for ((a, wa), (b, wb)) in smooth.iter().zip(&meshed) {
+        worst = worst
+            .max((a - b).norm() / r)
+            .max((wa - wb).norm() * r / 0.3);
+    }
+    let travelled = (smooth.last().expect("ran").0 - smooth[0].0).norm();
+    println!("travelled {travelled:.4} m over the meshed floor; largest deviation {worst:.2e} R");
+    assert!(travelled > 0.04, "the sphere must cross many faces");
+    assert!(worst < 1e-9, "deviation {worst:e} R");
+}
+
+/// A sphere at rest in a V-groove whose walls are inclined at alpha: each wall
+/// carries N = m g / (2 cos alpha).
+#[test]
+fn v_groove_carries_the_static_load() {
+    for alpha_deg in [20.0_f64, 30.0, 45.0] {
+        let a = alpha_deg.to_radians();
+        let (ca, sa) = (a.cos(), a.sin());
+        let left = (
+            "left",
+            vec![
+                [0.0, -1.0, 0.0],
+                [-ca, -1.0, sa],
+                [-ca, 1.0, sa],
+                [0.0, 1.0, 0.0],
+            ],
+            vec![vec![0, 1, 2, 3]],
+        );
+        let right = (
+            "right",
+            vec![
+                [0.0, -1.0, 0.0],
+                [0.0, 1.0, 0.0],
+                [ca, 1.0, sa],
+                [ca, -1.0, sa],
+            ],
+            vec![vec![0, 1, 2, 3]],
+        );
+        let r = 0.002;
+        let mut s = scene(&settings("rigid", 0.0, 0.3, 2e-6), &[left, right]);
+        add(
+            &mut s,
+            0,
+            Vec3::new(0.0, 0.0, r / ca + 1e-5),
+            2.0 * r,
+            Vec3::zeros(),
+            Vec3::zeros(),
+        );
+        s.finalise().expect("valid");
+        for _ in 0..200 {
+            s.evolve(1e-3).expect("runs");
+        }
+        let m = sphere_mass(r, 2500.0);
+        let expected = m * 9.81 / (2.0 * ca);
+        let loads = s.patch_loads();
+        assert_eq!(s.stats().wall_contacts, 2);
+        for (k, name) in ["left", "right"].iter().enumerate() {
+            let f = Vec3::new(loads[6 * k], loads[6 * k + 1], loads[6 * k + 2]).norm();
+            println!(
+                "alpha {alpha_deg}: {name} wall {f:.6e} N, m g / (2 cos alpha) = {expected:.6e} N"
+            );
+            assert!(
+                (f - expected).abs() < 1e-3 * expected,
+                "{name}: {f} vs {expected}"
+            );
+        }
+    }
+}
+
+/// A frictionless sphere sliding off a convex edge: with RIGID the contact
+/// force decreases continuously as the contact point goes from the face onto
+/// the edge; with face interiors only it drops to zero at once, with the
+/// sphere still overlapping the edge.
+#[test]
+fn sliding_over_a_convex_edge_keeps_the_force_continuous() {
+    // a step: top face z = 0 for x < 0, side face x = 0 for z < 0 (domain outside the block)
+    let step = (
+        "step",
+        vec![
+            [-1.0, -1.0, 0.0],
+            [-1.0, 1.0, 0.0],
+            [0.0, 1.0, 0.0],
+            [0.0, -1.0, 0.0],
+            [0.0, 1.0, -1.0],
+            [0.0, -1.0, -1.0],
+        ],
+        vec![vec![0, 1, 2, 3], vec![3, 2, 4, 5]],
+    );
+    let r = 0.002;
+    let m = sphere_mass(r, 2500.0);
+    let weight = m * 9.81;
+    let largest_jump = |method: &str| {
+        let mut s = scene(
+            &settings(method, 0.0, 0.3, 1e-6),
+            std::slice::from_ref(&step),
+        );
+        add(
+            &mut s,
+            0,
+            Vec3::new(-0.004, 0.0, r - weight / 1.0e4),
+            2.0 * r,
+            Vec3::new(0.05, 0.0, 0.0),
+            Vec3::zeros(),
+        );
+        s.finalise().expect("valid");
+        let (mut previous, mut jump): (Real, Real) = (weight, 0.0);
+        for _ in 0..200_000 {
+            s.evolve(1e-6).expect("runs");
+            let f = s.particles.force[0] - Vec3::new(0.0, 0.0, -weight);
+            jump = jump.max((f.norm() - previous).abs());
+            previous = f.norm();
+            if s.particles.pos[0].z < -r {
+                break;
+            }
+        }
+        jump / weight
+    };
+    let rigid = largest_jump("rigid");
+    let naive = largest_jump("faceInterior");
+    println!("largest step-to-step change of the wall force / m g: RIGID {rigid:.2e}, face interiors {naive:.2e}");
+    assert!(rigid < 0.02, "RIGID jump {rigid}");
+    assert!(
+        naive > 0.5,
+        "face interiors should drop the contact abruptly ({naive})"
+    );
+}
