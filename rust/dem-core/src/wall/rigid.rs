@@ -11,10 +11,12 @@
 //! - on an edge: (c − p) · t ≤ 0 for the in-plane direction t (perpendicular
 //!   to the edge, pointing into the triangle) of every triangle sharing it;
 //! - at a vertex: (c − p) · e ≤ 0 for every edge direction e leaving it.
+//!
 //! Candidates whose points coincide (within 1e-6 R) are one contact. So a
 //! tessellated plane gives one contact wherever the sphere sits, a convex edge
 //! or vertex one contact with the normal along c − p, a concave valley or
 //! corner one per face, and nothing is counted twice.
+//!
 //! Overlap δ = R − |c − p|, normal (c − p)/|c − p|.
 
 use super::wall_contact::WallContact;
