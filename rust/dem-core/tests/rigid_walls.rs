@@ -18,7 +18,10 @@ fn settings(method: &str, friction: Real, restitution: Real, dt: Real) -> Value 
     s
 }
 
-fn scene(settings: &Value, patches: &[(&str, Vec<[Real; 3]>, Vec<Vec<i32>>)]) -> Scene {
+/// A wall patch: name, points, faces (point labels).
+type Patch = (&'static str, Vec<[Real; 3]>, Vec<Vec<i32>>);
+
+fn scene(settings: &Value, patches: &[Patch]) -> Scene {
     let mut s = Scene::from_tree(settings, DictSource::unnamed("test")).expect("valid");
     for (name, pts, faces) in patches {
         let flat: Vec<Real> = pts.iter().flatten().copied().collect();
@@ -38,7 +41,7 @@ fn scene(settings: &Value, patches: &[(&str, Vec<[Real; 3]>, Vec<Vec<i32>>)]) ->
 /// The floor z = 0 over [0, 0.1]^2 as one quad, or as an n x n grid whose
 /// cells are alternately quads, two triangles, and a pentagon with a split
 /// edge (unstructured-looking, all in the plane). Domain above.
-fn floor(n: usize) -> (&'static str, Vec<[Real; 3]>, Vec<Vec<i32>>) {
+fn floor(n: usize) -> Patch {
     let l = 0.1;
     if n == 1 {
         return (
