@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Run the controlled settling case with LAMMPS, LIGGGHTS and our engine.
 
-Cases (shared/peers/README.md): N = 10,000 spheres settling for 10,000 steps,
+Cases (shared/peers/README.md): N = 10,000 spheres settling for 10,000 steps
+(ours also with the box meshed as 19,845 faces, against LIGGGHTS's STL walls),
 then the dense continuation (the settled state written by LAMMPS, 2,000
 steps; every engine starts from the same data file). Times are the engines'
 own loop times (set-up excluded), the median of --repeats runs. Prints
@@ -76,8 +77,8 @@ def liggghts(data, steps, walls):
     return loop_time(log), {"contacts": npp, "kinetic": ke, "rotational": rke}
 
 
-def ours(data, steps, threads):
-    out = run([args.engine, data, str(steps), "--threads", str(threads)])
+def ours(data, steps, threads, faces_per_side=1):
+    out = run([args.engine, data, str(steps), "--threads", str(threads), "--faces-per-side", str(faces_per_side)])
     v = dict(l.split()[:2] for l in out.splitlines() if len(l.split()) >= 2)
     return float(v["seconds"]), {"contacts": float(v["pair_contacts"]), "mean_overlap": float(v["mean_overlap_fraction"]),
                                  "kinetic": float(v["kinetic_energy"]), "rotational": float(v["rotational_energy"])}
@@ -94,6 +95,8 @@ if not args.quick:
                 ("LIGGGHTS 3.8 STL walls", lambda d, s: liggghts(d, s, "mesh"))]
 for t in args.threads.split(","):
     engines.append(("ours, %s thread%s" % (t, "s" if t != "1" else ""), lambda d, s, t=int(t): ours(d, s, t)))
+# the box meshed finely (5 x 63 x 63 = 19,845 quads) instead of 5 faces: the cost of RIGID on a fine mesh
+engines.append(("ours, 1 thread, 19845-face box", lambda d, s: ours(d, s, 1, 63)))
 
 # the dense state: LAMMPS's settled configuration, the same file for everyone
 run(["lmp", "-in", "in.writedense.lammps", "-var", "datafile", "data.N10k", "-var", "nsteps", str(NSTEPS),
@@ -111,7 +114,7 @@ print("%-32s %12s %12s %10s %10s" % ("engine", "settle 10k", "dense 2k", "vs LAM
 ref = table[0]
 for name, s, d, _ in table:
     print("%-32s %12.3e %12.3e %9.2fx %9.2fx" % (name, s, d, s / ref[1], d / ref[2]))
-ours_rows = [r for r in table if r[0].startswith("ours")]
+ours_rows = [r for r in table if r[0].startswith("ours") and "face box" not in r[0]]
 if len(ours_rows) >= 2:
     print("ours: %s vs 1 thread: settle %.2fx, dense %.2fx" % (ours_rows[1][0].split(", ")[1],
           ours_rows[1][1] / ours_rows[0][1], ours_rows[1][2] / ours_rows[0][2]))

@@ -95,6 +95,16 @@ pub struct RigidSurface {
     /// Vertices joined to each vertex by an edge (CSR).
     neighbour_start: Vec<u32>,
     neighbours: Vec<u32>,
+    /// Surface vertex of each polygon corner (CSR by face, as `face_start` for corners).
+    corner_start: Vec<u32>,
+    corners: Vec<u32>,
+    /// Whether each polygon face is planar and convex: then its closest point
+    /// is found on the polygon directly, without its triangle fan.
+    flat_convex: Vec<bool>,
+    /// Triangles sharing the edge from each polygon corner to the next (CSR
+    /// aligned with `corners`), so the polygon path needs no hashing.
+    corner_edge_start: Vec<u32>,
+    corner_edge_triangles: Vec<u32>,
 }
 
 impl RigidSurface {
@@ -124,8 +134,12 @@ impl RigidSurface {
             })
         };
         s.face_start.push(0);
+        s.corner_start.push(0);
         for (fi, face) in walls.faces.iter().enumerate() {
             let ids: Vec<u32> = face.vertices.iter().map(|v| vertex(*v, &mut s)).collect();
+            s.corners.extend_from_slice(&ids);
+            s.corner_start.push(s.corners.len() as u32);
+            s.flat_convex.push(is_flat_convex(face));
             if ids.len() == 3 {
                 s.triangles.push([ids[0], ids[1], ids[2]]);
                 s.face_of.push(fi as u32);
@@ -160,6 +174,18 @@ impl RigidSurface {
             s.neighbour_start[v + 1] += s.neighbour_start[v];
         }
         s.neighbours = links.iter().map(|&(_, w)| w).collect();
+        s.corner_edge_start.push(0);
+        for fi in 0..walls.faces.len() {
+            let ids = &s.corners[s.corner_start[fi] as usize..s.corner_start[fi + 1] as usize];
+            for k in 0..ids.len() {
+                let (u, w) = (ids[k], ids[(k + 1) % ids.len()]);
+                if let Some(tris) = s.edge_triangles.get(&(u.min(w), u.max(w))) {
+                    s.corner_edge_triangles.extend_from_slice(tris);
+                }
+                s.corner_edge_start
+                    .push(s.corner_edge_triangles.len() as u32);
+            }
+        }
         s
     }
 
@@ -170,13 +196,26 @@ impl RigidSurface {
     /// Whether no direction along the surface from `p` (on edge (u, w))
     /// leads closer to `x`.
     fn edge_is_minimum(&self, x: &Vec3, p: &Vec3, u: u32, w: u32, tol: Real) -> bool {
-        let (pu, pw) = (self.vertices[u as usize], self.vertices[w as usize]);
-        let along = pw - pu;
-        for &t in self
+        let tris = self
             .edge_triangles
             .get(&(u.min(w), u.max(w)))
-            .map_or(&[][..], |v| &v[..])
-        {
+            .map_or(&[][..], |v| &v[..]);
+        self.edge_is_minimum_among(x, p, u, w, tris, tol)
+    }
+
+    /// [`Self::edge_is_minimum`] with the triangles sharing the edge given.
+    fn edge_is_minimum_among(
+        &self,
+        x: &Vec3,
+        p: &Vec3,
+        u: u32,
+        w: u32,
+        tris: &[u32],
+        tol: Real,
+    ) -> bool {
+        let (pu, pw) = (self.vertices[u as usize], self.vertices[w as usize]);
+        let along = pw - pu;
+        for &t in tris {
             let tri = self.triangles[t as usize];
             let third = tri.iter().copied().find(|&v| v != u && v != w).unwrap_or(u);
             let q = self.vertices[third as usize] - pu;
@@ -218,8 +257,132 @@ impl RigidSurface {
         out: &mut Vec<WallContact>,
     ) {
         out.clear();
-        let tol = 1e-9 * radius;
         for &fi in faces {
+            if self.flat_convex[fi as usize] {
+                self.polygon_contact(walls, fi, centre, radius, out);
+            } else {
+                self.fan_contacts(walls, fi, centre, radius, out);
+            }
+        }
+    }
+
+    /// The same contacts found through every face's triangle fan (any face,
+    /// warped or not): the general path, and the reference for the polygon one.
+    pub fn contacts_by_triangles(
+        &self,
+        walls: &WallSet,
+        faces: &[u32],
+        centre: &Vec3,
+        radius: Real,
+        out: &mut Vec<WallContact>,
+    ) {
+        out.clear();
+        for &fi in faces {
+            self.fan_contacts(walls, fi, centre, radius, out);
+        }
+    }
+
+    /// Add `contact` unless a contact at the same point is there already.
+    fn push_unique(out: &mut Vec<WallContact>, contact: WallContact, radius: Real) {
+        let merge2 = (1e-6 * radius).powi(2);
+        if !out
+            .iter()
+            .any(|k| (k.point - contact.point).norm_squared() <= merge2)
+        {
+            out.push(contact);
+        }
+    }
+
+    /// Contact with a planar convex polygon: its interior, or its boundary.
+    fn polygon_contact(
+        &self,
+        walls: &WallSet,
+        fi: u32,
+        centre: &Vec3,
+        radius: Real,
+        out: &mut Vec<WallContact>,
+    ) {
+        let face = &walls.faces[fi as usize];
+        let n_out = face.normal;
+        let signed = (centre - face.centre).dot(&n_out);
+        // behind the face, or out of reach of its plane
+        if signed > 0.0 || -signed >= radius {
+            return;
+        }
+        let ids = &self.corners
+            [self.corner_start[fi as usize] as usize..self.corner_start[fi as usize + 1] as usize];
+        let v = &face.vertices;
+        let m = v.len();
+        let on_plane = centre - n_out * signed;
+        // the sphere meets the plane in a disk of radius √(R² − s²): skip a face
+        // whose circumscribed circle that disk cannot reach
+        let reach = face.circumradius + (radius * radius - signed * signed).sqrt();
+        if (on_plane - face.centre).norm_squared() > reach * reach {
+            return;
+        }
+        let inside = (0..m).all(|k| {
+            let e = v[(k + 1) % m] - v[k];
+            e.cross(&(on_plane - v[k])).dot(&n_out) >= -1e-12 * e.norm_squared()
+        });
+        let tol = 1e-9 * radius;
+        let (point, minimum) = if inside {
+            (on_plane, true)
+        } else {
+            // the closest point of the boundary: on an edge, or at a corner
+            let mut best = (Real::INFINITY, Vec3::zeros(), 0usize, 0.0_f64);
+            for k in 0..m {
+                let (a, b) = (v[k], v[(k + 1) % m]);
+                let e = b - a;
+                let t = ((centre - a).dot(&e) / e.norm_squared()).clamp(0.0, 1.0);
+                let q = a + e * t;
+                let d2 = (centre - q).norm_squared();
+                if d2 < best.0 {
+                    best = (d2, q, k, t);
+                }
+            }
+            let (d2, q, k, t) = best;
+            if d2 >= radius * radius {
+                return;
+            }
+            let minimum = if t <= 0.0 {
+                self.vertex_is_minimum(centre, ids[k], tol)
+            } else if t >= 1.0 {
+                self.vertex_is_minimum(centre, ids[(k + 1) % m], tol)
+            } else {
+                let c = self.corner_start[fi as usize] as usize + k;
+                let tris = &self.corner_edge_triangles
+                    [self.corner_edge_start[c] as usize..self.corner_edge_start[c + 1] as usize];
+                self.edge_is_minimum_among(centre, &q, ids[k], ids[(k + 1) % m], tris, tol)
+            };
+            (q, minimum)
+        };
+        let gap = centre - point;
+        let dist2 = gap.norm_squared();
+        if !minimum || dist2 >= radius * radius || dist2 == 0.0 {
+            return;
+        }
+        let dist = dist2.sqrt();
+        let contact = WallContact {
+            face: fi,
+            patch: face.patch,
+            point,
+            normal: gap / dist,
+            overlap: radius - dist,
+        };
+        Self::push_unique(out, contact, radius);
+    }
+
+    /// Contacts with the triangle fan of polygon `fi`.
+    fn fan_contacts(
+        &self,
+        walls: &WallSet,
+        fi: u32,
+        centre: &Vec3,
+        radius: Real,
+        out: &mut Vec<WallContact>,
+    ) {
+        let tol = 1e-9 * radius;
+        {
             let face: &WallFace = &walls.faces[fi as usize];
             for t in
                 self.face_start[fi as usize] as usize..self.face_start[fi as usize + 1] as usize
@@ -257,13 +420,24 @@ impl RigidSurface {
                     normal: gap / dist,
                     overlap: radius - dist,
                 };
-                let merge2 = (1e-6 * radius).powi(2);
-                if !out.iter().any(|k| (k.point - p).norm_squared() <= merge2) {
-                    out.push(contact);
-                }
+                Self::push_unique(out, contact, radius);
             }
         }
     }
+}
+
+/// Whether a face is planar (to 1e-12 of its size) and convex.
+fn is_flat_convex(face: &WallFace) -> bool {
+    let v = &face.vertices;
+    let size = (face.bb_max - face.bb_min).norm();
+    if face.warp > 1e-12 * size {
+        return false;
+    }
+    let m = v.len();
+    (0..m).all(|k| {
+        let (a, b, c) = (v[k], v[(k + 1) % m], v[(k + 2) % m]);
+        (b - a).cross(&(c - b)).dot(&face.normal) >= -1e-12 * size * size
+    })
 }
 
 #[cfg(test)]
@@ -281,6 +455,60 @@ mod tests {
         }
         w.add_patch(name, &flat, &offsets, &labels)
             .expect("valid patch");
+    }
+
+    /// The polygon path and the triangle-fan path find the same contacts, for
+    /// spheres all over a mesh of mixed polygons with edges, vertices and a groove.
+    #[test]
+    fn polygon_path_agrees_with_the_triangle_fans() {
+        let mut w = mixed_plane();
+        // a wall rising from the plane's edge x = 2 (concave), and a ridge beyond y = 2
+        patch(
+            &mut w,
+            "wall",
+            &[
+                [2.0, 0.0, 0.0],
+                [2.0, 0.0, 1.0],
+                [2.0, 2.0, 1.0],
+                [2.0, 2.0, 0.0],
+            ],
+            &[&[0, 1, 2, 3]],
+        );
+        patch(
+            &mut w,
+            "drop",
+            &[
+                [0.0, 2.0, 0.0],
+                [2.0, 2.0, 0.0],
+                [2.0, 2.0, -1.0],
+                [0.0, 2.0, -1.0],
+            ],
+            &[&[0, 1, 2, 3]],
+        );
+        let s = RigidSurface::build(&w);
+        let faces = all_faces(&w);
+        let (mut a, mut b) = (Vec::new(), Vec::new());
+        let mut rng = crate::math::SplitMix64::new(4);
+        let mut compared = 0;
+        for _ in 0..20_000 {
+            let c = Vec3::new(
+                2.2 * rng.next_unit(),
+                2.2 * rng.next_unit(),
+                0.3 * rng.next_unit() - 0.1,
+            );
+            s.contacts(&w, &faces, &c, 0.15, &mut a);
+            s.contacts_by_triangles(&w, &faces, &c, 0.15, &mut b);
+            assert_eq!(a.len(), b.len(), "at {c:?}: {a:?} vs {b:?}");
+            for k in &a {
+                assert!(
+                    b.iter().any(|j| (j.point - k.point).norm() < 1e-9
+                        && (j.overlap - k.overlap).abs() < 1e-12),
+                    "at {c:?}"
+                );
+            }
+            compared += a.len();
+        }
+        assert!(compared > 1000);
     }
 
     fn all_faces(w: &WallSet) -> Vec<u32> {

@@ -21,6 +21,8 @@ pub struct WallFace {
     pub normal: Vec3,
     /// Largest distance of a vertex from the face's mean plane [m] (0 for planar faces).
     pub warp: Real,
+    /// Largest distance of a vertex from the centre [m].
+    pub circumradius: Real,
     /// Lower corner of the bounding box [m].
     pub bb_min: Vec3,
     /// Upper corner of the bounding box [m].
@@ -121,12 +123,17 @@ impl WallFace {
             .iter()
             .map(|v| (v - centre).dot(&normal).abs())
             .fold(0.0, Real::max);
+        let circumradius = vertices
+            .iter()
+            .map(|v| (v - centre).norm())
+            .fold(0.0, Real::max);
         Some(Self {
             patch,
             vertices,
             centre,
             normal,
             warp,
+            circumradius,
             bb_min,
             bb_max,
         })
