@@ -19,7 +19,6 @@ use std::time::Instant;
 
 /// The peers' parameters (params.in), derived the same way.
 struct Params {
-    d: Real,
     rho: Real,
     e: Real,
     mu: Real,
@@ -236,7 +235,6 @@ fn run() -> Result<(), String> {
             .map_err(|e| e.to_string())?;
     }
     let n = data.id.len();
-    let _ = p.d;
     scene.finalise().map_err(|e| e.to_string())?;
     let start = Instant::now();
     scene

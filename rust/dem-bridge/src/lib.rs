@@ -6,7 +6,7 @@
 //! (the solver turns it into a FatalError); nothing here panics.
 #![allow(unsafe_code)] // the code cxx generates; no hand-written unsafe below
 
-use dem_core::math::{as_flat, vec_at, Vec3};
+use dem_core::math::{as_flat, vec_at};
 use dem_core::particles::Origin;
 use dem_core::Scene;
 use std::path::Path;
@@ -340,6 +340,3 @@ impl Engine {
             .map_err(|e| e.to_string())
     }
 }
-
-// Keep Vec3 in scope for readers: positions cross as flat xyz of Vec3.
-const _: fn(&[Vec3]) -> &[f64] = as_flat;
