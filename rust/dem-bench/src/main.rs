@@ -42,7 +42,6 @@ fn params() -> Params {
     let zeta_w = 2.0_f64.sqrt() * zeta;
     let e_wall = (-PI * zeta_w / (1.0 - zeta_w * zeta_w).sqrt()).exp();
     Params {
-        d,
         rho,
         e,
         mu,
