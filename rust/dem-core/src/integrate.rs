@@ -7,27 +7,60 @@
 
 use crate::math::Real;
 use crate::particles::ParticleStore;
+use rayon::prelude::*;
+
+/// Particles per parallel task (keeps small scenes on one thread).
+const CHUNK: usize = 4096;
 
 /// First half: half kick with the current forces, then the full drift.
 pub fn kick_drift(p: &mut ParticleStore, h: Real) {
-    for i in 0..p.len() {
-        let inv_m = 1.0 / p.mass[i];
-        let inv_i = 1.0 / p.inertia[i];
-        p.vel[i] += p.force[i] * (0.5 * h * inv_m);
-        p.omega[i] += p.torque[i] * (0.5 * h * inv_i);
-        let v = p.vel[i];
-        p.pos[i] += v * h;
-    }
+    let ParticleStore {
+        pos,
+        vel,
+        omega,
+        mass,
+        inertia,
+        force,
+        torque,
+        ..
+    } = p;
+    pos.par_chunks_mut(CHUNK)
+        .zip(vel.par_chunks_mut(CHUNK))
+        .zip(omega.par_chunks_mut(CHUNK))
+        .enumerate()
+        .for_each(|(c, ((x, v), w))| {
+            let lo = c * CHUNK;
+            for k in 0..x.len() {
+                let i = lo + k;
+                v[k] += force[i] * (0.5 * h / mass[i]);
+                w[k] += torque[i] * (0.5 * h / inertia[i]);
+                x[k] += v[k] * h;
+            }
+        });
 }
 
 /// Second half: half kick with the new forces.
 pub fn kick(p: &mut ParticleStore, h: Real) {
-    for i in 0..p.len() {
-        let inv_m = 1.0 / p.mass[i];
-        let inv_i = 1.0 / p.inertia[i];
-        p.vel[i] += p.force[i] * (0.5 * h * inv_m);
-        p.omega[i] += p.torque[i] * (0.5 * h * inv_i);
-    }
+    let ParticleStore {
+        vel,
+        omega,
+        mass,
+        inertia,
+        force,
+        torque,
+        ..
+    } = p;
+    vel.par_chunks_mut(CHUNK)
+        .zip(omega.par_chunks_mut(CHUNK))
+        .enumerate()
+        .for_each(|(c, (v, w))| {
+            let lo = c * CHUNK;
+            for k in 0..v.len() {
+                let i = lo + k;
+                v[k] += force[i] * (0.5 * h / mass[i]);
+                w[k] += torque[i] * (0.5 * h / inertia[i]);
+            }
+        });
 }
 
 #[cfg(test)]
