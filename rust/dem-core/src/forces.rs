@@ -292,7 +292,7 @@ pub fn wall_forces<L: ContactLaw + ?Sized>(
             .par_iter()
             .zip(out.par_iter_mut())
             .enumerate()
-            .with_min_len(64)
+            .with_min_len(1024)
             .for_each_init(Vec::new, |contacts, (k, (&i, o))| {
                 let i = i as usize;
                 let (pos, vel, omega, radius, mass) = (

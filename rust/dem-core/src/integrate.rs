@@ -9,8 +9,10 @@ use crate::math::Real;
 use crate::particles::ParticleStore;
 use rayon::prelude::*;
 
-/// Particles per parallel task (keeps small scenes on one thread).
-const CHUNK: usize = 4096;
+/// Particles per parallel task. A pass this cheap only pays off in parallel
+/// with many tasks: with few, moving the arrays between cores costs more than
+/// the arithmetic (measured at 1e4 particles on two cores).
+const CHUNK: usize = 65536;
 
 /// First half: half kick with the current forces, then the full drift.
 pub fn kick_drift(p: &mut ParticleStore, h: Real) {
