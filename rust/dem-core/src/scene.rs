@@ -15,7 +15,8 @@ use crate::neighbour::{CellGrid, PairList};
 use crate::particles::injection::{fill_box, read_positions_file};
 use crate::particles::{InitialParticle, Origin, ParticleStore};
 use crate::wall::{
-    face_interior_contacts, near_faces, FaceBins, RigidSurface, WallContact, WallSet,
+    face_interior_contacts, near_faces, FaceBins, GluedSpheres, GluedSpheresSettings, RigidSurface,
+    WallContact, WallSet,
 };
 use serde_json::Value;
 use std::fmt;
@@ -70,26 +71,31 @@ pub enum WallMethod {
     /// RIGID: faces, edges and vertices, contacts at the local minima of the
     /// distance to the wall surface (see `wall::rigid`).
     Rigid,
+    /// Spheres glued on the faces: the traditional baseline (see `wall::glued_spheres`).
+    GluedSpheres,
 }
 
 const WALL_METHODS: &[(&str, WallMethod)] = &[
     ("faceInterior", WallMethod::FaceInterior),
+    ("gluedSpheres", WallMethod::GluedSpheres),
     ("rigid", WallMethod::Rigid),
 ];
 
 /// Contacts of a sphere with the listed wall faces: RIGID when its surface
-/// is given, face interiors otherwise.
+/// is given, glued spheres when they are, face interiors otherwise.
 fn detect_wall_contacts(
     walls: &WallSet,
     rigid: Option<&RigidSurface>,
+    glued: Option<&GluedSpheres>,
     faces: &[u32],
     centre: &Vec3,
     radius: Real,
     out: &mut Vec<WallContact>,
 ) {
-    match rigid {
-        Some(surface) => surface.contacts(walls, faces, centre, radius, out),
-        None => face_interior_contacts(walls, faces, centre, radius, out),
+    match (rigid, glued) {
+        (Some(surface), _) => surface.contacts(walls, faces, centre, radius, out),
+        (None, Some(g)) => g.contacts(centre, radius, out),
+        (None, None) => face_interior_contacts(walls, faces, centre, radius, out),
     }
 }
 
@@ -131,6 +137,10 @@ pub struct Scene {
     bins: FaceBins,
     /// The wall surface with its edge and vertex adjacency (method rigid).
     rigid: Option<RigidSurface>,
+    /// Glued-sphere settings (method gluedSpheres).
+    glued_settings: Option<GluedSpheresSettings>,
+    /// The glued spheres (method gluedSpheres).
+    glued: Option<GluedSpheres>,
     /// Broad phase for pairs.
     grid: CellGrid,
     /// Verlet list of pairs with their tangential history.
@@ -264,7 +274,7 @@ impl Scene {
             &props.walls.tree,
             "walls",
             ContactSide::Wall,
-            &["method"],
+            &["method", "gluedSpheres"],
             &src,
         )?;
         let wall_method = match props.walls.tree.get("method") {
@@ -284,6 +294,17 @@ impl Scene {
                 })?,
             Some(_) => return Err(src.bad_value("walls.method", "must be a word")),
         };
+        let glued_settings = match (wall_method, props.walls.tree.get("gluedSpheres")) {
+            (WallMethod::GluedSpheres, Some(tree)) => Some(GluedSpheresSettings::from_tree(
+                tree,
+                "walls.gluedSpheres",
+                &src,
+            )?),
+            (WallMethod::GluedSpheres, None) => {
+                return Err(src.error("walls.gluedSpheres", ConfigErrorKind::MissingEntry))
+            }
+            _ => None,
+        };
         Ok(Self {
             src,
             props,
@@ -294,6 +315,8 @@ impl Scene {
             walls: WallSet::default(),
             bins: FaceBins::default(),
             rigid: None,
+            glued_settings,
+            glued: None,
             grid: CellGrid::default(),
             pairs: PairList::default(),
             pair_deferred: Vec::new(),
@@ -415,6 +438,13 @@ impl Scene {
         if self.wall_method == WallMethod::Rigid {
             self.rigid = Some(RigidSurface::build(&self.walls));
         }
+        if let Some(settings) = self.glued_settings {
+            self.glued = Some(GluedSpheres::build(
+                &self.walls,
+                settings,
+                self.particles.max_radius(),
+            ));
+        }
         self.check_initial_overlaps()?;
         self.choose_time_step()?;
         let bin_size = 2.0 * self.particles.max_radius();
@@ -460,6 +490,7 @@ impl Scene {
             detect_wall_contacts(
                 &self.walls,
                 self.rigid.as_ref(),
+                self.glued.as_ref(),
                 &scratch,
                 &p.pos[i],
                 p.radius[i],
@@ -584,9 +615,9 @@ impl Scene {
             self.track_energy,
             &mut self.pair_deferred,
         );
-        let (walls, rigid) = (&self.walls, self.rigid.as_ref());
+        let (walls, rigid, glued) = (&self.walls, self.rigid.as_ref(), self.glued.as_ref());
         let detect = |faces: &[u32], c: &Vec3, r: Real, out: &mut Vec<WallContact>| {
-            detect_wall_contacts(walls, rigid, faces, c, r, out)
+            detect_wall_contacts(walls, rigid, glued, faces, c, r, out)
         };
         self.wall_law.wall_pass(
             p,
@@ -637,7 +668,8 @@ impl Scene {
         p.permute(&order);
         self.pairs.rebuild(&mut self.grid, &p.pos, &p.radius, &p.id);
         // faces a particle can reach before the next rebuild (it moves < skin/2)
-        let skin = self.pairs.skin();
+        // glued spheres stand out of the faces by their radius
+        let skin = self.pairs.skin() + self.glued.as_ref().map_or(0.0, |g| g.radius());
         let c = &mut self.wall_candidates;
         c.active.clear();
         c.start.clear();

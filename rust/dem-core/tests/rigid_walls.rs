@@ -242,3 +242,60 @@ fn sliding_over_a_convex_edge_keeps_the_force_continuous() {
         "face interiors should drop the contact abruptly ({naive})"
     );
 }
+
+/// The baselines on the same roll: face interiors are exact on a plane too,
+/// glued spheres (radius R/2, pitch R/2) make the floor bumpy — the sphere
+/// bounces and drifts off the smooth path.
+#[test]
+fn baselines_on_the_tessellated_plane() {
+    let (r, dt) = (0.002, 2e-6);
+    let m = sphere_mass(r, 2500.0);
+    let run = |method: &str, n: usize| {
+        let mut st = settings(method, 0.4, 0.5, dt);
+        let lift = if method == "gluedSpheres" {
+            st["walls"]["gluedSpheres"] =
+                serde_json::json!({"radius": 0.5 * r, "spacing": 0.5 * r});
+            0.5 * r
+        } else {
+            0.0
+        };
+        let mut s = scene(&st, &[floor(n)]);
+        add(
+            &mut s,
+            0,
+            Vec3::new(0.01, 0.013, r + lift - m * 9.81 / 1.0e4),
+            2.0 * r,
+            Vec3::new(0.3, 0.17, 0.0),
+            Vec3::zeros(),
+        );
+        s.finalise().expect("valid");
+        let (mut path, mut most) = (Vec::new(), 0);
+        for _ in 0..500 {
+            s.evolve(100.0 * dt).expect("runs");
+            most = most.max(s.stats().wall_contacts);
+            path.push(s.particles.pos[0] - Vec3::new(0.0, 0.0, lift));
+        }
+        (path, most)
+    };
+    let (smooth, _) = run("rigid", 1);
+    for method in ["rigid", "faceInterior", "gluedSpheres"] {
+        let (path, most) = run(method, 12);
+        let dev = path
+            .iter()
+            .zip(&smooth)
+            .map(|(a, b)| (a - b).norm() / r)
+            .fold(0.0, Real::max);
+        let z: Vec<Real> = path.iter().map(|p| p.z).collect();
+        let bounce = (z.iter().copied().fold(Real::MIN, Real::max)
+            - z.iter().copied().fold(Real::MAX, Real::min))
+            / r;
+        println!("{method:>13}: largest deviation from the smooth path {dev:.2e} R, height range {bounce:.2e} R, up to {most} wall contacts");
+        match method {
+            "gluedSpheres" => assert!(
+                dev > 1e-3 && bounce > 1e-3,
+                "glued spheres should show their bumps"
+            ),
+            _ => assert!(dev < 1e-9 && most == 1, "{method}: {dev}"),
+        }
+    }
+}
