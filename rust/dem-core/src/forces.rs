@@ -10,7 +10,7 @@ use crate::math::{Real, Vec3};
 use crate::neighbour::PairList;
 use crate::particles::store::{WallHistory, MAX_WALL_CONTACTS};
 use crate::particles::ParticleStore;
-use crate::wall::WallContact;
+use crate::wall::{WallContact, WallMotion};
 use rayon::prelude::*;
 
 /// Smallest number of items a rayon task takes (keeps tiny scenes serial).
@@ -278,6 +278,7 @@ pub type WallDetector<'a> = &'a (dyn Fn(&[u32], &Vec3, Real, &mut Vec<WallContac
 pub fn wall_forces<L: ContactLaw + ?Sized>(
     p: &mut ParticleStore,
     detect: WallDetector<'_>,
+    motions: &[WallMotion],
     candidates: &WallCandidates,
     law: &L,
     dt: Real,
@@ -336,7 +337,10 @@ pub fn wall_forces<L: ContactLaw + ?Sized>(
                     let kin = ContactKinematics {
                         overlap: c.overlap,
                         normal: c.normal,
-                        rel_vel: vel[i] - omega[i].cross(&c.normal) * radius[i],
+                        // the particle's surface relative to the wall's, at the contact point
+                        rel_vel: vel[i]
+                            - omega[i].cross(&c.normal) * radius[i]
+                            - motions[c.patch].velocity_at(&c.point),
                         r_eff: radius[i],
                         m_eff: mass[i],
                     };

@@ -16,7 +16,7 @@ use crate::particles::injection::{fill_box, read_positions_file};
 use crate::particles::{InitialParticle, Origin, ParticleStore};
 use crate::wall::{
     face_interior_contacts, near_faces, FaceBins, GluedSpheres, GluedSpheresSettings, RigidSurface,
-    WallContact, WallSet,
+    WallContact, WallMotion, WallSet,
 };
 use serde_json::Value;
 use std::fmt;
@@ -141,6 +141,10 @@ pub struct Scene {
     glued_settings: Option<GluedSpheresSettings>,
     /// The glued spheres (method gluedSpheres).
     glued: Option<GluedSpheres>,
+    /// Motions of wall patches by name, as read (`walls.motion`).
+    motion_settings: Vec<(String, WallMotion)>,
+    /// Motion of each wall patch (set by finalise).
+    motions: Vec<WallMotion>,
     /// Broad phase for pairs.
     grid: CellGrid,
     /// Verlet list of pairs with their tangential history.
@@ -274,7 +278,7 @@ impl Scene {
             &props.walls.tree,
             "walls",
             ContactSide::Wall,
-            &["method", "gluedSpheres"],
+            &["method", "gluedSpheres", "motion"],
             &src,
         )?;
         let wall_method = match props.walls.tree.get("method") {
@@ -305,6 +309,18 @@ impl Scene {
             }
             _ => None,
         };
+        let mut motions = Vec::new();
+        if let Some(tree) = props.walls.tree.get("motion") {
+            let dict = tree.as_object().ok_or_else(|| {
+                src.bad_value("walls.motion", "must be a dictionary of patch names")
+            })?;
+            for (name, m) in dict {
+                motions.push((
+                    name.clone(),
+                    WallMotion::from_tree(m, &format!("walls.motion.{name}"), &src)?,
+                ));
+            }
+        }
         Ok(Self {
             src,
             props,
@@ -317,6 +333,8 @@ impl Scene {
             rigid: None,
             glued_settings,
             glued: None,
+            motion_settings: motions,
+            motions: Vec::new(),
             grid: CellGrid::default(),
             pairs: PairList::default(),
             pair_deferred: Vec::new(),
@@ -438,6 +456,8 @@ impl Scene {
         if self.wall_method == WallMethod::Rigid {
             self.rigid = Some(RigidSurface::build(&self.walls));
         }
+        self.motions =
+            crate::wall::motion::check_motions(&self.walls, &self.motion_settings, &self.src)?;
         if let Some(settings) = self.glued_settings {
             self.glued = Some(GluedSpheres::build(
                 &self.walls,
@@ -622,6 +642,7 @@ impl Scene {
         self.wall_law.wall_pass(
             p,
             &detect,
+            &self.motions,
             &self.wall_candidates,
             h,
             self.track_energy,

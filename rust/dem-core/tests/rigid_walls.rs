@@ -299,3 +299,68 @@ fn baselines_on_the_tessellated_plane() {
         }
     }
 }
+
+/// A sphere set down at rest on a conveyor belt (the floor's surface moving
+/// at V along x): friction drags it until it rolls without slip, at 2V/7.
+#[test]
+fn sphere_on_a_conveyor_belt_ends_rolling_at_two_sevenths_of_its_speed() {
+    let (r, v_belt) = (0.002, 0.2);
+    let mut st = settings("rigid", 0.4, 0.5, 2e-6);
+    st["walls"]["motion"] =
+        serde_json::json!({"floor": {"type": "translation", "velocity": [v_belt, 0.0, 0.0]}});
+    let mut s = scene(&st, &[floor(6)]);
+    let m = sphere_mass(r, 2500.0);
+    add(
+        &mut s,
+        0,
+        Vec3::new(0.01, 0.05, r - m * 9.81 / 1.0e4),
+        2.0 * r,
+        Vec3::zeros(),
+        Vec3::zeros(),
+    );
+    s.finalise().expect("valid");
+    for _ in 0..100 {
+        s.evolve(1e-3).expect("runs");
+    }
+    let (v, w) = (s.particles.vel[0], s.particles.omega[0]);
+    let slip = v.x - w.y * r - v_belt;
+    println!(
+        "final speed {:.6} m/s, 2V/7 = {:.6} m/s, slip {slip:.2e} m/s",
+        v.x,
+        2.0 * v_belt / 7.0
+    );
+    assert!(
+        (v.x - 2.0 * v_belt / 7.0).abs() < 1e-3 * v_belt,
+        "speed {}",
+        v.x
+    );
+    assert!(slip.abs() < 1e-3 * v_belt);
+}
+
+#[test]
+fn moving_geometry_and_unknown_patches_are_refused() {
+    for (motion, expected) in [
+        (
+            serde_json::json!({"floor": {"type": "translation", "velocity": [0.0, 0.0, 0.1]}}),
+            "not tangential",
+        ),
+        (
+            serde_json::json!({"flor": {"type": "rotation", "origin": [0.0, 0.0, 0.0], "axis": [0.0, 0.0, 1.0], "omega": 1.0}}),
+            "no wall patch of that name",
+        ),
+    ] {
+        let mut st = settings("rigid", 0.4, 0.5, 2e-6);
+        st["walls"]["motion"] = motion;
+        let mut s = scene(&st, &[floor(1)]);
+        add(
+            &mut s,
+            0,
+            Vec3::new(0.05, 0.05, 0.01),
+            0.004,
+            Vec3::zeros(),
+            Vec3::zeros(),
+        );
+        let e = s.finalise().unwrap_err().to_string();
+        assert!(e.contains("walls.motion.") && e.contains(expected), "{e}");
+    }
+}

@@ -2,12 +2,14 @@
 
 pub mod face_bins;
 pub mod glued_spheres;
+pub mod motion;
 pub mod rigid;
 pub mod wall_contact;
 pub mod wall_set;
 
 pub use face_bins::FaceBins;
 pub use glued_spheres::{GluedSpheres, GluedSpheresSettings};
+pub use motion::WallMotion;
 pub use rigid::RigidSurface;
 pub use wall_contact::{
     face_interior_contacts, find_face_interior_contacts, near_faces, WallContact,

@@ -14,6 +14,7 @@ use crate::forces::{self, DeferredForce, PairTotals, WallCandidates, WallDetecto
 use crate::math::{Real, Vec3};
 use crate::neighbour::PairList;
 use crate::particles::ParticleStore;
+use crate::wall::WallMotion;
 use serde_json::Value;
 
 /// Whether a law acts between two particles or between a particle and a wall.
@@ -63,12 +64,13 @@ pub trait ContactLaw: Send + Sync + std::fmt::Debug {
         &self,
         p: &mut ParticleStore,
         detect: WallDetector<'_>,
+        motions: &[WallMotion],
         candidates: &WallCandidates,
         dt: Real,
         with_energy: bool,
         out: &mut Vec<WallOutput>,
     ) {
-        forces::wall_forces(p, detect, candidates, self, dt, with_energy, out)
+        forces::wall_forces(p, detect, motions, candidates, self, dt, with_energy, out)
     }
 }
 
