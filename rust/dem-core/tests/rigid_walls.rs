@@ -364,3 +364,79 @@ fn moving_geometry_and_unknown_patches_are_refused() {
         assert!(e.contains("walls.motion.") && e.contains(expected), "{e}");
     }
 }
+
+/// 150 frictional spheres tumbling in a rotating drum meshed as 48 x 4
+/// quads (a faceted cylinder turning about its axis, end caps at rest): no
+/// sphere ever gets through the wall, and the bed is carried up the rising side.
+#[test]
+fn rotating_faceted_drum_holds_its_tumbling_bed() {
+    let (radius, length, sides) = (0.03, 0.02, 48);
+    let mut pts = Vec::new();
+    for k in 0..sides {
+        let a = 2.0 * std::f64::consts::PI * k as Real / sides as Real;
+        for j in 0..=4 {
+            pts.push([radius * a.cos(), radius * a.sin(), length * j as Real / 4.0]);
+        }
+    }
+    let id = |k: usize, j: usize| ((k % sides) * 5 + j) as i32;
+    // outward normals (away from the axis, and out of the end caps)
+    let faces: Vec<Vec<i32>> = (0..sides)
+        .flat_map(|k| {
+            (0..4).map(move |j| vec![id(k, j), id(k + 1, j), id(k + 1, j + 1), id(k, j + 1)])
+        })
+        .collect();
+    let caps = {
+        let bottom: Vec<i32> = (0..sides).rev().map(|k| id(k, 0)).collect();
+        let top: Vec<i32> = (0..sides).map(|k| id(k, 4)).collect();
+        vec![bottom, top]
+    };
+    let omega = 3.0; // rad/s about +z
+    let mut st = settings("rigid", 0.5, 0.5, 5e-6);
+    st["walls"]["motion"] = serde_json::json!({"drum": {"type": "rotation", "origin": [0.0, 0.0, 0.0], "axis": [0.0, 0.0, 1.0], "omega": omega}});
+    let mut s = scene(&st, &[("drum", pts.clone(), faces), ("caps", pts, caps)]);
+    // gravity along -y (the drum axis is horizontal, along z)
+    s.set_gravity(Vec3::new(0.0, -9.81, 0.0));
+    let d = 0.003;
+    let mut n = 0;
+    for a in 0..6 {
+        for b in 0..5 {
+            for c in 0..5 {
+                let p = Vec3::new(
+                    -0.009 + 0.0036 * a as Real,
+                    -0.012 + 0.0036 * b as Real,
+                    0.003 + 0.0036 * c as Real,
+                );
+                add(&mut s, n, p, d, Vec3::zeros(), Vec3::zeros());
+                n += 1;
+            }
+        }
+    }
+    s.finalise().expect("valid");
+    // distance of a centre from the faceted wall: the nearest facet line of
+    // the convex polygon cross-section (facet k's mid-angle, inscribed radius)
+    let inscribed = radius * (std::f64::consts::PI / sides as Real).cos();
+    let to_wall = |p: &Vec3| {
+        (0..sides)
+            .map(|k| {
+                let mid = 2.0 * std::f64::consts::PI * (k as Real + 0.5) / sides as Real;
+                inscribed - (p.x * mid.cos() + p.y * mid.sin())
+            })
+            .fold(Real::INFINITY, Real::min)
+    };
+    let mut worst: Real = 0.0;
+    for _ in 0..600 {
+        s.evolve(1e-3).expect("runs");
+        for p in &s.particles.pos {
+            worst = worst.max(0.5 * d - to_wall(p));
+        }
+    }
+    // the largest overlap an impact can make: a fall across the drum, v sqrt(m / k)
+    let m = sphere_mass(0.5 * d, 2500.0);
+    let bound = (2.0 * 9.81 * 2.0 * radius).sqrt() * (m / 1.0e4).sqrt();
+    let mean_x = s.particles.pos.iter().map(|p| p.x).sum::<Real>() / n as Real;
+    println!("deepest overlap of a sphere with the drum wall {worst:.3e} m (bound {bound:.3e} m); bed centre x {mean_x:.4} m");
+    assert!(worst < bound, "a sphere went {worst} m into the wall");
+    // turning counter-clockwise (seen from +z), the wall rising at x > 0 lifts the bed there
+    assert!(mean_x > 0.002, "bed centre x {mean_x}");
+    assert_eq!(s.particles.len(), n as usize);
+}

@@ -107,7 +107,7 @@ impl WallMotion {
 }
 
 /// Check that each moving patch exists and moves within its own surface:
-/// the wall velocity is tangential at every vertex of every face (to 1e-9 of
+/// the wall velocity is tangential at the centre of every face (to 1e-6 of
 /// its magnitude).
 pub fn check_motions(
     walls: &WallSet,
@@ -136,20 +136,18 @@ pub fn check_motions(
             .enumerate()
             .filter(|(_, f)| f.patch == patch)
         {
-            for v in &face.vertices {
-                let u = motion.velocity_at(v);
-                if u.dot(&face.normal).abs() > 1e-9 * u.norm().max(Real::MIN_POSITIVE)
-                    && u.norm() > 0.0
-                {
-                    return Err(src.bad_value(
-                        &path,
-                        format!(
-                            "the motion is not tangential to the patch at face {fi}: moving geometry \
-                             (a vibrating or translating wall) is not supported yet, only surfaces moving \
-                             within themselves (a drum about its axis, a belt along its plane)"
-                        ),
-                    ));
-                }
+            // NOTE: checked at face centres: a faceted drum's facets are tangent
+            // to the rotation there, though not at their corners.
+            let u = motion.velocity_at(&face.centre);
+            if u.norm() > 0.0 && u.dot(&face.normal).abs() > 1e-6 * u.norm() {
+                return Err(src.bad_value(
+                    &path,
+                    format!(
+                        "the motion is not tangential to the patch at face {fi}: moving geometry \
+                         (a vibrating or translating wall) is not supported yet, only surfaces moving \
+                         within themselves (a drum about its axis, a belt along its plane)"
+                    ),
+                ));
             }
         }
         per_patch[patch] = *motion;
