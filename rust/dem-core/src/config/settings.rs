@@ -127,17 +127,8 @@ impl Injector {
     // NOTE: not a serde-tagged enum: serde_path_to_error cannot see inside
     // one, and every error here must name its entry.
     pub fn from_tree(tree: &Value, path: &str, src: &DictSource) -> Result<Self, ConfigError> {
-        let mut dict = tree
-            .as_object()
-            .cloned()
-            .ok_or_else(|| src.bad_value(path, "must be a dictionary { type box; ... }"))?;
+        let (kind, rest) = src.split_type(tree, path, "{ type box; ... }")?;
         let type_path = format!("{path}.type");
-        let kind = match dict.remove("type") {
-            Some(Value::String(s)) => s,
-            Some(_) => return Err(src.bad_value(&type_path, "must be a word")),
-            None => return Err(src.error(&type_path, ConfigErrorKind::MissingEntry)),
-        };
-        let rest = Value::Object(dict);
         match kind.as_str() {
             "box" => Ok(Injector::Box(src.parse(&rest, path)?)),
             "file" => Ok(Injector::File(src.parse(&rest, path)?)),

@@ -80,6 +80,27 @@ impl DictSource {
         })
     }
 
+    /// Split a dictionary with a `type` entry (an injector, a wall motion):
+    /// the type word, and the other entries as a tree. `example` completes
+    /// the message when `value` is not a dictionary (`{ type box; ... }`).
+    pub fn split_type(
+        &self,
+        value: &Value,
+        path: &str,
+        example: &str,
+    ) -> Result<(String, Value), ConfigError> {
+        let mut dict = value
+            .as_object()
+            .cloned()
+            .ok_or_else(|| self.bad_value(path, format!("must be a dictionary {example}")))?;
+        let type_path = join(path, "type");
+        match dict.remove("type") {
+            Some(Value::String(kind)) => Ok((kind, Value::Object(dict))),
+            Some(_) => Err(self.bad_value(&type_path, "must be a word")),
+            None => Err(self.error(&type_path, ConfigErrorKind::MissingEntry)),
+        }
+    }
+
     /// Turn one of serde's messages into an error naming the entry.
     fn error_from_serde(&self, path: &str, message: &str) -> ConfigError {
         // serde says "missing field `x`" and "unknown field `x`, expected one of `a`, `b`"

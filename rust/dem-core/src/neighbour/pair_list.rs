@@ -10,17 +10,13 @@
 use super::CellGrid;
 use crate::math::{Real, Vec3};
 
-/// Pairs that may touch, their history, and each particle's pairs.
+/// Pairs that may touch (sorted by index pair) and their history.
 #[derive(Clone, Debug, Default)]
 pub struct PairList {
     /// Particle indices [a, b] of each pair, with id[a] < id[b].
     pub pairs: Vec<[u32; 2]>,
     /// Tangential spring of each pair [m], oriented as the force on a.
     pub history: Vec<Vec3>,
-    /// Start of each particle's run in `incident` (length particles + 1).
-    incident_start: Vec<u32>,
-    /// For each particle, its pairs: pair index * 2 + (1 if it is b).
-    incident: Vec<u32>,
     /// Positions when the list was built [m].
     ref_pos: Vec<Vec3>,
     /// History kept by id pair while the list is invalid (after removals).
@@ -163,26 +159,6 @@ impl PairList {
                 }
             }
         }
-        // each particle's pairs, in pair order (a fixed order: sums are reproducible)
-        let n = pos.len();
-        self.incident_start.clear();
-        self.incident_start.resize(n + 1, 0);
-        for &[a, b] in &self.pairs {
-            self.incident_start[a as usize + 1] += 1;
-            self.incident_start[b as usize + 1] += 1;
-        }
-        for i in 0..n {
-            self.incident_start[i + 1] += self.incident_start[i];
-        }
-        let mut fill: Vec<u32> = self.incident_start[..n].to_vec();
-        self.incident.clear();
-        self.incident.resize(2 * self.pairs.len(), 0);
-        for (k, &[a, b]) in self.pairs.iter().enumerate() {
-            self.incident[fill[a as usize] as usize] = 2 * k as u32;
-            fill[a as usize] += 1;
-            self.incident[fill[b as usize] as usize] = 2 * k as u32 + 1;
-            fill[b as usize] += 1;
-        }
         self.ref_pos.clear();
         self.ref_pos.extend_from_slice(pos);
         self.builds += 1;
@@ -191,17 +167,6 @@ impl PairList {
     /// The pairs and their (mutable) history, borrowed together.
     pub fn pairs_and_history_mut(&mut self) -> (&[[u32; 2]], &mut [Vec3]) {
         (&self.pairs, &mut self.history)
-    }
-
-    /// Pairs of particle `i`: (pair index, whether i is the pair's b).
-    pub fn incident(&self, i: usize) -> impl Iterator<Item = (usize, bool)> + '_ {
-        let (s, e) = (
-            self.incident_start[i] as usize,
-            self.incident_start[i + 1] as usize,
-        );
-        self.incident[s..e]
-            .iter()
-            .map(|&k| ((k >> 1) as usize, k & 1 == 1))
     }
 }
 
@@ -234,8 +199,7 @@ mod tests {
         list.rebuild(&mut grid, &pos2, &radius, &ids2);
         let after = list.keyed_history(&ids2);
         assert_eq!(before, after);
-        // every particle sees each of its pairs once
-        let total: usize = (0..200).map(|i| list.incident(i).count()).sum();
-        assert_eq!(total, 2 * list.pairs.len());
+        // the list stays sorted by index pair, as the block pair pass needs
+        assert!(list.pairs.windows(2).all(|w| w[0] < w[1]));
     }
 }

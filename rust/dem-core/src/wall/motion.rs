@@ -66,17 +66,8 @@ impl WallMotion {
 
     /// Read the motion of one patch from its tree at `path` (`type translation|rotation`).
     pub fn from_tree(tree: &Value, path: &str, src: &DictSource) -> Result<Self, ConfigError> {
-        let mut dict = tree
-            .as_object()
-            .cloned()
-            .ok_or_else(|| src.bad_value(path, "must be a dictionary { type rotation; ... }"))?;
+        let (kind, rest) = src.split_type(tree, path, "{ type rotation; ... }")?;
         let type_path = format!("{path}.type");
-        let kind = match dict.remove("type") {
-            Some(Value::String(s)) => s,
-            Some(_) => return Err(src.bad_value(&type_path, "must be a word")),
-            None => return Err(src.error(&type_path, ConfigErrorKind::MissingEntry)),
-        };
-        let rest = Value::Object(dict);
         match kind.as_str() {
             "translation" => {
                 let t: TranslationSettings = src.parse(&rest, path)?;
