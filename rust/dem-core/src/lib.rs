@@ -6,6 +6,7 @@
 
 pub mod config;
 pub mod contact;
+pub mod coupling;
 pub mod forces;
 pub mod integrate;
 pub mod math;

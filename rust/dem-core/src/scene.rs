@@ -8,6 +8,7 @@
 
 use crate::config::{ConfigError, ConfigErrorKind, DemProperties, DictSource, Injector};
 use crate::contact::{effective, select_contact_law, ContactLaw, ContactSide};
+use crate::coupling::{self, GasCoupling, GasMomentum, GasProperties};
 use crate::forces::{DeferredForce, WallCandidates, WallOutput};
 use crate::integrate;
 use crate::math::{Real, Vec3};
@@ -22,6 +23,7 @@ use serde_json::Value;
 use std::fmt;
 use std::path::Path;
 use std::sync::Arc;
+use std::time::{Duration, Instant};
 
 /// Fewest DEM steps allowed per contact time: a requested step beyond
 /// t_c / MIN_STEPS_PER_CONTACT is refused (the default is 1/20 of t_c).
@@ -116,6 +118,17 @@ pub struct StepStats {
     pub mean_pair_overlap_fraction: Real,
 }
 
+/// Run time spent in each pass of the DEM, summed over the run.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct PassTimes {
+    /// Pair contacts, including neighbour-list rebuilds.
+    pub pair: Duration,
+    /// Wall contacts.
+    pub wall: Duration,
+    /// Integration and gas forces.
+    pub integrate: Duration,
+}
+
 /// Everything the DEM advances.
 #[derive(Debug)]
 pub struct Scene {
@@ -174,12 +187,20 @@ pub struct Scene {
     patch_loads: Vec<Real>,
     /// Per-patch impulse accumulated during an evolve call.
     patch_impulse: Vec<Real>,
+    /// Force and moment on each wall patch at the current instant.
+    patch_now: Vec<Real>,
     /// Counts from the last step.
     stats: StepStats,
     /// Whether finalise has run.
     ready: bool,
     /// Whether contacts' elastic energy is summed every step (for energy balances).
     track_energy: bool,
+    /// The gas coupling (`gas` in the dictionary); None: DEM only.
+    gas: Option<GasCoupling>,
+    /// Time evolved since the gas state was last set [s].
+    gas_interval: Real,
+    /// Run time of each pass.
+    times: PassTimes,
 }
 
 impl Scene {
@@ -309,6 +330,10 @@ impl Scene {
             }
             _ => None,
         };
+        let gas = match &props.gas {
+            Some(settings) => Some(GasCoupling::from_settings(settings.clone(), &src)?),
+            None => None,
+        };
         let mut motions = Vec::new();
         if let Some(tree) = props.walls.tree.get("motion") {
             let dict = tree.as_object().ok_or_else(|| {
@@ -321,10 +346,14 @@ impl Scene {
                 ));
             }
         }
+        let mut particles = ParticleStore::default();
+        if gas.is_some() {
+            particles.enable_gas();
+        }
         Ok(Self {
             src,
             props,
-            particles: ParticleStore::default(),
+            particles,
             pair_law,
             wall_law,
             wall_method,
@@ -349,9 +378,13 @@ impl Scene {
             origins: Vec::new(),
             patch_loads: Vec::new(),
             patch_impulse: Vec::new(),
+            patch_now: Vec::new(),
             stats: StepStats::default(),
             ready: false,
             track_energy: false,
+            gas,
+            gas_interval: 0.0,
+            times: PassTimes::default(),
         })
     }
 
@@ -368,6 +401,7 @@ impl Scene {
             .map_err(|e| StepError::Setup(e.to_string()))?;
         self.patch_loads.resize(6 * self.walls.n_patches(), 0.0);
         self.patch_impulse.resize(6 * self.walls.n_patches(), 0.0);
+        self.patch_now.resize(6 * self.walls.n_patches(), 0.0);
         self.ready = false;
         Ok(())
     }
@@ -442,6 +476,12 @@ impl Scene {
 
     /// Check the initial state, choose the time step and build the broad phases.
     pub fn finalise(&mut self) -> Result<(), StepError> {
+        if self.gas.as_ref().is_some_and(|g| g.properties.is_none()) {
+            return Err(StepError::Setup(format!(
+                "{}: gas: the flow solver gave no gas density and viscosity",
+                self.src.file
+            )));
+        }
         if self.particles.is_empty() {
             return Err(StepError::Setup(format!(
                 "{}: injection: the injectors give no particles",
@@ -593,6 +633,7 @@ impl Scene {
         for (load, imp) in self.patch_loads.iter_mut().zip(&self.patch_impulse) {
             *load = imp / duration;
         }
+        self.gas_interval += duration;
         self.stats.steps = n;
         if let Some(i) = (0..self.particles.len())
             .find(|&i| !self.particles.pos[i].iter().all(|x| x.is_finite()))
@@ -610,19 +651,30 @@ impl Scene {
 
     /// One velocity-Verlet step of length `h` [s].
     fn step(&mut self, h: Real) {
-        integrate::kick_drift(&mut self.particles, h);
-        self.compute_forces(h);
-        integrate::kick(&mut self.particles, h);
-        for (imp, f) in self.patch_impulse.iter_mut().zip(&self.patch_loads) {
-            *imp += f * h;
+        let start = Instant::now();
+        // impulses count each half kick with the force that kick applies
+        coupling::accumulate_drag_impulse(&mut self.particles.gas, 0.5 * h);
+        for (imp, f) in self.patch_impulse.iter_mut().zip(&self.patch_now) {
+            *imp += f * (0.5 * h);
         }
+        integrate::kick_drift(&mut self.particles, h);
+        self.times.integrate += start.elapsed();
+        self.compute_forces(h);
+        let start = Instant::now();
+        coupling::accumulate_drag_impulse(&mut self.particles.gas, 0.5 * h);
+        integrate::kick(&mut self.particles, h);
+        for (imp, f) in self.patch_impulse.iter_mut().zip(&self.patch_now) {
+            *imp += f * (0.5 * h);
+        }
+        self.times.integrate += start.elapsed();
         self.time += h;
     }
 
     /// Gravity, pair contacts and wall contacts at the current state; `h` [s]
     /// is the step over which the tangential springs advance (0: none).
-    /// Leaves the per-patch load of this instant in `patch_loads`.
+    /// Leaves the per-patch load of this instant in `patch_now`.
     fn compute_forces(&mut self, h: Real) {
+        let start = Instant::now();
         if self.pairs.needs_rebuild(&self.particles.pos) {
             self.rebuild_pairs();
         }
@@ -635,6 +687,8 @@ impl Scene {
             self.track_energy,
             &mut self.pair_deferred,
         );
+        let pair_done = Instant::now();
+        self.times.pair += pair_done - start;
         let (walls, rigid, glued) = (&self.walls, self.rigid.as_ref(), self.glued.as_ref());
         let detect = |faces: &[u32], c: &Vec3, r: Real, out: &mut Vec<WallContact>| {
             detect_wall_contacts(walls, rigid, glued, faces, c, r, out)
@@ -648,6 +702,11 @@ impl Scene {
             self.track_energy,
             &mut self.wall_out,
         );
+        let wall_done = Instant::now();
+        self.times.wall += wall_done - pair_done;
+        if p.has_gas() {
+            coupling::add_gas_forces(&mut p.gas, &p.vel, &mut p.force);
+        }
         // totals, serially in index order
         let mut stats = StepStats {
             steps: self.stats.steps,
@@ -659,11 +718,11 @@ impl Scene {
         if totals.contacts > 0 {
             stats.mean_pair_overlap_fraction = totals.overlap_sum / totals.contacts as Real;
         }
-        self.patch_loads.iter_mut().for_each(|x| *x = 0.0);
+        self.patch_now.iter_mut().for_each(|x| *x = 0.0);
         for o in &self.wall_out {
             for m in 0..o.len as usize {
                 let load =
-                    &mut self.patch_loads[6 * o.patch[m] as usize..6 * o.patch[m] as usize + 6];
+                    &mut self.patch_now[6 * o.patch[m] as usize..6 * o.patch[m] as usize + 6];
                 let f_wall = -o.force[m];
                 let moment = o.point[m].cross(&f_wall);
                 for a in 0..3 {
@@ -676,6 +735,7 @@ impl Scene {
             stats.max_overlap_fraction = stats.max_overlap_fraction.max(o.overlap_fraction);
         }
         self.stats = stats;
+        self.times.integrate += wall_done.elapsed();
     }
 
     /// Rebuild the pair list, first putting the particles in cell order so
@@ -737,6 +797,144 @@ impl Scene {
     /// DEM time advanced so far [s].
     pub fn time(&self) -> Real {
         self.time
+    }
+
+    /// Whether the scene is coupled to a gas phase (`gas` in the dictionary).
+    pub fn gas(&self) -> Option<&GasCoupling> {
+        self.gas.as_ref()
+    }
+
+    /// Density [kg/m^3] and dynamic viscosity [Pa s] of the gas.
+    pub fn set_gas_properties(&mut self, properties: GasProperties) -> Result<(), StepError> {
+        let Some(gas) = self.gas.as_mut() else {
+            return Err(StepError::Setup(format!(
+                "{}: the scene has no gas dictionary",
+                self.src.file
+            )));
+        };
+        if !(properties.density > 0.0 && properties.viscosity > 0.0)
+            || !properties.density.is_finite()
+            || !properties.viscosity.is_finite()
+        {
+            return Err(StepError::Setup(format!(
+                "gas density {} kg/m^3 and viscosity {} Pa s must be > 0",
+                properties.density, properties.viscosity
+            )));
+        }
+        gas.properties = Some(properties);
+        Ok(())
+    }
+
+    /// The gas at each particle for the coming fluid step, in the current
+    /// particle order: velocity [m/s], pressure gradient [Pa/m] and void
+    /// fraction [-]. Freezes each particle's drag coefficient at the current
+    /// slip and restarts the impulse sums.
+    pub fn set_gas_state(
+        &mut self,
+        gas_velocity: &[Vec3],
+        pressure_gradient: &[Vec3],
+        void_fraction: &[Real],
+    ) -> Result<(), StepError> {
+        let time = self.time;
+        let run_error = |message: String| StepError::Run { time, message };
+        let Some(gas) = self.gas.as_ref() else {
+            return Err(run_error("set_gas_state on a scene without gas".into()));
+        };
+        let Some(properties) = gas.properties else {
+            return Err(run_error("set_gas_state before set_gas_properties".into()));
+        };
+        let p = &mut self.particles;
+        let n = p.len();
+        if gas_velocity.len() != n || pressure_gradient.len() != n || void_fraction.len() != n {
+            return Err(run_error(format!(
+                "gas state for {} / {} / {} particles, the engine has {n}",
+                gas_velocity.len(),
+                pressure_gradient.len(),
+                void_fraction.len()
+            )));
+        }
+        for i in 0..n {
+            let (u, grad, eps) = (gas_velocity[i], pressure_gradient[i], void_fraction[i]);
+            if !(eps > 0.0 && eps <= 1.0) {
+                return Err(run_error(format!(
+                    "particle {}: void fraction {eps} outside (0, 1]",
+                    p.id[i]
+                )));
+            }
+            if !(u.iter().chain(grad.iter()).all(|x| x.is_finite())) {
+                return Err(run_error(format!(
+                    "particle {}: non-finite gas velocity {u:?} or pressure gradient {grad:?}",
+                    p.id[i]
+                )));
+            }
+            let d = 2.0 * p.radius[i];
+            let slip = (u - p.vel[i]).norm();
+            let g = &mut p.gas[i];
+            // take the old gas forces out of the force the next half kick applies
+            p.force[i] -= g.drag_force + g.pressure_force;
+            g.gas_velocity = u;
+            g.drag_coefficient = gas.drag.coefficient(d, eps, slip, &properties);
+            g.pressure_force = if gas.pressure_gradient_force {
+                -grad * (std::f64::consts::PI / 6.0 * d * d * d)
+            } else {
+                Vec3::zeros()
+            };
+            g.drag_force = (u - p.vel[i]) * g.drag_coefficient;
+            g.drag_impulse = Vec3::zeros();
+            p.force[i] += g.drag_force + g.pressure_force;
+        }
+        self.gas_interval = 0.0;
+        Ok(())
+    }
+
+    /// The implicit part of the drag, after the gas solve: each particle
+    /// receives `K (u_new − u_old) dt`, with `gas_velocity_change` [m/s] the
+    /// change of the gas velocity the gas equation used for it (current
+    /// order) and `dt` [s] the fluid step.
+    pub fn apply_drag_correction(
+        &mut self,
+        gas_velocity_change: &[Vec3],
+        dt: Real,
+    ) -> Result<(), StepError> {
+        let p = &mut self.particles;
+        if !p.has_gas() || gas_velocity_change.len() != p.len() {
+            return Err(StepError::Run {
+                time: self.time,
+                message: format!(
+                    "drag correction for {} particles, the engine has {} (gas {})",
+                    gas_velocity_change.len(),
+                    p.len(),
+                    p.has_gas()
+                ),
+            });
+        }
+        for i in 0..p.len() {
+            let impulse = gas_velocity_change[i] * (p.gas[i].drag_coefficient * dt);
+            p.vel[i] += impulse / p.mass[i];
+            p.gas[i].drag_impulse += impulse;
+        }
+        Ok(())
+    }
+
+    /// Sums of what the gas gave the particles since the gas state was set.
+    pub fn gas_momentum(&self) -> GasMomentum {
+        let mut m = GasMomentum::default();
+        for g in &self.particles.gas {
+            m.drag += g.drag_impulse;
+            m.pressure += g.pressure_force * self.gas_interval;
+        }
+        m
+    }
+
+    /// Run time spent in each DEM pass so far.
+    pub fn pass_times(&self) -> PassTimes {
+        self.times
+    }
+
+    /// Total momentum of the particles [kg m/s].
+    pub fn momentum(&self) -> Vec3 {
+        let p = &self.particles;
+        (0..p.len()).map(|i| p.vel[i] * p.mass[i]).sum()
     }
 
     /// The tangential springs of every contact, for a restart file:
@@ -836,7 +1034,8 @@ impl Scene {
              wall patches       : {} ({} faces)\n    gravity            : ({} {} {}) m/s^2\n    \
              DEM time step      : {:e} s (shortest contact time {:e} s, {})\n    \
              neighbour list     : skin {:e} m, {} thread(s)\n    \
-             models off         : rolling resistance, cohesion, gas phase{}",
+             gas phase          : {}\n    \
+             models off         : rolling resistance, cohesion{}{}",
             self.src.file,
             p.len(), dmin, dmax, self.props.particles.density,
             self.pair_law.describe(),
@@ -845,6 +1044,8 @@ impl Scene {
             self.gravity.x, self.gravity.y, self.gravity.z,
             self.dt, self.contact_time.0, self.contact_time.1,
             self.pairs.skin(), self.pool.current_num_threads(),
+            self.gas.as_ref().map_or("off (DEM only)".to_string(), |g| g.describe()),
+            if self.gas.is_some() { "" } else { ", gas phase" },
             if self.pair_law.has_friction() || self.wall_law.has_friction() { "" } else { ", friction" },
         )
     }

@@ -26,6 +26,9 @@ pub struct DemProperties {
     /// Named sources of initial particles (at least one), each a tree with a
     /// `type` entry; [`Injector::from_tree`] reads them.
     pub injection: BTreeMap<String, Value>,
+    /// The gas phase and its coupling; absent: DEM only, no gas solved.
+    #[serde(default)]
+    pub gas: Option<crate::coupling::GasSettings>,
 }
 
 /// DEM time-step control.

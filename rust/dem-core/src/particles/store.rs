@@ -4,6 +4,7 @@
 //! in parallel runs); the array index `idx` changes when particles are
 //! removed or reordered for memory locality.
 
+use crate::coupling::GasState;
 use crate::math::{Real, Vec3};
 use std::f64::consts::PI;
 
@@ -46,6 +47,11 @@ pub struct ParticleStore {
     pub torque: Vec<Vec3>,
     /// Tangential history of the wall contacts.
     pub wall_history: Vec<WallHistory>,
+    /// What the gas does to each particle; empty unless the scene is coupled
+    /// to a gas phase (see [`ParticleStore::enable_gas`]).
+    pub gas: Vec<GasState>,
+    /// Whether particles carry a gas state.
+    gas_enabled: bool,
 }
 
 impl ParticleStore {
@@ -80,6 +86,20 @@ impl ParticleStore {
         self.force.push(Vec3::zeros());
         self.torque.push(Vec3::zeros());
         self.wall_history.push(WallHistory::default());
+        if self.gas_enabled {
+            self.gas.push(GasState::default());
+        }
+    }
+
+    /// Give every particle, present and future, a gas state.
+    pub fn enable_gas(&mut self) {
+        self.gas_enabled = true;
+        self.gas.resize(self.len(), GasState::default());
+    }
+
+    /// Whether particles carry a gas state.
+    pub fn has_gas(&self) -> bool {
+        self.gas_enabled
     }
 
     /// Remove every particle whose id is in `ids` (sorted or not); order of
@@ -106,6 +126,9 @@ impl ParticleStore {
         retain(&mut self.force, &keep);
         retain(&mut self.torque, &keep);
         retain(&mut self.wall_history, &keep);
+        if self.gas_enabled {
+            retain(&mut self.gas, &keep);
+        }
         before - self.len()
     }
 
@@ -122,6 +145,9 @@ impl ParticleStore {
         permute(&mut self.force, order);
         permute(&mut self.torque, order);
         permute(&mut self.wall_history, order);
+        if self.gas_enabled {
+            permute(&mut self.gas, order);
+        }
     }
 
     /// Translational plus rotational kinetic energy [J].
