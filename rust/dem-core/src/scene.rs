@@ -812,10 +812,8 @@ impl Scene {
                 self.src.file
             )));
         };
-        if !(properties.density > 0.0 && properties.viscosity > 0.0)
-            || !properties.density.is_finite()
-            || !properties.viscosity.is_finite()
-        {
+        let valid = |x: Real| x > 0.0 && x.is_finite();
+        if !(valid(properties.density) && valid(properties.viscosity)) {
             return Err(StepError::Setup(format!(
                 "gas density {} kg/m^3 and viscosity {} Pa s must be > 0",
                 properties.density, properties.viscosity
@@ -908,8 +906,8 @@ impl Scene {
                 ),
             });
         }
-        for i in 0..p.len() {
-            let impulse = gas_velocity_change[i] * (p.gas[i].drag_coefficient * dt);
+        for (i, du) in gas_velocity_change.iter().enumerate() {
+            let impulse = du * (p.gas[i].drag_coefficient * dt);
             p.vel[i] += impulse / p.mass[i];
             p.gas[i].drag_impulse += impulse;
         }
