@@ -127,12 +127,16 @@ else
     }
 }
 
+#include "createGasPhase.H"
+
 engine.finalise();
 
 Info<< engine.summary().c_str() << nl
     << "    coupling step      : " << runTime.deltaTValue() << " s ("
     << label(std::ceil(runTime.deltaTValue()/engine.timeStep() - 1e-9))
-    << " DEM steps)" << nl
+    << " DEM steps)"
+    << (gas.valid() && adjustTimeStep ? ", set by the gas Courant number" : "")
+    << nl
     << "    cloud              : " << cloudName << " ("
     << returnReduce(cloud.size(), sumOp<label>()) << " parcels)" << nl << endl;
 

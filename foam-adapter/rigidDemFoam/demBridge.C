@@ -455,4 +455,140 @@ void Foam::demEngine::setContactHistory
 }
 
 
+bool Foam::demEngine::gasActive() const
+{
+    return handle_->engine->gas_active();
+}
+
+
+Foam::word Foam::demEngine::gasInterpolation() const
+{
+    return word(std::string(handle_->engine->gas_interpolation()));
+}
+
+
+Foam::word Foam::demEngine::voidFractionMethod() const
+{
+    return word(std::string(handle_->engine->void_fraction_method()));
+}
+
+
+Foam::scalar Foam::demEngine::voidFractionMinimum() const
+{
+    return handle_->engine->void_fraction_minimum();
+}
+
+
+Foam::scalar Foam::demEngine::voidFractionSmoothingLength() const
+{
+    return handle_->engine->void_fraction_smoothing_length_m();
+}
+
+
+void Foam::demEngine::setGasProperties(const scalar rho, const scalar mu)
+{
+    const engineFpEnvironment fpEnvironment;
+    try
+    {
+        handle_->engine->set_gas_properties(rho, mu);
+    }
+    catch (const rust::Error& e)
+    {
+        engineFailed("setting the gas properties", e);
+    }
+}
+
+
+void Foam::demEngine::setGasState
+(
+    const UList<vector>& U,
+    const UList<vector>& gradP,
+    const UList<scalar>& voidFraction
+)
+{
+    const engineFpEnvironment fpEnvironment;
+    try
+    {
+        handle_->engine->set_gas_state
+        (
+            flat(U),
+            flat(gradP),
+            rust::Slice<const double>
+            (
+                voidFraction.size() ? voidFraction.cdata() : nullptr,
+                size_t(voidFraction.size())
+            )
+        );
+    }
+    catch (const rust::Error& e)
+    {
+        engineFailed("handing the gas state to the particles", e);
+    }
+}
+
+
+Foam::tmp<Foam::scalarField> Foam::demEngine::dragCoefficients() const
+{
+    const rust::Vec<double> k(handle_->engine->drag_coefficients_kg_per_s());
+    tmp<scalarField> tfld(new scalarField(label(k.size())));
+    forAll(tfld(), i)
+    {
+        tfld.ref()[i] = k[i];
+    }
+    return tfld;
+}
+
+
+Foam::tmp<Foam::vectorField> Foam::demEngine::dragImpulses() const
+{
+    const rust::Vec<double> j(handle_->engine->drag_impulses_n_s());
+    return toVectorField(rust::Slice<const double>(j.data(), j.size()));
+}
+
+
+void Foam::demEngine::applyDragCorrection
+(
+    const UList<vector>& dU,
+    const scalar dt
+)
+{
+    const engineFpEnvironment fpEnvironment;
+    try
+    {
+        handle_->engine->apply_drag_correction(flat(dU), dt);
+    }
+    catch (const rust::Error& e)
+    {
+        engineFailed("applying the implicit drag", e);
+    }
+}
+
+
+void Foam::demEngine::gasMomentum(vector& drag, vector& pressure) const
+{
+    const rust::Vec<double> m(handle_->engine->gas_momentum_n_s());
+    drag = vector(m[0], m[1], m[2]);
+    pressure = vector(m[3], m[4], m[5]);
+}
+
+
+Foam::vector Foam::demEngine::momentum() const
+{
+    const rust::Vec<double> m(handle_->engine->momentum_kg_m_per_s());
+    return vector(m[0], m[1], m[2]);
+}
+
+
+Foam::List<Foam::scalar> Foam::demEngine::passTimes() const
+{
+    const rust::Vec<double> t(handle_->engine->pass_times_s());
+    List<scalar> result(label(t.size()));
+    forAll(result, i)
+    {
+        result[i] = t[i];
+    }
+    return result;
+}
+
+
 // ************************************************************************* //

@@ -149,6 +149,55 @@ public:
                 const UList<vector>& wallNormals,
                 const UList<vector>& wallSprings
             );
+
+
+        // Gas coupling (scenes with a gas dictionary)
+
+            //- Whether the scene couples to a gas phase
+            bool gasActive() const;
+
+            //- gas.interpolation: cell or cellPoint
+            word gasInterpolation() const;
+
+            //- gas.voidFraction.method: hostCell or diffusion
+            word voidFractionMethod() const;
+
+            //- gas.voidFraction.minimum [-]
+            scalar voidFractionMinimum() const;
+
+            //- gas.voidFraction.smoothingLength [m] (0 if not given)
+            scalar voidFractionSmoothingLength() const;
+
+            //- Gas density [kg/m^3] and dynamic viscosity [Pa s]
+            void setGasProperties(const scalar rho, const scalar mu);
+
+            //- Gas velocity [m/s], pressure gradient [Pa/m] and void
+            //  fraction at each particle, in the order of ids()
+            void setGasState
+            (
+                const UList<vector>& U,
+                const UList<vector>& gradP,
+                const UList<scalar>& voidFraction
+            );
+
+            //- Frozen drag coefficient K [kg/s] of each particle
+            tmp<scalarField> dragCoefficients() const;
+
+            //- Drag impulse [N s] of each particle since setGasState
+            tmp<vectorField> dragImpulses() const;
+
+            //- Implicit drag part: K dU dt per particle, dU [m/s] the
+            //  change of gas velocity over the fluid step dt [s]
+            void applyDragCorrection(const UList<vector>& dU, const scalar dt);
+
+            //- Summed drag and pressure-gradient impulse [N s] from the gas
+            void gasMomentum(vector& drag, vector& pressure) const;
+
+            //- Total momentum of the particles [kg m/s]
+            vector momentum() const;
+
+            //- Run time of the DEM passes [s]: pairs, walls, integration
+            List<scalar> passTimes() const;
 };
 
 

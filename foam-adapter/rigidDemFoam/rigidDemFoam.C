@@ -12,14 +12,20 @@ Group
     grpLagrangianSolvers
 
 Description
-    Soft-sphere DEM with exact wall contact, its physics in a Rust engine.
+    CFD-DEM: soft-sphere DEM with exact wall contact, its physics in a Rust
+    engine, coupled both ways to a volume-averaged gas phase.
 
-    Each time step of controlDict is one coupling interval: the engine runs
-    its DEM sub-steps (constant/demProperties sets the DEM step), then every
-    parcel of the cloud "demCloud" is tracked by OpenFOAM to the engine's new
-    position, so host cells are known and spheres leaving through open
-    patches are removed. The wall-type patches of the mesh are the walls.
-    Writes the cloud (positions, d, U, omega, origId) at write times and the
+    Each time step of controlDict is one coupling interval: the gas at each
+    particle goes to the engine (when constant/demProperties has a gas
+    dictionary), the engine runs its DEM sub-steps (constant/demProperties
+    sets the DEM step), then every parcel of the cloud "demCloud" is tracked
+    by OpenFOAM to the engine's new position, so host cells are known and
+    spheres leaving through open patches are removed. Then the void
+    fraction, the drag source and the gas phase (PIMPLE, see gasPhase.H);
+    the fluid step follows the gas Courant number (adjustTimeStep, maxCo).
+    Without a gas dictionary no gas is solved. The wall-type patches of the
+    mesh are the walls. Writes the cloud (positions, d, U, omega, origId)
+    and the gas fields (U.air, p, phi.air, alpha.air) at write times and the
     force and moment on each wall patch to postProcessing/wallForces.
 
 \*---------------------------------------------------------------------------*/
@@ -27,6 +33,7 @@ Description
 #include "fvCFD.H"
 #include "demBridge.H"
 #include "demParcel.H"
+#include "gasPhase.H"
 #include "wallPolyPatch.H"
 #include "OFstream.H"
 
@@ -45,6 +52,7 @@ int main(int argc, char *argv[])
     #include "setRootCaseLists.H"
     #include "createTime.H"
     #include "createMesh.H"
+    #include "createTimeControls.H"
     #include "createFields.H"
     #include "createDemScene.H"
     #include "createWallLoadsFile.H"
@@ -54,18 +62,77 @@ int main(int argc, char *argv[])
     const scalar startTime = runTime.value();
     const auto startClock = std::chrono::steady_clock::now();
 
+    // Run time of the solver's own parts [s], for the log
+    enum { timeGasSolve, timeTracking, timeVoidFraction, timeCoupling };
+    List<scalar> partTimes(4, Zero);
+    vector gasLostTotal(Zero);
+    vector particlesReceivedTotal(Zero);
+
     while (runTime.run())
     {
+        if (gas.valid())
+        {
+            #include "readTimeControls.H"
+            scalar CoNum = gas->courantNumber();
+            #include "setDeltaT.H"
+        }
+
         ++runTime;
+
+        auto clock = std::chrono::steady_clock::now();
+        if (gas.valid())
+        {
+            gas->setParticleGas(cloud, engine);
+        }
 
         engine.evolve(runTime.deltaTValue());
 
+        // What the gas gave each particle, before tracking removes any
+        labelList idsAfterDem;
+        scalarField dragK;
+        vectorField dragImpulse;
+        if (gas.valid())
+        {
+            idsAfterDem = engine.ids();
+            dragK = engine.dragCoefficients();
+            dragImpulse = engine.dragImpulses();
+        }
+        partTimes[timeCoupling] += std::chrono::duration<double>
+        (
+            std::chrono::steady_clock::now() - clock
+        ).count();
+
+        clock = std::chrono::steady_clock::now();
+        DynamicList<label> removedIds;
         #include "trackParcels.H"
+        partTimes[timeTracking] += std::chrono::duration<double>
+        (
+            std::chrono::steady_clock::now() - clock
+        ).count();
+
+        if (gas.valid())
+        {
+            #include "coupleGas.H"
+        }
+
+        #include "copyStateToParcels.H"
         #include "writeWallLoads.H"
         #include "reportProgress.H"
         #include "writeContactHistory.H"
 
+        if (runTime.writeTime())
+        {
+            #include "reportTimeShares.H"
+        }
+
         runTime.write();
+    }
+
+    #include "reportTimeShares.H"
+    if (gas.valid())
+    {
+        Info<< "Drag momentum over the run: gas lost " << gasLostTotal
+            << ", particles received " << particlesReceivedTotal << nl;
     }
 
     forAll(nLeftPerPatch, patchi)

@@ -1,5 +1,6 @@
 // Track every parcel to its sphere's new position; remove the spheres that
-// left through open patches or leaked through walls from the engine too.
+// left through open patches or leaked through walls from the engine too
+// (their ids are left in removedIds).
 {
     const labelList ids(engine.ids());
     const vectorField target(engine.positions());
@@ -43,27 +44,14 @@
             << " particles were lost by the tracking and are removed" << endl;
     }
 
-    DynamicList<label> gone(td.left);
-    gone.append(td.leaked);
-    gone.append(lost);
-    engine.removeParticles(gone);
+    removedIds = td.left;
+    removedIds.append(td.leaked);
+    removedIds.append(lost);
+    engine.removeParticles(removedIds);
     nLeftTotal += td.left.size();
     for (const label patchi : td.leftPatch)
     {
         ++nLeftPerPatch[patchi];
     }
     nLeakedTotal += td.leaked.size() + lost.size();
-
-    // Copy the engine's state onto the parcels, for output
-    const scalarField d(engine.diameters());
-    const vectorField U(engine.velocities());
-    const vectorField omega(engine.angularVelocities());
-    const labelList idsNow(engine.ids());
-    idToIndex = -1;
-    forAll(idsNow, i) idToIndex[idsNow[i]] = i;
-    for (demParcel& p : cloud)
-    {
-        const label i = idToIndex[p.origId()];
-        if (i >= 0) p.setState(d[i], U[i], omega[i]);
-    }
 }

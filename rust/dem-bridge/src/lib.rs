@@ -6,6 +6,7 @@
 //! (the solver turns it into a FatalError); nothing here panics.
 #![allow(unsafe_code)] // the code cxx generates; no hand-written unsafe below
 
+use dem_core::coupling::GasProperties;
 use dem_core::math::{as_flat, vec_at};
 use dem_core::particles::Origin;
 use dem_core::Scene;
@@ -92,6 +93,48 @@ mod ffi {
             wall_normals: &[f64],
             wall_springs_m: &[f64],
         ) -> Result<()>;
+
+        /// Whether the scene has a `gas` dictionary (a CFD-DEM run).
+        fn gas_active(self: &Engine) -> bool;
+        /// `gas.interpolation`: `cell` or `cellPoint`.
+        fn gas_interpolation(self: &Engine) -> String;
+        /// `gas.voidFraction.method`: `hostCell` or `diffusion`.
+        fn void_fraction_method(self: &Engine) -> String;
+        /// `gas.voidFraction.minimum` [-].
+        fn void_fraction_minimum(self: &Engine) -> f64;
+        /// `gas.voidFraction.smoothingLength` [m] (0 when not given).
+        fn void_fraction_smoothing_length_m(self: &Engine) -> f64;
+        /// Gas density [kg/m^3] and dynamic viscosity [Pa s] (before finalise).
+        fn set_gas_properties(
+            self: &mut Engine,
+            density_kg_per_m3: f64,
+            viscosity_pa_s: f64,
+        ) -> Result<()>;
+        /// Gas velocity [m/s], pressure gradient [Pa/m] and void fraction [-]
+        /// at each particle, in the current particle order (see `ids`).
+        fn set_gas_state(
+            self: &mut Engine,
+            gas_velocities_m_per_s: &[f64],
+            pressure_gradients_pa_per_m: &[f64],
+            void_fractions: &[f64],
+        ) -> Result<()>;
+        /// Frozen drag coefficient K [kg/s] of each particle (F = K (u - v)).
+        fn drag_coefficients_kg_per_s(self: &Engine) -> Vec<f64>;
+        /// Drag impulse [N s] each particle received since the gas state was set.
+        fn drag_impulses_n_s(self: &Engine) -> Vec<f64>;
+        /// The implicit part of the drag: K (u_new - u_old) dt per particle,
+        /// from the change of gas velocity [m/s] over the fluid step `dt_s`.
+        fn apply_drag_correction(
+            self: &mut Engine,
+            gas_velocity_changes_m_per_s: &[f64],
+            dt_s: f64,
+        ) -> Result<()>;
+        /// Summed drag (3) and pressure-gradient (3) impulse [N s] from the gas.
+        fn gas_momentum_n_s(self: &Engine) -> Vec<f64>;
+        /// Total momentum of the particles [kg m/s] (3).
+        fn momentum_kg_m_per_s(self: &Engine) -> Vec<f64>;
+        /// Run time of the DEM passes so far [s]: pairs, walls, integration.
+        fn pass_times_s(self: &Engine) -> Vec<f64>;
     }
 }
 
@@ -338,5 +381,104 @@ impl Engine {
         self.scene
             .set_contact_history(pairs, &walls)
             .map_err(|e| e.to_string())
+    }
+
+    fn gas_active(&self) -> bool {
+        self.scene.gas().is_some()
+    }
+
+    fn gas_interpolation(&self) -> String {
+        self.scene
+            .gas()
+            .map_or(String::new(), |g| g.settings.interpolation.clone())
+    }
+
+    fn void_fraction_method(&self) -> String {
+        self.scene
+            .gas()
+            .map_or(String::new(), |g| g.settings.void_fraction.method.clone())
+    }
+
+    fn void_fraction_minimum(&self) -> f64 {
+        self.scene
+            .gas()
+            .map_or(0.0, |g| g.settings.void_fraction.minimum)
+    }
+
+    fn void_fraction_smoothing_length_m(&self) -> f64 {
+        self.scene
+            .gas()
+            .and_then(|g| g.settings.void_fraction.smoothing_length)
+            .unwrap_or(0.0)
+    }
+
+    fn set_gas_properties(&mut self, density: f64, viscosity: f64) -> Result<(), String> {
+        self.scene
+            .set_gas_properties(GasProperties { density, viscosity })
+            .map_err(|e| e.to_string())
+    }
+
+    fn set_gas_state(&mut self, u: &[f64], grad_p: &[f64], eps: &[f64]) -> Result<(), String> {
+        let n = self.scene.particles.len();
+        three("gas velocities", u, n)?;
+        three("pressure gradients", grad_p, n)?;
+        let u: Vec<_> = (0..n).map(|i| vec_at(u, i)).collect();
+        let grad: Vec<_> = (0..n).map(|i| vec_at(grad_p, i)).collect();
+        self.scene
+            .set_gas_state(&u, &grad, eps)
+            .map_err(|e| e.to_string())
+    }
+
+    fn drag_coefficients_kg_per_s(&self) -> Vec<f64> {
+        self.scene
+            .particles
+            .gas
+            .iter()
+            .map(|g| g.drag_coefficient)
+            .collect()
+    }
+
+    fn drag_impulses_n_s(&self) -> Vec<f64> {
+        self.scene
+            .particles
+            .gas
+            .iter()
+            .flat_map(|g| [g.drag_impulse.x, g.drag_impulse.y, g.drag_impulse.z])
+            .collect()
+    }
+
+    fn apply_drag_correction(&mut self, du: &[f64], dt: f64) -> Result<(), String> {
+        let n = self.scene.particles.len();
+        three("gas velocity changes", du, n)?;
+        let du: Vec<_> = (0..n).map(|i| vec_at(du, i)).collect();
+        self.scene
+            .apply_drag_correction(&du, dt)
+            .map_err(|e| e.to_string())
+    }
+
+    fn gas_momentum_n_s(&self) -> Vec<f64> {
+        let m = self.scene.gas_momentum();
+        vec![
+            m.drag.x,
+            m.drag.y,
+            m.drag.z,
+            m.pressure.x,
+            m.pressure.y,
+            m.pressure.z,
+        ]
+    }
+
+    fn momentum_kg_m_per_s(&self) -> Vec<f64> {
+        let m = self.scene.momentum();
+        vec![m.x, m.y, m.z]
+    }
+
+    fn pass_times_s(&self) -> Vec<f64> {
+        let t = self.scene.pass_times();
+        vec![
+            t.pair.as_secs_f64(),
+            t.wall.as_secs_f64(),
+            t.integrate.as_secs_f64(),
+        ]
     }
 }

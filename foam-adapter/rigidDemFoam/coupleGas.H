@@ -1,0 +1,56 @@
+// The gas phase's part of a fluid step, after the DEM sub-steps and the
+// tracking: void fraction, drag source, PIMPLE, implicit drag back to the
+// particles, and the momentum and solid-volume balances for the log.
+{
+    auto clock = std::chrono::steady_clock::now();
+    const auto lap = [&clock]()
+    {
+        const auto now = std::chrono::steady_clock::now();
+        const scalar s = std::chrono::duration<double>(now - clock).count();
+        clock = now;
+        return s;
+    };
+
+    gas->updateVoidFraction(cloud);
+    gas->setDragSource
+    (
+        idsAfterDem, dragK, dragImpulse, removedIds, runTime.deltaTValue()
+    );
+    partTimes[timeVoidFraction] += lap();
+
+    gas->solve();
+    partTimes[timeGasSolve] += lap();
+
+    const gasPhase::exchange exch =
+        gas->correctParticles(engine, runTime.deltaTValue());
+    partTimes[timeCoupling] += lap();
+
+    gasLostTotal += exch.gasLost;
+    particlesReceivedTotal += exch.particlesReceived;
+
+    scalar solidParticles, solidField, solidUnplaced;
+    gas->solidVolumes(solidParticles, solidField, solidUnplaced);
+
+    const scalar scale = max(mag(exch.gasLost), VSMALL);
+    Info<< "Gas: Courant " << gas->courantNumber()
+        << "  void fraction min " << gMin(gas->alpha().primitiveField())
+        << "  drag momentum gas lost " << exch.gasLost
+        << " particles received " << exch.particlesReceived
+        << " (relative difference "
+        << mag(exch.gasLost - exch.particlesReceived)/scale << ")"
+        << "  solid volume particles " << solidParticles
+        << " field " << solidField
+        << " (relative difference "
+        << mag(solidField + solidUnplaced - solidParticles)
+          /max(solidParticles, VSMALL)
+        << ", unplaced " << solidUnplaced << ")" << endl;
+
+    if (solidUnplaced > 1e-9*solidParticles)
+    {
+        WarningInFunction
+            << "Time = " << runTime.timeName() << ": " << solidUnplaced
+            << " m^3 of solid could not be placed below the void fraction"
+            << " minimum " << engine.voidFractionMinimum()
+            << " (constant/demProperties: gas.voidFraction.minimum)" << endl;
+    }
+}

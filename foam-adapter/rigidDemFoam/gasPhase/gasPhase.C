@@ -1,0 +1,471 @@
+/*---------------------------------------------------------------------------*\
+  rigidDemFoam: CFD-DEM with exact (RIGID) wall contact for OpenFOAM v1912
+-------------------------------------------------------------------------------
+License
+    This file is part of rigidDemFoam, licensed GPL-3.0-or-later (see LICENSE).
+    It links OpenFOAM (GPL-3.0-or-later) but contains none of its source.
+
+\*---------------------------------------------------------------------------*/
+
+#include "gasPhase.H"
+#include "interpolation.H"
+#include "constrainHbyA.H"
+#include "constrainPressure.H"
+#include "adjustPhi.H"
+#include "findRefCell.H"
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+Foam::word continuousPhase(const Foam::fvMesh& mesh)
+{
+    Foam::IOdictionary transportProperties
+    (
+        Foam::IOobject
+        (
+            "transportProperties",
+            mesh.time().constant(),
+            mesh,
+            Foam::IOobject::MUST_READ,
+            Foam::IOobject::NO_WRITE,
+            false
+        )
+    );
+    if (!transportProperties.found("continuousPhase"))
+    {
+        FatalIOErrorInFunction(transportProperties)
+            << "constant/transportProperties: entry 'continuousPhase' is"
+            << " missing. A CFD-DEM scene (gas in constant/demProperties)"
+            << " needs the gas phase's name, e.g." << Foam::nl
+            << "    continuousPhase air;  rho.air 1.2;"
+            << "  transportModel Newtonian;  nu 1.5e-05;"
+            << Foam::exit(Foam::FatalIOError);
+    }
+    return transportProperties.get<Foam::word>("continuousPhase");
+}
+
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * Static Member Functions * * * * * * * * * * * //
+
+Foam::wordList Foam::gasPhase::cellFieldPatchTypes(const fvMesh& mesh)
+{
+    const polyBoundaryMesh& patches = mesh.boundaryMesh();
+    wordList types(patches.size());
+    forAll(patches, patchi)
+    {
+        types[patchi] =
+            polyPatch::constraintType(patches[patchi].type())
+          ? patches[patchi].type()
+          : zeroGradientFvPatchScalarField::typeName;
+    }
+    return types;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::gasPhase::gasPhase
+(
+    const fvMesh& mesh,
+    const uniformDimensionedVectorField& g,
+    const demEngine& engine
+)
+:
+    mesh_(mesh),
+    g_(g),
+    phaseName_(continuousPhase(mesh)),
+    U_
+    (
+        IOobject
+        (
+            IOobject::groupName("U", phaseName_),
+            mesh.time().timeName(),
+            mesh,
+            IOobject::MUST_READ,
+            IOobject::AUTO_WRITE
+        ),
+        mesh
+    ),
+    p_
+    (
+        IOobject
+        (
+            "p",
+            mesh.time().timeName(),
+            mesh,
+            IOobject::MUST_READ,
+            IOobject::AUTO_WRITE
+        ),
+        mesh
+    ),
+    phi_
+    (
+        IOobject
+        (
+            IOobject::groupName("phi", phaseName_),
+            mesh.time().timeName(),
+            mesh,
+            IOobject::READ_IF_PRESENT,
+            IOobject::AUTO_WRITE
+        ),
+        fvc::flux(U_)
+    ),
+    alpha_
+    (
+        IOobject
+        (
+            IOobject::groupName("alpha", phaseName_),
+            mesh.time().timeName(),
+            mesh,
+            IOobject::NO_READ,
+            IOobject::AUTO_WRITE
+        ),
+        mesh,
+        dimensionedScalar("one", dimless, 1.0),
+        cellFieldPatchTypes(mesh)
+    ),
+    alphaf_("alphaf", fvc::interpolate(alpha_)),
+    alphaPhi_(IOobject::groupName("alphaPhi", phaseName_), alphaf_*phi_),
+    transport_(U_, phi_),
+    rho_
+    (
+        IOobject::groupName("rho", phaseName_),
+        dimDensity,
+        transport_
+    ),
+    turbulence_
+    (
+        turbulenceModel::New(alpha_, U_, alphaPhi_, phi_, transport_)
+    ),
+    pimple_(const_cast<fvMesh&>(mesh)),
+    pRefCell_(0),
+    pRefValue_(0),
+    dragK_
+    (
+        IOobject("dragK", mesh.time().timeName(), mesh),
+        mesh,
+        dimensionedScalar(dimDensity/dimTime, Zero),
+        cellFieldPatchTypes(mesh)
+    ),
+    dragSu_
+    (
+        IOobject("dragSu", mesh.time().timeName(), mesh),
+        mesh,
+        dimensionedVector(dimForce/dimVolume, Zero),
+        cellFieldPatchTypes(mesh)
+    ),
+    interpolation_(engine.gasInterpolation()),
+    voidFractionMethod_(engine.voidFractionMethod()),
+    alphaMin_(engine.voidFractionMinimum()),
+    smoothingLength_(engine.voidFractionSmoothingLength()),
+    removedImpulse_(Zero),
+    particleVolume_(0),
+    fieldSolidVolume_(0),
+    unplacedVolume_(0)
+{
+    setRefCell(p_, pimple_.dict(), pRefCell_, pRefValue_);
+    mesh.setFluxRequired(p_.name());
+    turbulence_->validate();
+
+    if (!(rho_.value() > 0))
+    {
+        FatalErrorInFunction
+            << "constant/transportProperties: " << rho_.name() << " = "
+            << rho_.value() << " is not allowed: the gas density must be > 0"
+            << exit(FatalError);
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::scalar Foam::gasPhase::mu() const
+{
+    // Newtonian gas: uniform viscosity
+    return rho_.value()*gMax(transport_.nu()().primitiveField());
+}
+
+
+Foam::scalar Foam::gasPhase::courantNumber() const
+{
+    const scalarField sumPhi
+    (
+        fvc::surfaceSum(mag(phi_))().primitiveField()
+    );
+    return 0.5*gMax(sumPhi/mesh_.V().field())*mesh_.time().deltaTValue();
+}
+
+
+void Foam::gasPhase::setParticleGas
+(
+    const demParcelCloud& cloud,
+    demEngine& engine
+)
+{
+    const labelList ids(engine.ids());
+    label maxId = -1;
+    for (const label id : ids) maxId = max(maxId, id);
+
+    labelList idToIndex(maxId + 1, -1);
+    forAll(ids, i) idToIndex[ids[i]] = i;
+
+    startCell_.setSize(maxId + 1);
+    startCell_ = -1;
+
+    const volVectorField gradP(fvc::grad(p_)*rho_);
+    autoPtr<interpolation<vector>> Uinterp
+    (
+        interpolation<vector>::New(interpolation_, U_)
+    );
+    autoPtr<interpolation<vector>> gradPinterp
+    (
+        interpolation<vector>::New(interpolation_, gradP)
+    );
+
+    vectorField Up(ids.size(), Zero);
+    vectorField gradPp(ids.size(), Zero);
+    scalarField alphap(ids.size(), 1.0);
+    label nFound = 0;
+    for (const demParcel& p : cloud)
+    {
+        const label id = p.origId();
+        const label i = id <= maxId ? idToIndex[id] : -1;
+        if (i < 0) continue;
+        const label celli = p.cell();
+        Up[i] = Uinterp->interpolate(p.coordinates(), p.currentTetIndices());
+        gradPp[i] =
+            gradPinterp->interpolate(p.coordinates(), p.currentTetIndices());
+        alphap[i] = alpha_[celli];
+        startCell_[id] = celli;
+        ++nFound;
+    }
+    if (nFound != ids.size())
+    {
+        FatalErrorInFunction
+            << "the engine has " << ids.size() << " particles but only "
+            << nFound << " have a parcel in the cloud" << exit(FatalError);
+    }
+    engine.setGasState(Up, gradPp, alphap);
+    removedImpulse_ = Zero;
+}
+
+
+void Foam::gasPhase::setDragSource
+(
+    const labelUList& ids,
+    const UList<scalar>& K,
+    const UList<vector>& impulses,
+    const labelUList& removedIds,
+    const scalar dt
+)
+{
+    boolList removed(startCell_.size(), false);
+    for (const label id : removedIds)
+    {
+        if (id < removed.size()) removed[id] = true;
+    }
+
+    const scalarField& V = mesh_.V().field();
+    scalarField& Kc = dragK_.primitiveFieldRef();
+    vectorField& Su = dragSu_.primitiveFieldRef();
+    Kc = 0;
+    Su = Zero;
+    removedImpulse_ = Zero;
+
+    forAll(ids, i)
+    {
+        const label celli = startCell_[ids[i]];
+        // every particle's impulse leaves the gas
+        Su[celli] -= impulses[i]/(dt*V[celli]);
+        if (removed[ids[i]])
+        {
+            removedImpulse_ += impulses[i];
+            continue;
+        }
+        // those staying receive the implicit part K (U_new - U_old) later
+        Kc[celli] += K[i]/V[celli];
+        Su[celli] += K[i]*U_[celli]/V[celli];
+    }
+    dragK_.correctBoundaryConditions();
+    dragSu_.correctBoundaryConditions();
+}
+
+
+void Foam::gasPhase::solve()
+{
+    const volScalarField& alpha = alpha_;
+    volVectorField& U = U_;
+    volScalarField& p = p_;
+    surfaceScalarField& phi = phi_;
+
+    alphaf_ = fvc::interpolate(alpha);
+    alphaPhi_ = alphaf_*phi;
+
+    while (pimple_.loop())
+    {
+        fvVectorMatrix UEqn
+        (
+            fvm::ddt(alpha, U) + fvm::div(alphaPhi_, U)
+          - fvm::Sp(fvc::ddt(alpha) + fvc::div(alphaPhi_), U)
+          + turbulence_->divDevRhoReff(U)
+         ==
+          - fvm::Sp(dragK_/rho_, U)
+        );
+        UEqn.relax();
+
+        const volScalarField rAU(1.0/UEqn.A());
+        const surfaceScalarField rAUf("Dp", fvc::interpolate(rAU));
+
+        // Body forces as face fluxes: the explicit drag and eps g
+        const surfaceScalarField phiForces
+        (
+            fvc::flux(rAU*dragSu_/rho_) + alphaf_*rAUf*(g_ & mesh_.Sf())
+        );
+
+        if (pimple_.momentumPredictor())
+        {
+            Foam::solve
+            (
+                UEqn
+             ==
+                fvc::reconstruct
+                (
+                    phiForces/rAUf - alphaf_*fvc::snGrad(p)*mesh_.magSf()
+                )
+            );
+        }
+
+        while (pimple_.correct())
+        {
+            volVectorField HbyA(constrainHbyA(rAU*UEqn.H(), U, p));
+
+            surfaceScalarField phiHbyA
+            (
+                "phiHbyA",
+                fvc::flux(HbyA) + alphaf_*rAUf*fvc::ddtCorr(U, phi)
+            );
+
+            if (p.needReference())
+            {
+                adjustPhi(phiHbyA, U, p);
+            }
+
+            phiHbyA += phiForces;
+
+            // The pressure diffusivity of the eps-weighted gradient
+            const surfaceScalarField Dp("Dp", alphaf_*rAUf);
+
+            constrainPressure(p, U, phiHbyA, Dp);
+
+            while (pimple_.correctNonOrthogonal())
+            {
+                fvScalarMatrix pEqn
+                (
+                    fvm::laplacian(alphaf_*Dp, p)
+                 ==
+                    fvc::ddt(alpha) + fvc::div(alphaf_*phiHbyA)
+                );
+
+                pEqn.setReference(pRefCell_, pRefValue_);
+
+                pEqn.solve(mesh_.solver(p.select(pimple_.finalInnerIter())));
+
+                if (pimple_.finalNonOrthogonalIter())
+                {
+                    phi = phiHbyA - pEqn.flux()/alphaf_;
+
+                    p.relax();
+
+                    U = HbyA
+                      + rAU*fvc::reconstruct
+                        (
+                            (phiForces - pEqn.flux()/alphaf_)/rAUf
+                        );
+                    U.correctBoundaryConditions();
+                }
+            }
+            alphaPhi_ = alphaf_*phi;
+        }
+
+        if (pimple_.turbCorr())
+        {
+            turbulence_->correct();
+        }
+    }
+}
+
+
+Foam::gasPhase::exchange Foam::gasPhase::correctParticles
+(
+    demEngine& engine,
+    const scalar dt
+)
+{
+    const labelList ids(engine.ids());
+    const vectorField& Unew = U_.primitiveField();
+    const vectorField& Uold = U_.oldTime().primitiveField();
+
+    vectorField dU(ids.size(), Zero);
+    forAll(ids, i)
+    {
+        const label celli = startCell_[ids[i]];
+        dU[i] = Unew[celli] - Uold[celli];
+    }
+    engine.applyDragCorrection(dU, dt);
+
+    exchange result;
+    vector drag, pressure;
+    engine.gasMomentum(drag, pressure);
+    result.particlesReceived = drag + removedImpulse_;
+
+    const scalarField& V = mesh_.V().field();
+    result.gasLost = gSum
+    (
+        (dragK_.primitiveField()*Unew - dragSu_.primitiveField())*V*dt
+    );
+    reduce(result.particlesReceived, sumOp<vector>());
+    return result;
+}
+
+
+void Foam::gasPhase::solidVolumes
+(
+    scalar& particles,
+    scalar& field,
+    scalar& unplaced
+) const
+{
+    particles = particleVolume_;
+    field = fieldSolidVolume_;
+    unplaced = unplacedVolume_;
+}
+
+
+Foam::scalar Foam::gasPhase::pressureDifference
+(
+    const word& patchA,
+    const word& patchB
+) const
+{
+    const label a = mesh_.boundaryMesh().findPatchID(patchA);
+    const label b = mesh_.boundaryMesh().findPatchID(patchB);
+    if (a < 0 || b < 0)
+    {
+        return 0;
+    }
+    const scalarField& magSfA = mesh_.magSf().boundaryField()[a];
+    const scalarField& magSfB = mesh_.magSf().boundaryField()[b];
+    const scalar pA =
+        gSum(p_.boundaryField()[a]*magSfA)/max(gSum(magSfA), VSMALL);
+    const scalar pB =
+        gSum(p_.boundaryField()[b]*magSfB)/max(gSum(magSfB), VSMALL);
+    return rho_.value()*(pA - pB);
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,23 @@
+// Where the run time went: gas, tracking, void fraction, DEM passes
+{
+    const List<scalar> dem(engine.passTimes());
+    const scalar total = std::chrono::duration<double>
+    (
+        std::chrono::steady_clock::now() - startClock
+    ).count();
+    const scalar known =
+        partTimes[timeGasSolve] + partTimes[timeTracking]
+      + partTimes[timeVoidFraction] + partTimes[timeCoupling]
+      + dem[0] + dem[1] + dem[2];
+    const scalar t = max(total, VSMALL);
+
+    Info<< "Run time shares (" << total << " s):"
+        << " gas solve " << 100*partTimes[timeGasSolve]/t << " %,"
+        << " tracking " << 100*partTimes[timeTracking]/t << " %,"
+        << " void fraction " << 100*partTimes[timeVoidFraction]/t << " %,"
+        << " gas-particle exchange " << 100*partTimes[timeCoupling]/t << " %,"
+        << " DEM pairs " << 100*dem[0]/t << " %,"
+        << " DEM walls " << 100*dem[1]/t << " %,"
+        << " DEM integration " << 100*dem[2]/t << " %,"
+        << " other " << 100*max(total - known, 0)/t << " %" << endl;
+}
