@@ -621,6 +621,16 @@ impl Scene {
                 message: format!("duration {duration} must be > 0"),
             });
         }
+        if self.props.particles.fixed {
+            // a fixed bed: no motion, the gas's drag is taken by the fixture
+            for g in &mut self.particles.gas {
+                g.drag_impulse += g.drag_force * duration;
+            }
+            self.time += duration;
+            self.gas_interval += duration;
+            self.stats.steps = 0;
+            return Ok(());
+        }
         let n = ((duration / self.dt) * (1.0 - 1e-12)).ceil().max(1.0) as usize;
         let h = duration / n as Real;
         self.patch_impulse.iter_mut().for_each(|x| *x = 0.0);
@@ -908,7 +918,9 @@ impl Scene {
         }
         for (i, du) in gas_velocity_change.iter().enumerate() {
             let impulse = du * (p.gas[i].drag_coefficient * dt);
-            p.vel[i] += impulse / p.mass[i];
+            if !self.props.particles.fixed {
+                p.vel[i] += impulse / p.mass[i];
+            }
             p.gas[i].drag_impulse += impulse;
         }
         Ok(())
@@ -1033,7 +1045,7 @@ impl Scene {
              DEM time step      : {:e} s (shortest contact time {:e} s, {})\n    \
              neighbour list     : skin {:e} m, {} thread(s)\n    \
              gas phase          : {}\n    \
-             models off         : rolling resistance, cohesion{}{}",
+             models off         : rolling resistance, cohesion{}{}{}",
             self.src.file,
             p.len(), dmin, dmax, self.props.particles.density,
             self.pair_law.describe(),
@@ -1045,6 +1057,7 @@ impl Scene {
             self.gas.as_ref().map_or("off (DEM only)".to_string(), |g| g.describe()),
             if self.gas.is_some() { "" } else { ", gas phase" },
             if self.pair_law.has_friction() || self.wall_law.has_friction() { "" } else { ", friction" },
+            if self.props.particles.fixed { "\n    particles fixed    : yes (a fixed bed: no DEM steps)" } else { "" },
         )
     }
 }

@@ -92,6 +92,10 @@ pub struct ParticleSettings {
     /// the smaller diameter [-] (default 0.01).
     #[serde(default = "default_overlap_tolerance")]
     pub overlap_tolerance: f64,
+    /// Particles stay where they are, at rest: a fixed bed that gas flows
+    /// through (no DEM steps are taken) (default no).
+    #[serde(default, deserialize_with = "super::switch")]
+    pub fixed: bool,
 }
 
 fn default_overlap_tolerance() -> f64 {

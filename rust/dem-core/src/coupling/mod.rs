@@ -28,7 +28,7 @@ pub struct GasSettings {
     /// Drag law: `ErgunWenYu`, `DiFelice` or `Beetstra`.
     pub drag_model: String,
     /// Whether particles feel `−V_p grad p` (default yes; it carries buoyancy).
-    #[serde(default = "yes")]
+    #[serde(default = "yes", deserialize_with = "crate::config::switch")]
     pub pressure_gradient_force: bool,
     /// How gas quantities reach a particle: `cell` (host-cell value) or
     /// `cellPoint` (OpenFOAM's cell-point interpolation) (default cellPoint).

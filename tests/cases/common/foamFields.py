@@ -1,0 +1,55 @@
+"""Read what rigidDemFoam writes, for the case tests' checks.
+
+The cloud (positions with host cells, d, U) via tutorials/common/plotCloud,
+and the internal values of volume fields written in ascii.
+"""
+import os
+import re
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "../../../tutorials/common"))
+from plotCloud import find_file, read_field  # noqa: E402,F401
+
+
+def internal_field(path, n_cells):
+    """Internal values of an ascii volScalarField/volVectorField: (n_cells, k)."""
+    text = open(path).read()
+    m = re.search(r"internalField\s+uniform\s+(\([^)]*\)|[^;]+);", text)
+    if m:
+        vals = np.array(m.group(1).strip("()").split(), dtype=float)
+        return np.tile(vals, (n_cells, 1))
+    m = re.search(r"internalField\s+nonuniform\s+List<\w+>\s*(\d+)\s*\(", text)
+    if not m:
+        raise ValueError("%s: no internalField" % path)
+    n = int(m.group(1))
+    body = text[m.end():]
+    end = body.index("\n)")
+    vals = np.array(body[:end].replace("(", " ").replace(")", " ").split(), dtype=float)
+    return vals.reshape(n, vals.size // n)
+
+
+def cloud(case, time):
+    """Positions (N, 3), host cells (N,), diameters (N,), velocities (N, 3) at time."""
+    base = os.path.join(case, time, "lagrangian", "demCloud")
+    pos = read_field(find_file(os.path.join(base, "positions")))
+    d = read_field(find_file(os.path.join(base, "d")))[:, 0]
+    U = read_field(find_file(os.path.join(base, "U")))
+    return pos[:, :3], pos[:, 3].astype(int), d, U
+
+
+class Checks:
+    """PASS/FAIL lines and the exit status of a case test."""
+
+    def __init__(self):
+        self.results = []
+
+    def __call__(self, name, ok, detail):
+        self.results.append(bool(ok))
+        print("%s %s: %s" % ("PASS" if ok else "FAIL", name, detail))
+
+    def finish(self):
+        n = sum(self.results)
+        print("%d passed, %d failed" % (n, len(self.results) - n))
+        sys.exit(0 if all(self.results) else 1)
