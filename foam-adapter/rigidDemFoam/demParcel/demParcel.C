@@ -60,6 +60,15 @@ bool Foam::demParcel::move
 
     const vector target = td.target(origId(), position());
 
+    // A sphere that has not moved (a fixed bed, a sphere at rest) needs no
+    // tracking; zero displacement from a tet vertex (a cell centre) would
+    // not advance the step fraction
+    if (mag(target - position()) <= 1e-12*d_)
+    {
+        stepFraction() = 1;
+        return td.keepParticle;
+    }
+
     while (td.keepParticle && !td.switchProcessor && stepFraction() < 1)
     {
         // The remaining displacement, over the remaining fraction of the step;

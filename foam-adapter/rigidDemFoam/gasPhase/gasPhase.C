@@ -218,6 +218,7 @@ void Foam::gasPhase::setParticleGas
     startCell_ = -1;
 
     const volVectorField gradP(fvc::grad(p_)*rho_);
+
     autoPtr<interpolation<vector>> Uinterp
     (
         interpolation<vector>::New(interpolation_, U_)

@@ -45,7 +45,7 @@ DEFAULTS = {
     "adjustTimeStep": "no",
     "density": 2500,
     "stiffness": 100, "restitution": 0.5, "friction": 0.3, "wallFriction": 0.3,
-    "drag": "ErgunWenYu", "interpolation": "cellPoint",
+    "drag": "ErgunWenYu", "interpolation": "cell",
     "voidFraction": "hostCell", "smoothingLength": None, "minimum": 0.3,
     "fixed": False,
     "injection": "",         # text of the injection dictionary's body
@@ -65,14 +65,10 @@ def inlet_value(p):
     if isinstance(v, list):
         rows = "\n".join("            (%g (0 0 %g))" % (t, u) for t, u in v)
         return """uniformFixedValue;
-        uniformValue
-        {
-            type    table;
-            values
-            (
+        uniformValue    table
+        (
 %s
-            );
-        }
+        );
         value           uniform (0 0 0);""" % rows
     return "fixedValue;\n        value           uniform (0 0 %g);" % v
 
@@ -183,7 +179,7 @@ nu              %(nu)g;
 
     side = "slip" if p["sideWalls"] == "slip" else "noSlip"
     bottom_u = ("type            " + inlet_value(p)) if p["inlet"] else "type            noSlip;"
-    top_u = ("type            pressureInletOutletVelocity;\n        value           uniform (0 0 0);"
+    top_u = ("type            pressureInletOutletVelocity;\n        phi             phi.air;\n        value           uniform (0 0 0);"
              if p["outlet"] else "type            noSlip;")
     write(os.path.join(case, "0/U.air"), "volVectorField", "0", "U.air", """
 dimensions      [0 1 -1 0 0 0 0];
