@@ -85,9 +85,16 @@ int main(int argc, char *argv[])
             gas->setParticleGas(cloud, engine);
         }
 
+        partTimes[timeCoupling] += std::chrono::duration<double>
+        (
+            std::chrono::steady_clock::now() - clock
+        ).count();
+
+        // (the engine times its own passes)
         engine.evolve(runTime.deltaTValue());
 
         // What the gas gave each particle, before tracking removes any
+        clock = std::chrono::steady_clock::now();
         labelList idsAfterDem;
         scalarField dragK;
         vectorField dragImpulse;

@@ -358,6 +358,25 @@ void Foam::gasPhase::solve()
 
             phiHbyA += phiForces;
 
+            // The drag of the half cells next to the boundary: the flux
+            // there is the patch velocity's, so HbyA carries no drag, and a
+            // fixedFluxPressure inlet under a bed would see none of it
+            {
+                surfaceScalarField::Boundary& phib =
+                    phiHbyA.boundaryFieldRef();
+                forAll(phib, patchi)
+                {
+                    if (phib[patchi].coupled()) continue;
+                    phib[patchi] -=
+                        rAUf.boundaryField()[patchi]
+                       *dragK_.boundaryField()[patchi]/rho_.value()
+                       *(
+                            U.boundaryField()[patchi]
+                          & mesh_.Sf().boundaryField()[patchi]
+                        );
+                }
+            }
+
             // The pressure diffusivity of the eps-weighted gradient
             const surfaceScalarField Dp("Dp", alphaf_*rAUf);
 
@@ -382,11 +401,14 @@ void Foam::gasPhase::solve()
 
                     p.relax();
 
-                    U = HbyA
-                      + rAU*fvc::reconstruct
-                        (
-                            (phiForces - pEqn.flux()/alphaf_)/rAUf
-                        );
+                    // The cell velocity rebuilt from the conservative face
+                    // fluxes (superficial, then divided by the cell's void
+                    // fraction, exact for one-dimensional flow): the usual HbyA + rAU*reconstruct(...) follows
+                    // the cell-averaged pressure gradient, which in a bed
+                    // (drag large and changing from cell to cell, or next
+                    // to an inlet) differs from the flux by tens of per
+                    // cent, and the drag the particles feel would follow it
+                    U = fvc::reconstruct(alphaf_*phi)/alpha;
                     U.correctBoundaryConditions();
                 }
             }

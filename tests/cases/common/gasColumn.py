@@ -45,12 +45,38 @@ DEFAULTS = {
     "adjustTimeStep": "no",
     "density": 2500,
     "stiffness": 100, "restitution": 0.5, "friction": 0.3, "wallFriction": 0.3,
-    "drag": "ErgunWenYu", "interpolation": "cell",
+    "drag": "ErgunWenYu", "interpolation": "cellPoint",
     "voidFraction": "hostCell", "smoothingLength": None, "minimum": 0.3,
     "fixed": False,
     "injection": "",         # text of the injection dictionary's body
     "timeStepFraction": 0.05,
 }
+
+
+# Area-averaged kinematic pressure on the inlet and the outlet, every step,
+# by OpenFOAM's own function objects (postProcessing/<name>/0/*.dat)
+FUNCTIONS = """
+functions
+{
+    pInlet
+    {
+        type            surfaceFieldValue;
+        libs            ("libfieldFunctionObjects.so");
+        writeControl    timeStep;
+        writeFields     false;
+        log             false;
+        regionType      patch;
+        name            inlet;
+        operation       areaAverage;
+        fields          (p);
+    }
+    pOutlet
+    {
+        $pInlet;
+        name            outlet;
+    }
+}
+"""
 
 
 def write(path, cls, loc, obj, body):
@@ -61,16 +87,16 @@ def write(path, cls, loc, obj, body):
 
 
 def inlet_value(p):
+    """The inlet: superficial velocity (constant or a table [[t, U], ...])."""
     v = p["inletVelocity"]
     if isinstance(v, list):
         rows = "\n".join("            (%g (0 0 %g))" % (t, u) for t, u in v)
-        return """uniformFixedValue;
-        uniformValue    table
-        (
-%s
-        );
-        value           uniform (0 0 0);""" % rows
-    return "fixedValue;\n        value           uniform (0 0 %g);" % v
+        value = "table\n        (\n%s\n        )" % rows
+    else:
+        value = "constant (0 0 %g)" % v
+    return """superficialInletVelocity;
+        superficialVelocity %s;
+        value           uniform (0 0 0);""" % value
 
 
 def main(case, params):
@@ -115,7 +141,7 @@ runTimeModifiable no;
 adjustTimeStep  %(adjustTimeStep)s;
 maxCo           %(maxCo)g;
 maxDeltaT       %(deltaT)g;
-""" % p)
+%(functions)s""" % dict(p, functions=FUNCTIONS if p["inlet"] and p["outlet"] else ""))
 
     write(os.path.join(case, "system/fvSchemes"), "dictionary", "system", "fvSchemes", """
 ddtSchemes      { default Euler; }

@@ -31,12 +31,8 @@ pub struct GasSettings {
     #[serde(default = "yes", deserialize_with = "crate::config::switch")]
     pub pressure_gradient_force: bool,
     /// How gas quantities reach a particle: `cell` (host-cell value) or
-    /// `cellPoint` (OpenFOAM's cell-point interpolation) (default cell).
-    // NOTE: default cell: with cellPoint the drag differs from the cell
-    // value the implicit drag of the gas equation uses, and that difference,
-    // large at the ends of a packed bed, drives an odd-even pressure mode:
-    // the packedBed case test reads Ergun -1.2 to -1.8 % with cellPoint,
-    // +0.05 to +0.3 % with cell.
+    /// `cellPoint` (OpenFOAM's cell-point interpolation, as DPMFoam uses for
+    /// U) (default cellPoint).
     #[serde(default = "default_interpolation")]
     pub interpolation: String,
     /// How particle volume becomes a void-fraction field.
@@ -76,7 +72,7 @@ fn yes() -> bool {
     true
 }
 fn default_interpolation() -> String {
-    "cell".into()
+    "cellPoint".into()
 }
 fn default_void_method() -> String {
     "hostCell".into()

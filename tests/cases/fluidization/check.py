@@ -1,0 +1,117 @@
+#!/usr/bin/python3
+"""A fluidization curve against Ergun and the bed weight.
+
+The superficial velocity U rises linearly from 0 at t = 0.3 s to 1.2 m/s at
+t = 1.8 s (1.2 m/s) through a column one cell wide (slip side walls): the flow is
+one-dimensional and each 3.3 mm cell layer k has its own void fraction e_k.
+The gas pressure drop dp between the inlet and the outlet (area averages of
+OpenFOAM's surfaceFieldValue, every step) is compared with:
+- below minimum fluidization: Ergun (1952) layer by layer on the settled
+  bed, dp = sum_k dz [150 mu (1-e_k)^2 U/(e_k^3 d^2) + 1.75 rho (1-e_k)
+  U^2/(e_k^3 d)] (Wen & Yu's form in layers above e = 0.8, as the drag law
+  switches there), plus the gas column rho g H;
+- above it: the weight of the bed per area less buoyancy plus the gas
+  column, dp = (rho_p - rho) g V_solid / A + rho g H (model A momentum
+  balance: -grad p = eps rho g + (1 - eps) rho_p g, integrated).
+The minimum fluidization velocity is where a quadratic a U + b U^2 fitted to
+the packed branch reaches the plateau; the Ergun estimate solves
+Ergun(e, U) = (1 - e)(rho_p - rho) g with e the mean void fraction of the
+layers wholly inside the settled bed. Also the balances of the log.
+"""
+import math
+import os
+import re
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "../common"))
+from foamFields import Checks, cloud, internal_field  # noqa: E402
+
+case = sys.argv[1]
+D, RHO_P, RHO, MU, G = 1e-3, 2500.0, 1.2, 1.8e-5, 9.81
+N, A, DZ, NZ = 2000, 0.0099**2, 0.0033, 20
+H = NZ * DZ
+V_SOLID = N * math.pi / 6 * D**3
+check = Checks()
+
+
+def superficial(t):
+    return np.where(t < 0.3, 0.0, 1.2 * (t - 0.3) / 1.5)
+
+
+def drag_gradient(U, e):
+    """-dp/dz of the drag law ErgunWenYu at superficial U, void fraction e."""
+    if e < 0.8:
+        return (150 * MU * (1 - e) ** 2 * U / (e**3 * D * D)
+                + 1.75 * RHO * (1 - e) * U * U / (e**3 * D))
+    u = U / e                                   # interstitial, bed at rest
+    re = e * RHO * u * D / MU
+    cd = 24 / re * (1 + 0.15 * re**0.687) if re < 1000 else 0.44
+    beta = 0.75 * cd * e * (1 - e) * RHO * u / D * e**-2.65
+    return beta * u / e                         # eps dp/dz = beta u
+
+
+def average(name):
+    data = np.loadtxt(os.path.join(case, "postProcessing", name, "0", "surfaceFieldValue.dat"))
+    return data[:, 0], data[:, 1] * RHO
+
+
+t, p_in = average("pInlet")
+_, p_out = average("pOutlet")
+U = superficial(t)
+dp = p_in - p_out
+
+# the settled bed just before the gas starts
+e_layers = internal_field(os.path.join(case, "0.3", "alpha.air"), NZ)[:, 0]
+pos, cells, d, _ = cloud(case, "0.3")
+top = pos[:, 2].max() + 0.5 * D
+full = int((top - 2 * D) // DZ)                 # layers wholly inside the bed
+e = e_layers[:full].mean()
+check("settled bed", 0.35 < e < 0.5,
+      "void fraction %.4f over %d layers (%.3f .. %.3f), top of the spheres %.4f m"
+      % (e, full, e_layers[:full].min(), e_layers[:full].max(), top))
+
+weight = (RHO_P - RHO) * G * V_SOLID / A + RHO * G * H
+u_mf_ergun = max(np.roots([1.75 * RHO * (1 - e) / (e**3 * D), 150 * MU * (1 - e) ** 2 / (e**3 * D * D),
+                           -(1 - e) * (RHO_P - RHO) * G]).real)
+
+rising = (U > 0.05) & (U < 0.7 * u_mf_ergun)
+packed = e_layers < 1
+ergun = np.array([DZ * sum(drag_gradient(u, ek) for ek in e_layers[packed]) for u in U[rising]])
+ergun += RHO * G * H
+dev = (dp[rising] - ergun) / ergun
+check("packed branch follows Ergun", np.abs(dev).max() < 0.05,
+      "%d steps at U = %.3f .. %.3f m/s: deviation %+.2f .. %+.2f %%"
+      % (rising.sum(), U[rising][0], U[rising][-1], 100 * dev.min(), 100 * dev.max()))
+
+fluid = U > 1.3 * u_mf_ergun
+plateau = dp[fluid].mean()
+check("fluidized: pressure drop = bed weight per area", abs(plateau - weight) < 0.02 * weight,
+      "mean %.2f Pa over %d steps at U > %.3f m/s (1 %% .. 99 %%: %.1f .. %.1f), weight %.2f Pa (%+.2f %%)"
+      % (plateau, fluid.sum(), 1.3 * u_mf_ergun, np.percentile(dp[fluid], 1),
+         np.percentile(dp[fluid], 99), weight, 100 * (plateau - weight) / weight))
+
+# a U + b U^2 through the packed branch, met with the plateau
+branch = (U > 0.05) & (U < 0.8 * u_mf_ergun)
+M = np.column_stack([U[branch], U[branch] ** 2])
+a, b = np.linalg.lstsq(M, dp[branch] - RHO * G * H, rcond=None)[0]
+u_mf = max(np.roots([b, a, -(plateau - RHO * G * H)]).real)
+check("minimum fluidization velocity", abs(u_mf - u_mf_ergun) < 0.05 * u_mf_ergun,
+      "%.4f m/s from the curve, Ergun estimate %.4f m/s (%+.2f %%)"
+      % (u_mf, u_mf_ergun, 100 * (u_mf - u_mf_ergun) / u_mf_ergun))
+
+log = open(os.path.join(case, "log.rigidDemFoam")).read()
+diffs = [float(x) for x in re.findall(r"drag momentum gas lost .*?relative difference (\S+)\)", log)]
+check("drag momentum: gas lost = particles received", diffs and max(diffs) < 1e-10,
+      "largest relative difference over %d steps: %.3g" % (len(diffs), max(diffs or [1])))
+vols = [float(x) for x in re.findall(r"solid volume particles .*?relative difference (\S+),", log)]
+check("solid volume conserved", vols and max(vols) < 1e-12,
+      "largest relative difference %.3g" % max(vols or [1]))
+check("no particle lost", "leaked through walls: 0, remaining: %d" % N in log, "log's final lines")
+with open(os.path.join(case, "fluidizationCurve.dat"), "w") as f:
+    f.write("# t [s]  U [m/s]  dp [Pa]\n")
+    for row in zip(t, U, dp):
+        f.write("%g %g %g\n" % row)
+print("curve: %s" % os.path.join(case, "fluidizationCurve.dat"))
+check.finish()
