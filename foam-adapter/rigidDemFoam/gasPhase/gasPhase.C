@@ -223,9 +223,14 @@ void Foam::gasPhase::setParticleGas
     (
         interpolation<vector>::New(interpolation_, U_)
     );
+    // The pressure gradient always from the host cell: the gas equation
+    // carries -eps grad(p) of the cell, and the particles' -V_p grad(p)
+    // must be the same cell's for the two to add up to grad(p) (model A's
+    // momentum balance); an interpolated gradient near a bed surface would
+    // create or lose momentum
     autoPtr<interpolation<vector>> gradPinterp
     (
-        interpolation<vector>::New(interpolation_, gradP)
+        interpolation<vector>::New("cell", gradP)
     );
 
     vectorField Up(ids.size(), Zero);

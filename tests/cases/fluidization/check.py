@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """A fluidization curve against Ergun and the bed weight.
 
-The superficial velocity U rises linearly from 0 at t = 0.3 s to 1.2 m/s at
-t = 1.8 s (1.2 m/s) through a column one cell wide (slip side walls): the flow is
+The superficial velocity U rises linearly from 0 at t = 0.2 s to 1 m/s at
+t = 1.2 s and stays there until 2.2 s, through a column one cell wide (slip side walls): the flow is
 one-dimensional and each 3.3 mm cell layer k has its own void fraction e_k.
 The gas pressure drop dp between the inlet and the outlet (area averages of
 OpenFOAM's surfaceFieldValue, every step) is compared with:
@@ -10,8 +10,9 @@ OpenFOAM's surfaceFieldValue, every step) is compared with:
   bed, dp = sum_k dz [150 mu (1-e_k)^2 U/(e_k^3 d^2) + 1.75 rho (1-e_k)
   U^2/(e_k^3 d)] (Wen & Yu's form in layers above e = 0.8, as the drag law
   switches there), plus the gas column rho g H;
-- above it: the weight of the bed per area less buoyancy plus the gas
-  column, dp = (rho_p - rho) g V_solid / A + rho g H (model A momentum
+- fluidized, averaged over the last second at 1 m/s (about 1.5 U_mf; the
+  bed slugs in so narrow a column, and the average spans several slugs):
+  the weight of the bed per area less buoyancy plus the gas column, dp = (rho_p - rho) g V_solid / A + rho g H (model A momentum
   balance: -grad p = eps rho g + (1 - eps) rho_p g, integrated).
 The minimum fluidization velocity is where a quadratic a U + b U^2 fitted to
 the packed branch reaches the plateau; the Ergun estimate solves
@@ -30,14 +31,14 @@ from foamFields import Checks, cloud, internal_field  # noqa: E402
 
 case = sys.argv[1]
 D, RHO_P, RHO, MU, G = 1e-3, 2500.0, 1.2, 1.8e-5, 9.81
-N, A, DZ, NZ = 2000, 0.0099**2, 0.0033, 20
+N, A, DZ, NZ = 1000, 0.0099**2, 0.0033, 20
 H = NZ * DZ
 V_SOLID = N * math.pi / 6 * D**3
 check = Checks()
 
 
 def superficial(t):
-    return np.where(t < 0.3, 0.0, 1.2 * (t - 0.3) / 1.5)
+    return np.clip((t - 0.2) / 1.0, 0.0, 1.0)
 
 
 def drag_gradient(U, e):
@@ -63,8 +64,8 @@ U = superficial(t)
 dp = p_in - p_out
 
 # the settled bed just before the gas starts
-e_layers = internal_field(os.path.join(case, "0.3", "alpha.air"), NZ)[:, 0]
-pos, cells, d, _ = cloud(case, "0.3")
+e_layers = internal_field(os.path.join(case, "0.2", "alpha.air"), NZ)[:, 0]
+pos, cells, d, _ = cloud(case, "0.2")
 top = pos[:, 2].max() + 0.5 * D
 full = int((top - 2 * D) // DZ)                 # layers wholly inside the bed
 e = e_layers[:full].mean()
@@ -76,7 +77,7 @@ weight = (RHO_P - RHO) * G * V_SOLID / A + RHO * G * H
 u_mf_ergun = max(np.roots([1.75 * RHO * (1 - e) / (e**3 * D), 150 * MU * (1 - e) ** 2 / (e**3 * D * D),
                            -(1 - e) * (RHO_P - RHO) * G]).real)
 
-rising = (U > 0.05) & (U < 0.7 * u_mf_ergun)
+rising = (U > 0.05) & (U < 0.7 * u_mf_ergun) & (t < 1.2)
 packed = e_layers < 1
 ergun = np.array([DZ * sum(drag_gradient(u, ek) for ek in e_layers[packed]) for u in U[rising]])
 ergun += RHO * G * H
@@ -85,15 +86,15 @@ check("packed branch follows Ergun", np.abs(dev).max() < 0.05,
       "%d steps at U = %.3f .. %.3f m/s: deviation %+.2f .. %+.2f %%"
       % (rising.sum(), U[rising][0], U[rising][-1], 100 * dev.min(), 100 * dev.max()))
 
-fluid = U > 1.3 * u_mf_ergun
+fluid = t > 1.2
 plateau = dp[fluid].mean()
 check("fluidized: pressure drop = bed weight per area", abs(plateau - weight) < 0.02 * weight,
-      "mean %.2f Pa over %d steps at U > %.3f m/s (1 %% .. 99 %%: %.1f .. %.1f), weight %.2f Pa (%+.2f %%)"
-      % (plateau, fluid.sum(), 1.3 * u_mf_ergun, np.percentile(dp[fluid], 1),
-         np.percentile(dp[fluid], 99), weight, 100 * (plateau - weight) / weight))
+      "mean %.2f Pa over %d steps at U = 1 m/s (1 %% .. 99 %%: %.1f .. %.1f), weight %.2f Pa (%+.2f %%)"
+      % (plateau, fluid.sum(), np.percentile(dp[fluid], 1), np.percentile(dp[fluid], 99), weight,
+         100 * (plateau - weight) / weight))
 
 # a U + b U^2 through the packed branch, met with the plateau
-branch = (U > 0.05) & (U < 0.8 * u_mf_ergun)
+branch = (U > 0.05) & (U < 0.8 * u_mf_ergun) & (t < 1.2)
 M = np.column_stack([U[branch], U[branch] ** 2])
 a, b = np.linalg.lstsq(M, dp[branch] - RHO * G * H, rcond=None)[0]
 u_mf = max(np.roots([b, a, -(plateau - RHO * G * H)]).real)

@@ -30,9 +30,10 @@ pub struct GasSettings {
     /// Whether particles feel `−V_p grad p` (default yes; it carries buoyancy).
     #[serde(default = "yes", deserialize_with = "crate::config::switch")]
     pub pressure_gradient_force: bool,
-    /// How gas quantities reach a particle: `cell` (host-cell value) or
+    /// How the gas velocity reaches a particle: `cell` (host-cell value) or
     /// `cellPoint` (OpenFOAM's cell-point interpolation, as DPMFoam uses for
-    /// U) (default cellPoint).
+    /// U) (default cellPoint). The pressure gradient and the void fraction
+    /// are always the host cell's (the gas equation's own split of grad p).
     #[serde(default = "default_interpolation")]
     pub interpolation: String,
     /// How particle volume becomes a void-fraction field.

@@ -1,0 +1,97 @@
+#!/usr/bin/python3
+"""Side by side: DPMFoam and rigidDemFoam on Goldschmidt over the same interval.
+
+Speed: wall time per simulated second and the ratio. Physics, over the
+second half of the interval: the mean pressure drop bottom to top (area
+averages every step), and at the last write the bed height (the height
+below which 95 % of the particles lie), the solid fraction against height
+(the alpha.air field averaged over each cell layer of the 2 x 30 x 90 mesh)
+and the particles' speeds (mean |U|, rms vertical velocity).
+
+    compare.py <work> <simulated seconds>
+"""
+import os
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "../../cases/common"))
+from foamFields import internal_field, read_field, find_file  # noqa: E402
+
+work, interval = sys.argv[1], float(sys.argv[2])
+RHO, NX, NY, NZ, H = 1.2, 2, 30, 90, 0.45
+CLOUDS = {"DPMFoam": "kinematicCloud", "rigidDemFoam": "demCloud"}
+
+
+def last_time(case):
+    times = [d for d in os.listdir(case) if d.replace(".", "").replace("e-", "").isdigit() and d != "0"]
+    return max(times, key=float)
+
+
+def pressure(case):
+    def average(name):
+        base = os.path.join(case, "postProcessing", name, "0")
+        f = sorted(os.listdir(base))[-1]
+        return np.loadtxt(os.path.join(base, f))
+    b, t = average("pBottom"), average("pTop")
+    n = min(len(b), len(t))
+    return b[:n, 0], RHO * (b[:n, 1] - t[:n, 1])
+
+
+rows = {}
+for solver in ["DPMFoam", "rigidDemFoam"]:
+    case = os.path.join(work, solver)
+    wall = float(open(os.path.join(case, "time.txt")).read().split()[-1])
+    t, dp = pressure(case)
+    late = t > interval / 2
+    time = last_time(case)
+    pos = read_field(find_file(os.path.join(case, time, "lagrangian", CLOUDS[solver], "positions")))[:, :3]
+    U = read_field(find_file(os.path.join(case, time, "lagrangian", CLOUDS[solver], "U")))
+    alpha = internal_field(os.path.join(case, time, "alpha.air"), NX * NY * NZ)[:, 0]
+    profile = 1 - alpha.reshape(NZ, NX * NY).mean(axis=1)
+    rows[solver] = dict(
+        wall=wall, per_second=wall / interval, dp=dp[late].mean(), dp_std=dp[late].std(),
+        height=np.percentile(pos[:, 2], 95), n=len(pos), speed=np.linalg.norm(U, axis=1).mean(),
+        uz_rms=np.sqrt((U[:, 2] ** 2).mean()), profile=profile, t=t, dp_series=dp, time=time)
+
+d, o = rows["DPMFoam"], rows["rigidDemFoam"]
+lines = [
+    "# Goldschmidt, %g s simulated on this machine (2 cores, serial runs)" % interval,
+    "# quantity                          DPMFoam        rigidDemFoam",
+    "wall time [s]                       %-14.1f %.1f" % (d["wall"], o["wall"]),
+    "wall time per simulated second [s]  %-14.1f %.1f" % (d["per_second"], o["per_second"]),
+    "speed-up (DPMFoam / rigidDemFoam)   %.2f" % (d["wall"] / o["wall"]),
+    "pressure drop, 2nd half [Pa]        %-14.1f %.1f" % (d["dp"], o["dp"]),
+    "  its standard deviation [Pa]       %-14.1f %.1f" % (d["dp_std"], o["dp_std"]),
+    "bed weight per area [Pa]            %.1f" % (24750 * 2526 * np.pi / 6 * 0.0025**3 * 9.81 / (0.015 * 0.15)),
+    "bed height (95 %% of particles) [m]  %-14.4f %.4f" % (d["height"], o["height"]),
+    "particles at the end                %-14d %d" % (d["n"], o["n"]),
+    "mean particle speed [m/s]           %-14.4f %.4f" % (d["speed"], o["speed"]),
+    "rms vertical velocity [m/s]         %-14.4f %.4f" % (d["uz_rms"], o["uz_rms"]),
+]
+text = "\n".join(lines)
+print(text)
+open(os.path.join(work, "goldschmidt.dat"), "w").write(text + "\n")
+
+import matplotlib  # noqa: E402
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+fig, ax = plt.subplots(1, 3, figsize=(13, 4.2))
+z = (np.arange(NZ) + 0.5) * H / NZ
+for name, r, style in [("DPMFoam", d, "-"), ("rigidDemFoam", o, "--")]:
+    ax[0].plot(r["profile"], z, style, label=name)
+    ax[1].plot(r["t"], r["dp_series"], style, label=name, lw=0.8)
+ax[0].set_xlabel("solid fraction (layer average)")
+ax[0].set_ylabel("height [m]")
+ax[0].set_title("t = %s s" % o["time"])
+ax[0].legend()
+ax[1].set_xlabel("time [s]")
+ax[1].set_ylabel("pressure drop [Pa]")
+ax[1].legend()
+ax[2].bar(["DPMFoam", "rigidDemFoam"], [d["per_second"], o["per_second"]], color=["grey", "tab:blue"])
+ax[2].set_ylabel("wall time per simulated second [s]")
+ax[2].set_title("speed-up %.1fx" % (d["wall"] / o["wall"]))
+fig.tight_layout()
+png = os.path.join(work, "goldschmidt.png")
+fig.savefig(png, dpi=110)
+print(png)
