@@ -38,6 +38,8 @@
         << " particles received " << exch.particlesReceived
         << " (relative difference "
         << mag(exch.gasLost - exch.particlesReceived)/scale << ")"
+        << "  pressure force on particles "
+        << exch.pressure/runTime.deltaTValue() << " N"
         << "  solid volume particles " << solidParticles
         << " field " << solidField
         << " (relative difference "

@@ -450,6 +450,7 @@ Foam::gasPhase::exchange Foam::gasPhase::correctParticles
     vector drag, pressure;
     engine.gasMomentum(drag, pressure);
     result.particlesReceived = drag + removedImpulse_;
+    result.pressure = pressure;
 
     const scalarField& V = mesh_.V().field();
     result.gasLost = gSum

@@ -79,6 +79,8 @@ public:
         vector gasLost;
         //- Drag momentum the particles received (engine and removed ones)
         vector particlesReceived;
+        //- Pressure-gradient impulse on the particles [N s]
+        vector pressure;
     };
 
 
