@@ -9,7 +9,6 @@ License
 
 #include "gasPhase.H"
 #include "interpolation.H"
-#include "constrainHbyA.H"
 #include "constrainPressure.H"
 #include "adjustPhi.H"
 #include "findRefCell.H"
@@ -314,23 +313,40 @@ void Foam::gasPhase::solve()
 
     while (pimple_.loop())
     {
-        fvVectorMatrix UEqn
+        // The gas momentum without the drag ...
+        fvVectorMatrix UEqn0
         (
             fvm::ddt(alpha, U) + fvm::div(alphaPhi_, U)
           - fvm::Sp(fvc::ddt(alpha) + fvc::div(alphaPhi_), U)
           + turbulence_->divDevRhoReff(U)
-         ==
-          - fvm::Sp(dragK_/rho_, U)
         );
-        UEqn.relax();
+        UEqn0.relax();
 
-        const volScalarField rAU(1.0/UEqn.A());
-        const surfaceScalarField rAUf("Dp", fvc::interpolate(rAU));
+        // ... and with it, implicit, for the momentum predictor
+        fvVectorMatrix UEqn(UEqn0 + fvm::Sp(dragK_/rho_, U));
+
+        // Face coefficients from face-interpolated diagonals. A face's drag
+        // K_f u_f, with u_f = U_s/eps_f its interstitial velocity, is the
+        // mean of its two cells' drag K U_s/eps: K_f = eps_f mean(K/eps).
+        // Summed over a column, the drag the pressure carries is then the
+        // drag the particles feel, and the gas-particle momentum balance
+        // closes (with the usual interpolate(1/A), or the plain mean of K,
+        // the pressure under a bubbling or slugging bed carries 5-10 % less
+        // than the bed's weight).
+        const surfaceScalarField dragKf
+        (
+            alphaf_*fvc::interpolate(dragK_/alpha)
+        );
+        const surfaceScalarField rAUf
+        (
+            "Dp",
+            1.0/(fvc::interpolate(UEqn0.A()) + dragKf/rho_)
+        );
 
         // Body forces as face fluxes: the explicit drag and eps g
         const surfaceScalarField phiForces
         (
-            fvc::flux(rAU*dragSu_/rho_) + alphaf_*rAUf*(g_ & mesh_.Sf())
+            rAUf*(fvc::flux(dragSu_/rho_) + alphaf_*(g_ & mesh_.Sf()))
         );
 
         if (pimple_.momentumPredictor())
@@ -348,13 +364,28 @@ void Foam::gasPhase::solve()
 
         while (pimple_.correct())
         {
-            volVectorField HbyA(constrainHbyA(rAU*UEqn.H(), U, p));
+            const volVectorField H0("H0", UEqn0.H());
 
             surfaceScalarField phiHbyA
             (
                 "phiHbyA",
-                fvc::flux(HbyA) + alphaf_*rAUf*fvc::ddtCorr(U, phi)
+                rAUf*fvc::flux(H0) + alphaf_*rAUf*fvc::ddtCorr(U, phi)
             );
+
+            // Patches that fix the velocity fix the flux
+            {
+                surfaceScalarField::Boundary& phib =
+                    phiHbyA.boundaryFieldRef();
+                forAll(phib, patchi)
+                {
+                    if (!U.boundaryField()[patchi].assignable())
+                    {
+                        phib[patchi] =
+                            U.boundaryField()[patchi]
+                          & mesh_.Sf().boundaryField()[patchi];
+                    }
+                }
+            }
 
             if (p.needReference())
             {
@@ -374,7 +405,7 @@ void Foam::gasPhase::solve()
                     if (phib[patchi].coupled()) continue;
                     phib[patchi] -=
                         rAUf.boundaryField()[patchi]
-                       *dragK_.boundaryField()[patchi]/rho_.value()
+                       *dragKf.boundaryField()[patchi]/rho_.value()
                        *(
                             U.boundaryField()[patchi]
                           & mesh_.Sf().boundaryField()[patchi]
@@ -408,11 +439,12 @@ void Foam::gasPhase::solve()
 
                     // The cell velocity rebuilt from the conservative face
                     // fluxes (superficial, then divided by the cell's void
-                    // fraction, exact for one-dimensional flow): the usual HbyA + rAU*reconstruct(...) follows
-                    // the cell-averaged pressure gradient, which in a bed
-                    // (drag large and changing from cell to cell, or next
-                    // to an inlet) differs from the flux by tens of per
-                    // cent, and the drag the particles feel would follow it
+                    // fraction; exact for one-dimensional flow). The usual
+                    // HbyA + rAU*reconstruct(...) follows the cell-averaged
+                    // pressure gradient, which in a bed (drag large and
+                    // changing from cell to cell, or next to an inlet)
+                    // differs from the flux by tens of per cent, and the
+                    // drag the particles feel would follow it.
                     U = fvc::reconstruct(alphaf_*phi)/alpha;
                     U.correctBoundaryConditions();
                 }

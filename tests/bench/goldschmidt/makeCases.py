@@ -73,7 +73,7 @@ edit(os.path.join(ours, "0/p"), [
 
 # the tutorial's parcels, as our positions file (x y z diameter)
 positions = open(os.path.join(dpm, "constant/kinematicCloudPositions")).read()
-points = re.findall(r"^\(\s*(\S+)\s+(\S+)\s+(\S+)\s*\)", positions, re.M)
+points = re.findall(r"^\([ \t]*(\S+)[ \t]+(\S+)[ \t]+(\S+)[ \t]*\)", positions, re.M)
 with open(os.path.join(ours, "constant/goldschmidtPositions"), "w") as f:
     f.write("// the %d parcels of DPMFoam's Goldschmidt tutorial: x y z diameter [m]\n" % len(points))
     for p in points:

@@ -31,7 +31,7 @@ from foamFields import Checks, cloud, internal_field  # noqa: E402
 
 case = sys.argv[1]
 D, RHO_P, RHO, MU, G = 1e-3, 2500.0, 1.2, 1.8e-5, 9.81
-N, A, DZ, NZ = 1000, 0.0099**2, 0.0033, 20
+N, A, DZ, NZ = 2000, 0.0099**2, 0.0033, 20
 H = NZ * DZ
 V_SOLID = N * math.pi / 6 * D**3
 check = Checks()
