@@ -20,6 +20,26 @@ namespace
 
 Foam::word continuousPhase(const Foam::fvMesh& mesh)
 {
+    const Foam::IOobject header
+    (
+        "transportProperties",
+        mesh.time().constant(),
+        mesh,
+        Foam::IOobject::MUST_READ,
+        Foam::IOobject::NO_WRITE,
+        false
+    );
+    if (!header.typeHeaderOk<Foam::IOdictionary>(true))
+    {
+        FatalErrorInFunction
+            << "constant/transportProperties is missing. constant/demProperties"
+            << " has a gas dictionary (a CFD-DEM run), and the gas needs its"
+            << " properties there, e.g." << Foam::nl
+            << "    continuousPhase air;  rho.air 1.2;"
+            << "  transportModel Newtonian;  nu 1.5e-05;" << Foam::nl
+            << "    (or remove gas from constant/demProperties for a DEM-only"
+            << " run)" << Foam::exit(Foam::FatalError);
+    }
     Foam::IOdictionary transportProperties
     (
         Foam::IOobject

@@ -14,10 +14,13 @@ OpenFOAM's surfaceFieldValue, every step) is compared with:
   bed slugs in so narrow a column, and the average spans several slugs):
   the weight of the bed per area less buoyancy plus the gas column, dp = (rho_p - rho) g V_solid / A + rho g H (model A momentum
   balance: -grad p = eps rho g + (1 - eps) rho_p g, integrated).
-The minimum fluidization velocity is where a quadratic a U + b U^2 fitted to
-the packed branch reaches the plateau; the Ergun estimate solves
-Ergun(e, U) = (1 - e)(rho_p - rho) g with e the mean void fraction of the
-layers wholly inside the settled bed. Also the balances of the log.
+The packed branch is checked at each write time against Ergun on that
+time's layers (the bed rearranges a little as the gas rises). The minimum
+fluidization velocity is where a quadratic a U + b U^2 fitted to the packed
+branch reaches the plateau; Ergun's estimate is where the layered Ergun
+drop of the last packed state reaches the bed weight (the estimate from the
+bulk void fraction, Ergun(e, U) = (1 - e)(rho_p - rho) g, is printed too).
+Also the balances of the log.
 """
 import math
 import os
@@ -77,14 +80,26 @@ weight = (RHO_P - RHO) * G * V_SOLID / A + RHO * G * H
 u_mf_ergun = max(np.roots([1.75 * RHO * (1 - e) / (e**3 * D), 150 * MU * (1 - e) ** 2 / (e**3 * D * D),
                            -(1 - e) * (RHO_P - RHO) * G]).real)
 
-rising = (U > 0.05) & (U < 0.7 * u_mf_ergun) & (t < 1.2)
-packed = e_layers < 1
-ergun = np.array([DZ * sum(drag_gradient(u, ek) for ek in e_layers[packed]) for u in U[rising]])
-ergun += RHO * G * H
-dev = (dp[rising] - ergun) / ergun
-check("packed branch follows Ergun", np.abs(dev).max() < 0.05,
-      "%d steps at U = %.3f .. %.3f m/s: deviation %+.2f .. %+.2f %%"
-      % (rising.sum(), U[rising][0], U[rising][-1], 100 * dev.min(), 100 * dev.max()))
+def layered_ergun(u, e_layers):
+    """Ergun layer by layer over the cells holding particles, plus the gas column."""
+    return DZ * sum(drag_gradient(u, ek) for ek in e_layers[e_layers < 1]) + RHO * G * H
+
+
+# the packed branch: at each write time, Ergun on that time's void fraction
+writes = sorted((d for d in os.listdir(case) if re.fullmatch(r"[0-9.]+", d) and d != "0"), key=float)
+devs = []
+for w in writes:
+    tw = float(w)
+    uw = float(superficial(np.array(tw)))
+    if not 0.05 < uw < 0.7 * u_mf_ergun or tw > 1.2:
+        continue
+    k = np.argmin(abs(t - tw))
+    e_now = internal_field(os.path.join(case, w, "alpha.air"), NZ)[:, 0]
+    devs.append((uw, (dp[k] - layered_ergun(uw, e_now)) / layered_ergun(uw, e_now)))
+devs = np.array(devs)
+check("packed branch follows Ergun", len(devs) > 5 and np.abs(devs[:, 1]).max() < 0.02,
+      "%d writes at U = %.3f .. %.3f m/s: deviation %+.2f .. %+.2f %%"
+      % (len(devs), devs[0, 0], devs[-1, 0], 100 * devs[:, 1].min(), 100 * devs[:, 1].max()))
 
 fluid = t > 1.2
 plateau = dp[fluid].mean()
@@ -98,9 +113,21 @@ branch = (U > 0.05) & (U < 0.8 * u_mf_ergun) & (t < 1.2)
 M = np.column_stack([U[branch], U[branch] ** 2])
 a, b = np.linalg.lstsq(M, dp[branch] - RHO * G * H, rcond=None)[0]
 u_mf = max(np.roots([b, a, -(plateau - RHO * G * H)]).real)
-check("minimum fluidization velocity", abs(u_mf - u_mf_ergun) < 0.05 * u_mf_ergun,
-      "%.4f m/s from the curve, Ergun estimate %.4f m/s (%+.2f %%)"
-      % (u_mf, u_mf_ergun, 100 * (u_mf - u_mf_ergun) / u_mf_ergun))
+# Ergun's estimate for this bed: layer by layer on the last packed state,
+# where the layered Ergun drop reaches the bed weight (the bulk-voidage
+# estimate is printed too)
+last_packed = max((w for w in writes if float(superficial(np.array(float(w)))) < 0.8 * u_mf_ergun), key=float)
+e_last = internal_field(os.path.join(case, last_packed, "alpha.air"), NZ)[:, 0]
+lo, hi = 0.01, 3.0
+for _ in range(100):
+    mid = 0.5 * (lo + hi)
+    lo, hi = (mid, hi) if layered_ergun(mid, e_last) < weight else (lo, mid)
+u_mf_layered = 0.5 * (lo + hi)
+check("minimum fluidization velocity", abs(u_mf - u_mf_layered) < 0.05 * u_mf_layered,
+      "%.4f m/s from the curve; Ergun estimate %.4f m/s on the bed's layers at t = %s s (%+.2f %%), "
+      "%.4f m/s on its bulk void fraction (%+.2f %%)"
+      % (u_mf, u_mf_layered, last_packed, 100 * (u_mf - u_mf_layered) / u_mf_layered, u_mf_ergun,
+         100 * (u_mf - u_mf_ergun) / u_mf_ergun))
 
 log = open(os.path.join(case, "log.rigidDemFoam")).read()
 diffs = [float(x) for x in re.findall(r"drag momentum gas lost .*?relative difference (\S+)\)", log)]
