@@ -20,7 +20,7 @@ namespace
 
 Foam::word continuousPhase(const Foam::fvMesh& mesh)
 {
-    const Foam::IOobject header
+    Foam::IOobject header
     (
         "transportProperties",
         mesh.time().constant(),
