@@ -581,10 +581,20 @@ impl Scene {
                 r_min = p.radius[i];
             }
         }
-        let pair = self
-            .pair_law
-            .contact_time(effective(m_min, m_min), r_min, 0.0);
-        let wall = self.wall_law.contact_time(m_min, r_min, 0.0);
+        // laws whose contact time depends on the impact speed (Hertz) take
+        // solution.impactSpeed; effective radius r/2 between two equal spheres
+        let speed = self.props.solution.impact_speed;
+        let pair =
+            self.pair_law
+                .contact_time(effective(m_min, m_min), effective(r_min, r_min), speed);
+        let wall = self.wall_law.contact_time(m_min, r_min, speed);
+        if !(pair.is_finite() && wall.is_finite() && pair > 0.0 && wall > 0.0) {
+            return Err(StepError::Setup(format!(
+                "{}: no finite contact time (pairs {pair:e} s, walls {wall:e} s): \
+                 check the contact laws' coefficients and solution.impactSpeed",
+                self.src.file
+            )));
+        }
         self.contact_time = if pair <= wall {
             (pair, "particle-particle contact of the lightest particles")
         } else {
