@@ -58,8 +58,12 @@ edit(os.path.join(dpm, "system/controlDict"), [
 ])
 
 shutil.copytree(dpm, ours)
+# our fluid step follows the gas Courant number (the DEM sub-cycles inside
+# it); DPMFoam keeps the tutorial's 2e-5 s, which its collisions need
 edit(os.path.join(ours, "system/controlDict"), [
-    (r"^application\s+\S+;", "application     rigidDemFoam;")])
+    (r"^application\s+\S+;", "application     rigidDemFoam;"),
+    (r"^writeControl\s+\S+;", "writeControl    adjustableRunTime;"),
+    (r"^runTimeModifiable\s+\S+;", "runTimeModifiable no;\nadjustTimeStep  yes;\nmaxCo           0.5;\nmaxDeltaT       5e-4;")])
 edit(os.path.join(ours, "system/blockMeshDict"), [
     (r"(frontAndBack\s*\{\s*type\s+)symmetry;", r"\1wall;")])
 edit(os.path.join(ours, "0/U.air"), [
