@@ -63,7 +63,8 @@ lines = [
     "speed-up (DPMFoam / rigidDemFoam)   %.2f" % (d["wall"] / o["wall"]),
     "pressure drop, 2nd half [Pa]        %-14.1f %.1f" % (d["dp"], o["dp"]),
     "  its standard deviation [Pa]       %-14.1f %.1f" % (d["dp_std"], o["dp_std"]),
-    "bed weight per area [Pa]            %.1f" % (24750 * 2526 * np.pi / 6 * 0.0025**3 * 9.81 / (0.015 * 0.15)),
+    "bed weight per area [Pa]            %.1f (reached once the bed has settled)"
+    % (24750 * 2526 * np.pi / 6 * 0.0025**3 * 9.81 / (0.015 * 0.15)),
     "bed height (95 %% of particles) [m]  %-14.4f %.4f" % (d["height"], o["height"]),
     "particles at the end                %-14d %d" % (d["n"], o["n"]),
     "mean particle speed [m/s]           %-14.4f %.4f" % (d["speed"], o["speed"]),
@@ -85,6 +86,9 @@ ax[0].set_xlabel("solid fraction (layer average)")
 ax[0].set_ylabel("height [m]")
 ax[0].set_title("t = %s s" % o["time"])
 ax[0].legend()
+# the first steps' start-up spike would hide the rest
+late_values = np.concatenate([r["dp_series"][r["t"] > 0.1 * interval] for r in (d, o)])
+ax[1].set_ylim(0, 1.2 * np.percentile(late_values, 99.5))
 ax[1].set_xlabel("time [s]")
 ax[1].set_ylabel("pressure drop [Pa]")
 ax[1].legend()
