@@ -20,7 +20,11 @@ Description
             - eps grad(p) + eps g - (K/rho) (U - <v>)
 
     p is kinematic (p/rho) as in DPMFoam; K the drag coefficient per unit
-    volume [kg/m^3/s] of the particles in a cell. Solved by PIMPLE, laminar
+    volume [kg/m^3/s] of the particles in a cell. The pressure-velocity
+    coupling uses face momentum coefficients (the face drag coefficient
+    eps_f mean(K/eps)) and rebuilds the cell velocity from the face fluxes,
+    so that a bed's pressure drop is the drag its particles feel (see
+    solve()). Solved by PIMPLE, laminar
     or with OpenFOAM's turbulence framework (turbulenceProperties.<phase>).
     Field names follow DPMFoam: U.air, p, phi.air, alpha.air, with the phase
     name from constant/transportProperties (continuousPhase).
@@ -132,8 +136,8 @@ private:
         scalar alphaMin_;
         scalar smoothingLength_;
 
-        //- Host cell and engine index of each particle id at the start of
-        //  the fluid step (-1: none)
+        //- Host cell of each particle id at the start of the fluid step
+        //  (-1: none)
         labelList startCell_;
 
         //- Drag impulse of the particles removed during the step [N s]
@@ -197,8 +201,11 @@ public:
         //- Gas at each particle, to the engine; remembers host cells
         void setParticleGas(const demParcelCloud& cloud, demEngine& engine);
 
-        //- Drag impulse of particles about to be removed (call before
-        //  removing them from the engine): their share of the source
+        //- The drag source of the gas from the particles' coefficients K
+        //  [kg/s] and drag impulses [N s] over the step (by global id, in
+        //  the engine's order after the DEM sub-steps); particles removed
+        //  by the tracking (removedIds) give their impulse only, as they
+        //  receive no implicit part
         void setDragSource
         (
             const labelUList& ids,
