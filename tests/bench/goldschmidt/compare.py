@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Side by side: DPMFoam and rigidDemFoam on Goldschmidt over the same interval.
+"""Side by side: DPMFoam and rigidDemFoam on the same case over the same interval.
 
 Speed: wall time per simulated second and the ratio. Physics, over the
 second half of the interval: the mean pressure drop bottom to top (area
@@ -8,7 +8,7 @@ below which 95 % of the particles lie), the solid fraction against height
 (the alpha.air field averaged over each cell layer of the 2 x 30 x 90 mesh)
 and the particles' speeds (mean |U|, rms vertical velocity).
 
-    compare.py <work> <simulated seconds>
+    compare.py <work> <simulated seconds> [small]
 """
 import os
 import sys
@@ -19,7 +19,12 @@ sys.path.insert(0, os.path.join(os.path.dirname(__file__), "../../cases/common")
 from foamFields import internal_field, read_field, find_file  # noqa: E402
 
 work, interval = sys.argv[1], float(sys.argv[2])
-RHO, NX, NY, NZ, H = 1.2, 2, 30, 90, 0.45
+small = len(sys.argv) > 3 and sys.argv[3] == "small"
+RHO = 1.2
+# mesh, height, particles and cross-section of Goldschmidt or of the small bed
+NX, NY, NZ, H, N, AREA = (1, 16, 48, 0.24, 3000, 0.0075 * 0.08) if small else \
+    (2, 30, 90, 0.45, 24750, 0.015 * 0.15)
+NAME = "small pseudo-2D bed" if small else "Goldschmidt"
 CLOUDS = {"DPMFoam": "kinematicCloud", "rigidDemFoam": "demCloud"}
 
 
@@ -56,7 +61,7 @@ for solver in ["DPMFoam", "rigidDemFoam"]:
 
 d, o = rows["DPMFoam"], rows["rigidDemFoam"]
 lines = [
-    "# Goldschmidt, %g s simulated on this machine (2 cores, serial runs)" % interval,
+    "# %s, %g s simulated on this machine (2 cores, serial runs)" % (NAME, interval),
     "# quantity                          DPMFoam        rigidDemFoam",
     "wall time [s]                       %-14.1f %.1f" % (d["wall"], o["wall"]),
     "wall time per simulated second [s]  %-14.1f %.1f" % (d["per_second"], o["per_second"]),
@@ -64,7 +69,7 @@ lines = [
     "pressure drop, 2nd half [Pa]        %-14.1f %.1f" % (d["dp"], o["dp"]),
     "  its standard deviation [Pa]       %-14.1f %.1f" % (d["dp_std"], o["dp_std"]),
     "bed weight per area [Pa]            %.1f (reached once the bed has settled)"
-    % (24750 * 2526 * np.pi / 6 * 0.0025**3 * 9.81 / (0.015 * 0.15)),
+    % (N * 2526 * np.pi / 6 * 0.0025**3 * 9.81 / AREA),
     "bed height (95 %% of particles) [m]  %-14.4f %.4f" % (d["height"], o["height"]),
     "particles at the end                %-14d %d" % (d["n"], o["n"]),
     "mean particle speed [m/s]           %-14.4f %.4f" % (d["speed"], o["speed"]),
@@ -72,7 +77,7 @@ lines = [
 ]
 text = "\n".join(lines)
 print(text)
-open(os.path.join(work, "goldschmidt.dat"), "w").write(text + "\n")
+open(os.path.join(work, "comparison.dat"), "w").write(text + "\n")
 
 import matplotlib  # noqa: E402
 matplotlib.use("Agg")
@@ -96,6 +101,6 @@ ax[2].bar(["DPMFoam", "rigidDemFoam"], [d["per_second"], o["per_second"]], color
 ax[2].set_ylabel("wall time per simulated second [s]")
 ax[2].set_title("speed-up %.1fx" % (d["wall"] / o["wall"]))
 fig.tight_layout()
-png = os.path.join(work, "goldschmidt.png")
+png = os.path.join(work, "comparison.png")
 fig.savefig(png, dpi=110)
 print(png)

@@ -13,8 +13,15 @@ import shutil
 import sys
 
 work, interval = sys.argv[1], float(sys.argv[2])
+small = len(sys.argv) > 3 and sys.argv[3] == "small"
 dpm = os.path.join(work, "DPMFoam")
 ours = os.path.join(work, "rigidDemFoam")
+
+# The small pseudo-2D bed: Goldschmidt's spheres and gas in a 7.5 mm deep,
+# 80 mm wide, 240 mm tall bed (1 x 16 x 48 cells of 5 mm), 3000 spheres on
+# a lattice above the distributor, fluid step 1e-4 s (DPMFoam sub-cycles
+# its collisions inside): DPMFoam reaches steady bubbling in minutes.
+SMALL_MESH = (1, 16, 48)
 
 PROBES = """
 functions
@@ -49,6 +56,31 @@ def edit(path, pairs):
     open(path, "w").write(text)
 
 
+if small:
+    edit(os.path.join(dpm, "system/blockMeshDict"), [
+        (r"vertices\s*\(.*?\n\);", """vertices
+(
+    (-3.75 -40   0)
+    ( 3.75 -40   0)
+    ( 3.75  40   0)
+    (-3.75  40   0)
+    (-3.75 -40 240)
+    ( 3.75 -40 240)
+    ( 3.75  40 240)
+    (-3.75  40 240)
+);"""),
+        (r"\(2 30 90\)", "(%d %d %d)" % SMALL_MESH)])
+    with open(os.path.join(dpm, "constant/kinematicCloudPositions"), "w") as f:
+        f.write("FoamFile { version 2.0; format ascii; class vectorField;"
+                " location constant; object kinematicCloudPositions; }\n3000\n(\n")
+        for k in range(3000):
+            i, j, layer = k % 2, (k // 2) % 25, k // 50
+            f.write("(%.5f %.5f %.5f)\n" % (-0.0015 + 0.003 * i, -0.036 + 0.003 * j,
+                                            0.0015 + 0.003 * layer))
+        f.write(")\n")
+    edit(os.path.join(dpm, "system/controlDict"), [
+        (r"^deltaT\s+\S+;", "deltaT          1e-4;")])
+
 edit(os.path.join(dpm, "system/controlDict"), [
     (r"^startFrom\s+\S+;", "startFrom       startTime;"),
     (r"^endTime\s+\S+;", "endTime         %g;" % interval),
@@ -79,7 +111,7 @@ edit(os.path.join(ours, "0/p"), [
 positions = open(os.path.join(dpm, "constant/kinematicCloudPositions")).read()
 points = re.findall(r"^\([ \t]*(\S+)[ \t]+(\S+)[ \t]+(\S+)[ \t]*\)", positions, re.M)
 with open(os.path.join(ours, "constant/goldschmidtPositions"), "w") as f:
-    f.write("// the %d parcels of DPMFoam's Goldschmidt tutorial: x y z diameter [m]\n" % len(points))
+    f.write("// the %d parcels of the DPMFoam case: x y z diameter [m]\n" % len(points))
     for p in points:
         f.write("%s %s %s 0.0025\n" % p)
 
