@@ -892,7 +892,7 @@ impl Scene {
             p.force[i] -= g.drag_force + g.pressure_force;
             g.gas_velocity = u;
             g.drag_coefficient = gas.drag.coefficient(d, eps, slip, &properties);
-            g.pressure_force = if gas.pressure_gradient_force {
+            g.pressure_force = if gas.settings.pressure_gradient_force {
                 -grad * (std::f64::consts::PI / 6.0 * d * d * d)
             } else {
                 Vec3::zeros()

@@ -92,8 +92,6 @@ pub const VOID_FRACTION_METHODS: &[&str] = &["diffusion", "hostCell"];
 pub struct GasCoupling {
     /// Drag law.
     pub drag: DragModel,
-    /// Whether `−V_p grad p` acts on particles.
-    pub pressure_gradient_force: bool,
     /// The settings as read (names for the adapter).
     pub settings: GasSettings,
     /// Density and viscosity of the gas (set by the flow solver).
@@ -170,7 +168,6 @@ impl GasCoupling {
         }
         Ok(Self {
             drag,
-            pressure_gradient_force: settings.pressure_gradient_force,
             settings,
             properties: None,
         })
@@ -191,7 +188,7 @@ impl GasCoupling {
         format!(
             "drag {}, pressure-gradient force {}, interpolation {}, void fraction {}{} (minimum {}){}",
             self.drag.name(),
-            if self.pressure_gradient_force { "on" } else { "off" },
+            if self.settings.pressure_gradient_force { "on" } else { "off" },
             self.settings.interpolation,
             vf.method,
             smoothing,
