@@ -5,11 +5,12 @@ Speed: wall time per simulated second and the ratio. Physics, over the
 second half of the interval: the mean pressure drop bottom to top (area
 averages every step), and at the last write the bed height (the height
 below which 95 % of the particles lie), the solid fraction against height
-(the alpha.air field averaged over each cell layer of the 2 x 30 x 90 mesh)
+(the alpha.air field averaged over each cell layer of the mesh)
 and the particles' speeds (mean |U|, rms vertical velocity).
 
     compare.py <work> <simulated seconds> [small]
 """
+import json
 import os
 import sys
 
@@ -21,10 +22,11 @@ from foamFields import internal_field, read_field, find_file  # noqa: E402
 work, interval = sys.argv[1], float(sys.argv[2])
 small = len(sys.argv) > 3 and sys.argv[3] == "small"
 RHO = 1.2
-# mesh, height, particles and cross-section of Goldschmidt or of the small bed
-NX, NY, NZ, H, N, AREA = (1, 16, 48, 0.24, 3000, 0.0075 * 0.08) if small else \
-    (2, 30, 90, 0.45, 24750, 0.015 * 0.15)
-NAME = "small pseudo-2D bed" if small else "Goldschmidt"
+# mesh, height, particles and cross-section, as makeCases.py built the bed
+bed = json.load(open(os.path.join(work, "bed.json")))
+(NX, NY, NZ), H, N = bed["cells"], bed["height"], bed["particles"]
+AREA = bed["depth"] * bed["width"]
+NAME = "small bed" if small else "Goldschmidt"
 CLOUDS = {"DPMFoam": "kinematicCloud", "rigidDemFoam": "demCloud"}
 
 

@@ -8,6 +8,7 @@ pressure probes (area averages on the bottom and top patches) change.
     makeCases.py <work> <simulated seconds>
 """
 import os
+import json
 import re
 import shutil
 import sys
@@ -17,11 +18,15 @@ small = len(sys.argv) > 3 and sys.argv[3] == "small"
 dpm = os.path.join(work, "DPMFoam")
 ours = os.path.join(work, "rigidDemFoam")
 
-# The small pseudo-2D bed: Goldschmidt's spheres and gas in a 7.5 mm deep,
-# 80 mm wide, 240 mm tall bed (1 x 16 x 48 cells of 5 mm), 3000 spheres on
-# a lattice above the distributor, fluid step 1e-4 s (DPMFoam sub-cycles
-# its collisions inside): DPMFoam reaches steady bubbling in minutes.
-SMALL_MESH = (1, 16, 48)
+# The small bed: Goldschmidt's spheres, gas and depth (15 mm, 2 cells of
+# 7.5 mm) in a 60 mm wide, 240 mm tall bed (2 x 12 x 48 cells), 3990
+# spheres on a 3 mm lattice above the distributor (5 x 19 per layer, 42
+# layers), fluid step 1e-4 s (DPMFoam sub-cycles its collisions inside):
+# DPMFoam reaches steady bubbling in about an hour. Its depth is six
+# diameters so that the bed packs as a bed does, not as a monolayer.
+SMALL = dict(depth=0.015, width=0.06, height=0.24, cells=(2, 12, 48),
+             lattice=(5, 19, 42), spacing=0.003)
+FULL = dict(depth=0.015, width=0.15, height=0.45, cells=(2, 30, 90))
 
 PROBES = """
 functions
@@ -56,30 +61,53 @@ def edit(path, pairs):
     open(path, "w").write(text)
 
 
+bed = dict(SMALL if small else FULL)
 if small:
+    x, y, z = 500 * bed["depth"], 500 * bed["width"], 1000 * bed["height"]
     edit(os.path.join(dpm, "system/blockMeshDict"), [
         (r"vertices\s*\(.*?\n\);", """vertices
 (
-    (-3.75 -40   0)
-    ( 3.75 -40   0)
-    ( 3.75  40   0)
-    (-3.75  40   0)
-    (-3.75 -40 240)
-    ( 3.75 -40 240)
-    ( 3.75  40 240)
-    (-3.75  40 240)
-);"""),
-        (r"\(2 30 90\)", "(%d %d %d)" % SMALL_MESH)])
+    (-{x} -{y}  0)
+    ( {x} -{y}  0)
+    ( {x}  {y}  0)
+    (-{x}  {y}  0)
+    (-{x} -{y} {z})
+    ( {x} -{y} {z})
+    ( {x}  {y} {z})
+    (-{x}  {y} {z})
+);""".format(x=x, y=y, z=z)),
+        (r"\(2 30 90\)", "(%d %d %d)" % bed["cells"])])
+    nx, ny, nz = bed["lattice"]
+    a = bed["spacing"]
+    bed["particles"] = nx * ny * nz
     with open(os.path.join(dpm, "constant/kinematicCloudPositions"), "w") as f:
         f.write("FoamFile { version 2.0; format ascii; class vectorField;"
-                " location constant; object kinematicCloudPositions; }\n3000\n(\n")
-        for k in range(3000):
-            i, j, layer = k % 2, (k // 2) % 25, k // 50
-            f.write("(%.5f %.5f %.5f)\n" % (-0.0015 + 0.003 * i, -0.036 + 0.003 * j,
-                                            0.0015 + 0.003 * layer))
+                " location constant; object kinematicCloudPositions; }\n%d\n(\n"
+                % bed["particles"])
+        for k in range(bed["particles"]):
+            i, j, layer = k % nx, (k // nx) % ny, k // (nx * ny)
+            f.write("(%.5f %.5f %.5f)\n" % (a * (i - (nx - 1) / 2), a * (j - (ny - 1) / 2),
+                                            a / 2 + a * layer))
         f.write(")\n")
     edit(os.path.join(dpm, "system/controlDict"), [
         (r"^deltaT\s+\S+;", "deltaT          1e-4;")])
+else:
+    bed["particles"] = 24750
+# what compare.py needs to know of the bed
+json.dump(bed, open(os.path.join(work, "bed.json"), "w"))
+
+# frontAndBack: the tutorial's symmetry planes let the parcels' centres
+# reach the planes (they rebound there), so its bed is a radius deeper
+# on each side than the mesh. Both solvers get walls there instead (slip
+# for the gas; DPMFoam's wallSpringSliderDashpot for its parcels), so the
+# two beds are the same bed.
+edit(os.path.join(dpm, "system/blockMeshDict"), [
+    (r"(frontAndBack\s*\{\s*type\s+)symmetry;", r"\1wall;")])
+edit(os.path.join(dpm, "0/U.air"), [
+    (r"(frontAndBack\s*\{\s*type\s+)symmetry;", r"\1slip;")])
+edit(os.path.join(dpm, "0/p"), [
+    (r"(frontAndBack\s*\{\s*type\s+)symmetry;",
+     r"\1fixedFluxPressure;\n        phi             phi.air;\n        value           uniform 0;")])
 
 edit(os.path.join(dpm, "system/controlDict"), [
     (r"^startFrom\s+\S+;", "startFrom       startTime;"),
@@ -96,16 +124,11 @@ edit(os.path.join(ours, "system/controlDict"), [
     (r"^application\s+\S+;", "application     rigidDemFoam;"),
     (r"^writeControl\s+\S+;", "writeControl    adjustableRunTime;"),
     (r"^runTimeModifiable\s+\S+;", "runTimeModifiable no;\nadjustTimeStep  yes;\nmaxCo           0.5;\nmaxDeltaT       5e-4;")])
-edit(os.path.join(ours, "system/blockMeshDict"), [
-    (r"(frontAndBack\s*\{\s*type\s+)symmetry;", r"\1wall;")])
 edit(os.path.join(ours, "0/U.air"), [
     (r"(bottom\s*\{).*?(\n    \})", r"""\1
         type            superficialInletVelocity;
         superficialVelocity constant (0 0 1.875);
-        value           uniform (0 0 1.875);\2"""),
-    (r"(frontAndBack\s*\{\s*type\s+)symmetry;", r"\1slip;")])
-edit(os.path.join(ours, "0/p"), [
-    (r"(frontAndBack\s*\{\s*type\s+)symmetry;", r"\1fixedFluxPressure;\n        value           uniform 0;")])
+        value           uniform (0 0 1.875);\2""")])
 
 # the tutorial's parcels, as our positions file (x y z diameter)
 positions = open(os.path.join(dpm, "constant/kinematicCloudPositions")).read()
