@@ -157,10 +157,18 @@ pub fn fill_box(
     let pitch = b.spacing * b.diameter;
     // largest random offset of a particle from its lattice site [m]
     let gap = 0.5 * (pitch - b.diameter) * b.jitter;
+    // Per axis: the random offset, the first site and the number of sites.
+    // A box thinner than one diameter plus the jitter's room along an axis
+    // holds a single layer, centred and not jittered along it: the particles
+    // of a 2D bed lie exactly in its mid-plane.
+    let mut offset = Vec3::repeat(gap);
+    let mut first = Vec3::zeros();
     let mut cells = [0usize; 3];
     for k in 0..3 {
-        let span = hi[k] - lo[k] - 2.0 * gap;
-        if span.is_nan() || span < b.diameter {
+        // a box exactly one diameter wide may come out a rounding error
+        // narrower: (0.00125 - -0.00125) < 0.0025
+        let width = hi[k] - lo[k];
+        if width.is_nan() || width < b.diameter * (1.0 - 1e-9) {
             return Err(bad(
                 "max",
                 format!(
@@ -169,7 +177,14 @@ pub fn fill_box(
                 ),
             ));
         }
-        cells[k] = ((span - b.diameter) / pitch).floor() as usize + 1;
+        if width - 2.0 * gap < b.diameter {
+            offset[k] = 0.0;
+            first[k] = 0.5 * (lo[k] + hi[k]);
+            cells[k] = 1;
+        } else {
+            first[k] = lo[k] + 0.5 * b.diameter + gap;
+            cells[k] = ((width - 2.0 * gap - b.diameter) / pitch).floor() as usize + 1;
+        }
     }
     let capacity = cells[0] * cells[1] * cells[2];
     if b.number > capacity {
@@ -183,7 +198,6 @@ pub fn fill_box(
         ));
     }
     let mut rng = SplitMix64::new(b.seed);
-    let first = lo + Vec3::repeat(0.5 * b.diameter + gap);
     let vel = Vec3::from(b.velocity);
     let mut out = Vec::with_capacity(b.number);
     for index in 0..b.number {
@@ -194,7 +208,7 @@ pub fn fill_box(
         );
         let mut jitter = Vec3::zeros();
         for c in 0..3 {
-            jitter[c] = gap * (2.0 * rng.next_unit() - 1.0);
+            jitter[c] = offset[c] * (2.0 * rng.next_unit() - 1.0);
         }
         out.push(InitialParticle {
             pos: first + Vec3::new(i as Real, j as Real, k as Real) * pitch + jitter,
@@ -271,6 +285,24 @@ mod tests {
                 assert!((p[i].pos - p[j].pos).norm() >= 1e-3 - 1e-12);
             }
         }
+    }
+
+    #[test]
+    fn box_one_diameter_thick_is_a_planar_monolayer() {
+        let src = DictSource::unnamed("constant/demProperties");
+        let mut b = boxed(100);
+        b.min[0] = -0.00125;
+        b.max[0] = 0.00125;
+        b.diameter = 0.0025;
+        b.max[1] = 0.025;
+        b.max[2] = 0.0495;
+        let p = fill_box("bed", &b, "injection.bed", &src).expect("fits");
+        assert!(p.iter().all(|a| a.pos[0] == 0.0));
+        // the other axes are still jittered
+        assert!(p.iter().any(|a| (a.pos[1] / 3e-3).fract().abs() > 1e-6));
+        b.number = 8 * 16 + 1;
+        let e = fill_box("bed", &b, "injection.bed", &src).unwrap_err();
+        assert!(e.to_string().contains("(1 x 8 x 16)"), "{e}");
     }
 
     #[test]

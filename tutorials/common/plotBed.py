@@ -1,0 +1,95 @@
+#!/usr/bin/python3
+"""Pictures of a bed: the void fraction behind, the spheres coloured by speed.
+
+    plotBed.py RUN TIME [TIME ...] [--output FILE.png] [--slab WIDTH]
+
+RUN is a case on a blockMesh box whose blockMeshDict defines x0 x1 y0 y1
+height nDepth nWidth nHeight (the bubblingBed and tubeBed tutorials). One
+panel per time, side by side: the y-z plane, the void fraction alpha.air as a
+grey map (the cell layer at mid-depth x; averaged over the depth on a 2.5 mm
+grid where the mesh was cut by snappyHexMesh, which 0/C and 0/V mark), and
+the spheres whose centres lie within WIDTH/2 of the mid-plane (default: one
+cell; the whole depth on a cut mesh) as circles of their size coloured by
+speed. The searchableCylinder tubes of system/snappyHexMeshDict are drawn as
+black outlines.
+"""
+import argparse
+import os
+import re
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from bubbleTools import DepthAveragedVoidFraction, StructuredVoidFraction  # noqa: E402
+from plotCloud import find_file, read_field  # noqa: E402
+
+import matplotlib  # noqa: E402
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.collections import PatchCollection  # noqa: E402
+from matplotlib.patches import Circle  # noqa: E402
+
+
+def tubes(case):
+    """(y, z, radius) of each searchableCylinder along x in snappyHexMeshDict."""
+    path = os.path.join(case, "system/snappyHexMeshDict")
+    if not os.path.isfile(path):
+        return []
+    found = re.findall(r"searchableCylinder;\s*point1\s*\(\s*\S+\s+(\S+)\s+(\S+)\s*\);"
+                       r"\s*point2[^;]*;\s*radius\s+(\S+);", open(path).read())
+    return [tuple(float(v) for v in t) for t in found]
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("run")
+    ap.add_argument("times", nargs="+")
+    ap.add_argument("--output", default=None)
+    ap.add_argument("--slab", type=float, default=None)
+    a = ap.parse_args()
+    cut = os.path.isfile(os.path.join(a.run, "0/C"))
+    grid = DepthAveragedVoidFraction(a.run, 0.0025) if cut else StructuredVoidFraction(a.run)
+    x0, x1, y0, y1, height = grid.x0, grid.x1, grid.y0, grid.y1, grid.height
+    nx = grid.n[0]
+    slab = a.slab if a.slab else (x1 - x0) / (1 if cut else nx)
+    xm = 0.5 * (x0 + x1)
+    fig, axes = plt.subplots(1, len(a.times), figsize=(2.2 * len(a.times) + 1, 5.5),
+                             squeeze=False, sharey=True)
+    speed_max = 0.0
+    panels = []
+    for t in a.times:
+        eps = grid(t)
+        eps = eps if cut else eps[:, :, nx // 2]
+        cloud = os.path.join(a.run, t, "lagrangian/demCloud")
+        pos = read_field(find_file(os.path.join(cloud, "positions")))[:, :3]
+        U = read_field(find_file(os.path.join(cloud, "U")))
+        d = read_field(find_file(os.path.join(cloud, "d")))[:, 0]
+        near = np.abs(pos[:, 0] - xm) <= 0.5 * slab + 1e-12
+        speed = np.linalg.norm(U[near], axis=1)
+        speed_max = max(speed_max, np.percentile(speed, 99) if len(speed) else 0.0)
+        panels.append((t, eps, pos[near], d[near], speed))
+    for ax, (t, eps, pos, d, speed) in zip(axes[0], panels):
+        ax.imshow(eps, origin="lower", extent=(y0, y1, 0, height), cmap="Greys_r",
+                  vmin=0.3, vmax=1.0, interpolation="nearest")
+        circles = PatchCollection([Circle((p[1], p[2]), r) for p, r in zip(pos, 0.5 * d)],
+                                  cmap="plasma", linewidths=0)
+        circles.set_array(speed)
+        circles.set_clim(0, max(speed_max, 1e-6))
+        ax.add_collection(circles)
+        for ty, tz, tr in tubes(a.run):
+            ax.add_patch(Circle((ty, tz), tr, fill=False, color="k", lw=1))
+        ax.set_xlim(y0, y1)
+        ax.set_ylim(0, height)
+        ax.set_aspect("equal")
+        ax.set_title("t = %s s" % t, fontsize=9)
+        ax.set_xticks([])
+    axes[0][0].set_ylabel("height [m]")
+    fig.colorbar(circles, ax=axes[0].tolist(), label="sphere speed [m/s]", shrink=0.8)
+    out = a.output or os.path.join(a.run, "bed.png")
+    fig.savefig(out, dpi=110)
+    print(out)
+
+
+if __name__ == "__main__":
+    main()
