@@ -8,6 +8,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "gasPhase.H"
+#include "extrapolatedCalculatedFvPatchField.H"
 #include "interpolation.H"
 #include "constrainPressure.H"
 #include "adjustPhi.H"
@@ -185,8 +186,18 @@ Foam::gasPhase::gasPhase
     removedImpulse_(Zero),
     particleVolume_(0),
     fieldSolidVolume_(0),
-    unplacedVolume_(0)
+    unplacedVolume_(0),
+    fluxToVectorInv_(mesh.nCells())
 {
+    {
+        const surfaceVectorField SfHat(mesh.Sf()/mesh.magSf());
+        const volTensorField T(fvc::surfaceSum(SfHat*mesh.Sf()));
+        forAll(fluxToVectorInv_, celli)
+        {
+            fluxToVectorInv_[celli] = inv(T[celli]);
+        }
+    }
+
     setRefCell(p_, pimple_.dict(), pRefCell_, pRefValue_);
     mesh.setFluxRequired(p_.name());
     turbulence_->validate();
@@ -198,6 +209,43 @@ Foam::gasPhase::gasPhase
             << rho_.value() << " is not allowed: the gas density must be > 0"
             << exit(FatalError);
     }
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::tmp<Foam::volVectorField> Foam::gasPhase::cellVector
+(
+    const surfaceScalarField& flux
+) const
+{
+    const surfaceVectorField SfHat(mesh_.Sf()/mesh_.magSf());
+    const volVectorField sum(fvc::surfaceSum(SfHat*flux));
+
+    tmp<volVectorField> tresult
+    (
+        new volVectorField
+        (
+            IOobject
+            (
+                "cellVector(" + flux.name() + ')',
+                mesh_.time().timeName(),
+                mesh_,
+                IOobject::NO_READ,
+                IOobject::NO_WRITE
+            ),
+            mesh_,
+            dimensioned<vector>(flux.dimensions()/dimArea, Zero),
+            extrapolatedCalculatedFvPatchField<vector>::typeName
+        )
+    );
+    vectorField& result = tresult.ref().primitiveFieldRef();
+    forAll(result, celli)
+    {
+        result[celli] = fluxToVectorInv_[celli] & sum[celli];
+    }
+    tresult.ref().correctBoundaryConditions();
+    return tresult;
 }
 
 
@@ -375,7 +423,7 @@ void Foam::gasPhase::solve()
             (
                 UEqn
              ==
-                fvc::reconstruct
+                cellVector
                 (
                     phiForces/rAUf - alphaf_*fvc::snGrad(p)*mesh_.magSf()
                 )
@@ -465,7 +513,7 @@ void Foam::gasPhase::solve()
                     // changing from cell to cell, or next to an inlet)
                     // differs from the flux by tens of per cent, and the
                     // drag the particles feel would follow it.
-                    U = fvc::reconstruct(alphaf_*phi)/alpha;
+                    U = cellVector(alphaf_*phi)/alpha;
                     U.correctBoundaryConditions();
                 }
             }

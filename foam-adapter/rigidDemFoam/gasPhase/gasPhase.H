@@ -150,6 +150,10 @@ private:
         //- Solid volume the bounding could not place [m^3], last update
         scalar unplacedVolume_;
 
+        //- Per cell, the inverse of sum_f (S_f S_f/|S_f|): the least-squares
+        //  map from face fluxes to a cell vector (the mesh is static)
+        tensorField fluxToVectorInv_;
+
 
     // Private Member Functions
 
@@ -163,6 +167,13 @@ private:
 
         //- Smooth the solid fraction by one implicit diffusion step
         void smooth(volScalarField& alphaS) const;
+
+        //- The cell vector whose face fluxes fit flux best (least squares),
+        //  the reconstruction of fvc::reconstruct computed cell by cell:
+        //  OpenFOAM v1912's fvc::reconstruct returned 4.7 m/s where this
+        //  gives 3e-4 m/s (and an independent computation agrees) in a
+        //  prism cell that snappyHexMesh cut at a tube, and the gas blew up
+        tmp<volVectorField> cellVector(const surfaceScalarField& flux) const;
 
         //- No copy
         gasPhase(const gasPhase&) = delete;
