@@ -54,9 +54,10 @@ def main():
     nx = grid.n[0]
     slab = a.slab if a.slab else (x1 - x0) / (1 if cut else nx)
     xm = 0.5 * (x0 + x1)
-    fig, axes = plt.subplots(1, len(a.times), figsize=(2.2 * len(a.times) + 1, 5.5),
+    fig, axes = plt.subplots(1, len(a.times), figsize=(2.0 * len(a.times) + 1.5, 4.5),
                              squeeze=False, sharey=True)
     speed_max = 0.0
+    top = 0.0
     panels = []
     for t in a.times:
         eps = grid(t)
@@ -65,6 +66,7 @@ def main():
         pos = read_field(find_file(os.path.join(cloud, "positions")))[:, :3]
         U = read_field(find_file(os.path.join(cloud, "U")))
         d = read_field(find_file(os.path.join(cloud, "d")))[:, 0]
+        top = max(top, np.percentile(pos[:, 2], 99.5))
         near = np.abs(pos[:, 0] - xm) <= 0.5 * slab + 1e-12
         speed = np.linalg.norm(U[near], axis=1)
         speed_max = max(speed_max, np.percentile(speed, 99) if len(speed) else 0.0)
@@ -80,7 +82,8 @@ def main():
         for ty, tz, tr in tubes(a.run):
             ax.add_patch(Circle((ty, tz), tr, fill=False, color="k", lw=1))
         ax.set_xlim(y0, y1)
-        ax.set_ylim(0, height)
+        # the bed and some freeboard
+        ax.set_ylim(0, min(height, 1.4 * top + 0.02))
         ax.set_aspect("equal")
         ax.set_title("t = %s s" % t, fontsize=9)
         ax.set_xticks([])

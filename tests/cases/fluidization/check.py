@@ -30,7 +30,7 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "../common"))
-from foamFields import Checks, cloud, internal_field  # noqa: E402
+from foamFields import Checks, check_gas_log, cloud, internal_field  # noqa: E402
 
 case = sys.argv[1]
 D, RHO_P, RHO, MU, G = 1e-3, 2500.0, 1.2, 1.8e-5, 9.81
@@ -129,14 +129,7 @@ check("minimum fluidization velocity", abs(u_mf - u_mf_layered) < 0.05 * u_mf_la
       % (u_mf, u_mf_layered, last_packed, 100 * (u_mf - u_mf_layered) / u_mf_layered, u_mf_ergun,
          100 * (u_mf - u_mf_ergun) / u_mf_ergun))
 
-log = open(os.path.join(case, "log.rigidDemFoam")).read()
-diffs = [float(x) for x in re.findall(r"drag momentum gas lost .*?relative difference (\S+)\)", log)]
-check("drag momentum: gas lost = particles received", diffs and max(diffs) < 1e-10,
-      "largest relative difference over %d steps: %.3g" % (len(diffs), max(diffs or [1])))
-vols = [float(x) for x in re.findall(r"solid volume particles .*?relative difference (\S+),", log)]
-check("solid volume conserved", vols and max(vols) < 1e-12,
-      "largest relative difference %.3g" % max(vols or [1]))
-check("no particle lost", "leaked through walls: 0, remaining: %d" % N in log, "log's final lines")
+check_gas_log(check, case, N)
 with open(os.path.join(case, "fluidizationCurve.dat"), "w") as f:
     f.write("# t [s]  U [m/s]  dp [Pa]\n")
     for row in zip(t, U, dp):

@@ -12,13 +12,12 @@ drag the particles record, and the bed holds all its solid volume.
 """
 import math
 import os
-import re
 import sys
 
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "../common"))
-from foamFields import Checks, internal_field  # noqa: E402
+from foamFields import Checks, check_gas_log, internal_field  # noqa: E402
 
 case = sys.argv[1]
 D, RHO, MU = 1e-3, 1.2, 1.8e-5
@@ -52,11 +51,5 @@ for time, U in [("0.03", 0.05), ("0.06", 0.1), ("0.09", 0.2), ("0.12", 0.4)]:
           "dp %.5g Pa over 13.2 mm, Ergun %.5g Pa (%+.3f %%)"
           % (dp, expected, 100 * (dp - expected) / expected))
 
-log = open(os.path.join(case, "log.rigidDemFoam")).read()
-diffs = [float(x) for x in re.findall(r"drag momentum gas lost .*?relative difference (\S+)\)", log)]
-check("drag momentum: gas lost = particles received", diffs and max(diffs) < 1e-10,
-      "largest relative difference over %d steps: %.3g" % (len(diffs), max(diffs or [1])))
-vols = [float(x) for x in re.findall(r"solid volume particles .*?relative difference (\S+),", log)]
-check("solid volume conserved", vols and max(vols) < 1e-12,
-      "largest relative difference %.3g" % max(vols or [1]))
+check_gas_log(check, case, 27 * 9 * 7)   # 27 spheres in each of the bed's 63 cells
 check.finish()

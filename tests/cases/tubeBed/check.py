@@ -1,0 +1,65 @@
+#!/usr/bin/python3
+"""The immersed-tube bed (tubeBed tutorial, smoke run): 10,300 spheres of
+2.5 mm poured onto two tubes that snappyHexMesh cut out of the mesh (wall
+patches of polygon faces), at rest by 0.5 s, gas on from 0.5 s.
+
+- No sphere leaks: none lost (the log), and at every write no centre is
+  inside a tube or closer to its axis than R + r (1 - 0.05), none outside
+  the box.
+- At rest (0.45 to 0.5 s, gas still), the walls carry the bed: the vertical
+  force on all wall patches (postProcessing/wallForces) equals the weight of
+  the spheres less buoyancy within 0.1 % (measured 5e-6), and each tube carries a part of it
+  (the tubes are mirror images: their loads agree within 25 %).
+- tubes.py runs on the last frames and the gas log balances hold.
+"""
+import math
+import os
+import re
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "../common"))
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "../../../tutorials/common"))
+from foamFields import Checks, check_gas_log, cloud  # noqa: E402
+from plotBed import tubes  # noqa: E402
+
+case = sys.argv[1]
+N, D, RHO_P, RHO, G = 10300, 0.0025, 2526.0, 1.2, 9.81
+check = Checks()
+
+tube_list = tubes(case)
+writes = sorted((d for d in os.listdir(case)
+                 if re.fullmatch(r"[\d.]+", d) and os.path.isdir(os.path.join(case, d, "lagrangian"))),
+                key=float)
+closest, outside = np.inf, 0
+for t in writes:
+    pos = cloud(case, t)[0]
+    for ty, tz, R in tube_list:
+        closest = min(closest, (np.hypot(pos[:, 1] - ty, pos[:, 2] - tz) - R).min() / (D / 2))
+    outside += int((np.abs(pos[:, 0]) > 0.0075).sum() + (np.abs(pos[:, 1]) > 0.05).sum()
+                   + (pos[:, 2] < 0).sum())
+check("no sphere inside a tube", len(tube_list) == 2 and closest > 0.95,
+      "closest centre to a tube surface: %.3f radii, over %d writes" % (closest, len(writes)))
+check("no sphere outside the bed", outside == 0, "%d centres outside" % outside)
+
+# wallForces.dat: time, then force and moment of each wall patch
+path = os.path.join(case, "postProcessing/wallForces/0/wallForces.dat")
+header = [ln for ln in open(path) if ln.startswith("#")]
+names = re.findall(r"(\w+):Fx", "".join(header))
+rows = np.loadtxt(path)
+rest = (rows[:, 0] > 0.45) & (rows[:, 0] <= 0.5)
+# the spheres press down on the walls: the walls push up by -Fz
+Fz = {n: -rows[rest, 1 + 6 * k + 2].mean() for k, n in enumerate(names)}
+weight = N * math.pi / 6 * D**3 * (RHO_P - RHO) * G
+total = sum(Fz.values())
+check("walls carry the bed's weight at rest", abs(total / weight - 1) < 0.001,
+      "%.5f N against %.5f N (%+.3f %%); %s"
+      % (total, weight, 100 * (total / weight - 1), ", ".join("%s %.4f" % kv for kv in Fz.items())))
+t1, t2 = Fz.get("tube1", 0.0), Fz.get("tube2", 0.0)
+check("both tubes carry spheres", t1 > 0 and t2 > 0 and abs(t1 - t2) < 0.25 * max(t1, t2),
+      "tube1 %.4f N, tube2 %.4f N" % (t1, t2))
+check("tubes.py", os.path.isfile(os.path.join(case, "tubes.dat"))
+      and "stagnant cap" in open(os.path.join(case, "tubes.dat")).read(), "tubes.dat written")
+check_gas_log(check, case, N)
+check.finish()
