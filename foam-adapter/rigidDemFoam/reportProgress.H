@@ -4,9 +4,17 @@
     (
         std::chrono::steady_clock::now() - startClock
     ).count();
-    const scalar done = runTime.value() - startTime;
     const scalar left = runTime.endTime().value() - runTime.value();
-    const scalar eta = done > 0 ? clock*left/done : 0;
+    const scalar dClock = clock - paceClock;
+    const scalar dTime = runTime.value() - paceTime;
+    if (dTime > 0)
+    {
+        const scalar now = dClock/dTime;
+        pace = pace < 0 ? now : pace + (now - pace)*min(1.0, dClock/60.0);
+        paceClock = clock;
+        paceTime = runTime.value();
+    }
+    const scalar eta = pace > 0 ? pace*left : 0;
     const label etaS = label(eta + 0.5);
 
     char etaText[32];

@@ -61,6 +61,10 @@ int main(int argc, char *argv[])
 
     const scalar startTime = runTime.value();
     const auto startClock = std::chrono::steady_clock::now();
+    // Wall seconds per simulated second, averaged over about the last
+    // minute of run time (the estimate of the time left follows the
+    // current pace: a bed settling runs faster than one bubbling)
+    scalar pace = -1, paceClock = 0, paceTime = startTime;
 
     // Run time of the solver's own parts [s], for the log
     enum { timeGasSolve, timeTracking, timeVoidFraction, timeCoupling };

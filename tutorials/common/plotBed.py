@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Pictures of a bed: the void fraction behind, the spheres coloured by speed.
 
-    plotBed.py RUN TIME [TIME ...] [--output FILE.png] [--slab WIDTH]
+    plotBed.py RUN TIME [TIME ...] [--output FILE.png] [--slab WIDTH] [--cloud NAME]
 
 RUN is a case on a blockMesh box whose blockMeshDict defines x0 x1 y0 y1
 height nDepth nWidth nHeight (the bubblingBed and tubeBed tutorials). One
@@ -47,6 +47,7 @@ def main():
     ap.add_argument("times", nargs="+")
     ap.add_argument("--output", default=None)
     ap.add_argument("--slab", type=float, default=None)
+    ap.add_argument("--cloud", default="demCloud", help="demCloud (ours) or kinematicCloud (DPMFoam)")
     a = ap.parse_args()
     cut = os.path.isfile(os.path.join(a.run, "0/C"))
     grid = DepthAveragedVoidFraction(a.run, 0.0025) if cut else StructuredVoidFraction(a.run)
@@ -62,7 +63,7 @@ def main():
     for t in a.times:
         eps = grid(t)
         eps = eps if cut else eps[:, :, nx // 2]
-        cloud = os.path.join(a.run, t, "lagrangian/demCloud")
+        cloud = os.path.join(a.run, t, "lagrangian", a.cloud)
         pos = read_field(find_file(os.path.join(cloud, "positions")))[:, :3]
         U = read_field(find_file(os.path.join(cloud, "U")))
         d = read_field(find_file(os.path.join(cloud, "d")))[:, 0]
