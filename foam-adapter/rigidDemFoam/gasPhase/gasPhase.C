@@ -192,9 +192,18 @@ Foam::gasPhase::gasPhase
     {
         const surfaceVectorField SfHat(mesh.Sf()/mesh.magSf());
         const volTensorField T(fvc::surfaceSum(SfHat*mesh.Sf()));
+        // A direction the mesh does not resolve (the normal of the empty
+        // patches of a 2D case) has no faces: a unit diagonal there keeps
+        // the tensor invertible, and the vector's component there is zero
+        tensor unresolved(Zero);
+        const Vector<label>& D = mesh.geometricD();
+        for (direction d = 0; d < vector::nComponents; ++d)
+        {
+            if (D[d] < 0) unresolved(d, d) = 1;
+        }
         forAll(fluxToVectorInv_, celli)
         {
-            fluxToVectorInv_[celli] = inv(T[celli]);
+            fluxToVectorInv_[celli] = inv(T[celli] + unresolved) - unresolved;
         }
     }
 
