@@ -2,6 +2,7 @@
 """Pictures of a bed: the void fraction behind, the spheres coloured by speed.
 
     plotBed.py RUN TIME [TIME ...] [--output FILE.png] [--slab WIDTH] [--cloud NAME]
+               [--also RUN2 CLOUD2] [--labels LABEL LABEL2]
 
 RUN is a case on a blockMesh box whose blockMeshDict defines x0 x1 y0 y1
 height nDepth nWidth nHeight (the bubblingBed and tubeBed tutorials). One
@@ -11,7 +12,8 @@ grid where the mesh was cut by snappyHexMesh, which 0/C and 0/V mark), and
 the spheres whose centres lie within WIDTH/2 of the mid-plane (default: one
 cell; the whole depth on a cut mesh) as circles of their size coloured by
 speed. The searchableCylinder tubes of system/snappyHexMeshDict are drawn as
-black outlines.
+black outlines. With --also, a second row shows another run of the same bed
+(DPMFoam's: CLOUD2 kinematicCloud) at the same times, on the same colour scale.
 """
 import argparse
 import os
@@ -41,6 +43,27 @@ def tubes(case):
     return [tuple(float(v) for v in t) for t in found]
 
 
+def row(run, cloud_name, times, slab_width):
+    """The panels of one run: (time, void fraction map, centres, diameters, speeds)."""
+    cut = os.path.isfile(os.path.join(run, "0/C"))
+    grid = DepthAveragedVoidFraction(run, 0.0025) if cut else StructuredVoidFraction(run)
+    nx = grid.n[0]
+    slab = slab_width if slab_width else (grid.x1 - grid.x0) / (1 if cut else nx)
+    xm = 0.5 * (grid.x0 + grid.x1)
+    panels = []
+    for t in times:
+        eps = grid(t)
+        eps = eps if cut else eps[:, :, nx // 2]
+        cloud = os.path.join(run, t, "lagrangian", cloud_name)
+        pos = read_field(find_file(os.path.join(cloud, "positions")))[:, :3]
+        U = read_field(find_file(os.path.join(cloud, "U")))
+        d = read_field(find_file(os.path.join(cloud, "d")))[:, 0]
+        near = np.abs(pos[:, 0] - xm) <= 0.5 * slab + 1e-12
+        panels.append((t, eps, pos[near], d[near], np.linalg.norm(U[near], axis=1),
+                       np.percentile(pos[:, 2], 99.5)))
+    return grid, panels
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("run")
@@ -48,48 +71,36 @@ def main():
     ap.add_argument("--output", default=None)
     ap.add_argument("--slab", type=float, default=None)
     ap.add_argument("--cloud", default="demCloud", help="demCloud (ours) or kinematicCloud (DPMFoam)")
+    ap.add_argument("--also", nargs=2, action="append", default=[], metavar=("RUN", "CLOUD"),
+                    help="a second row: another run of the same bed at the same times")
+    ap.add_argument("--labels", nargs="+", default=None, help="one label per row")
     a = ap.parse_args()
-    cut = os.path.isfile(os.path.join(a.run, "0/C"))
-    grid = DepthAveragedVoidFraction(a.run, 0.0025) if cut else StructuredVoidFraction(a.run)
-    x0, x1, y0, y1, height = grid.x0, grid.x1, grid.y0, grid.y1, grid.height
-    nx = grid.n[0]
-    slab = a.slab if a.slab else (x1 - x0) / (1 if cut else nx)
-    xm = 0.5 * (x0 + x1)
-    fig, axes = plt.subplots(1, len(a.times), figsize=(2.0 * len(a.times) + 1.5, 4.5),
-                             squeeze=False, sharey=True)
-    speed_max = 0.0
-    top = 0.0
-    panels = []
-    for t in a.times:
-        eps = grid(t)
-        eps = eps if cut else eps[:, :, nx // 2]
-        cloud = os.path.join(a.run, t, "lagrangian", a.cloud)
-        pos = read_field(find_file(os.path.join(cloud, "positions")))[:, :3]
-        U = read_field(find_file(os.path.join(cloud, "U")))
-        d = read_field(find_file(os.path.join(cloud, "d")))[:, 0]
-        top = max(top, np.percentile(pos[:, 2], 99.5))
-        near = np.abs(pos[:, 0] - xm) <= 0.5 * slab + 1e-12
-        speed = np.linalg.norm(U[near], axis=1)
-        speed_max = max(speed_max, np.percentile(speed, 99) if len(speed) else 0.0)
-        panels.append((t, eps, pos[near], d[near], speed))
-    for ax, (t, eps, pos, d, speed) in zip(axes[0], panels):
-        ax.imshow(eps, origin="lower", extent=(y0, y1, 0, height), cmap="Greys_r",
-                  vmin=0.3, vmax=1.0, interpolation="nearest")
-        circles = PatchCollection([Circle((p[1], p[2]), r) for p, r in zip(pos, 0.5 * d)],
-                                  cmap="plasma", linewidths=0)
-        circles.set_array(speed)
-        circles.set_clim(0, max(speed_max, 1e-6))
-        ax.add_collection(circles)
-        for ty, tz, tr in tubes(a.run):
-            ax.add_patch(Circle((ty, tz), tr, fill=False, color="k", lw=1))
-        ax.set_xlim(y0, y1)
-        # the bed and some freeboard
-        ax.set_ylim(0, min(height, 1.4 * top + 0.02))
-        ax.set_aspect("equal")
-        ax.set_title("t = %s s" % t, fontsize=9)
-        ax.set_xticks([])
-    axes[0][0].set_ylabel("height [m]")
-    fig.colorbar(circles, ax=axes[0].tolist(), label="sphere speed [m/s]", shrink=0.8)
+    runs = [(a.run, a.cloud)] + [tuple(x) for x in a.also]
+    rows = [row(run, cloud, a.times, a.slab) for run, cloud in runs]
+    speed_max = max(np.percentile(p[4], 99) for _, panels in rows for p in panels if len(p[4]))
+    top = max(p[5] for _, panels in rows for p in panels)
+    fig, axes = plt.subplots(len(rows), len(a.times), squeeze=False, sharey=True,
+                             figsize=(2.0 * len(a.times) + 1.5, 4.5 * len(rows)))
+    for r, ((grid, panels), (run, _)) in enumerate(zip(rows, runs)):
+        for ax, (t, eps, pos, d, speed, _) in zip(axes[r], panels):
+            ax.imshow(eps, origin="lower", extent=(grid.y0, grid.y1, 0, grid.height), cmap="Greys_r",
+                      vmin=0.3, vmax=1.0, interpolation="nearest")
+            circles = PatchCollection([Circle((p[1], p[2]), rad) for p, rad in zip(pos, 0.5 * d)],
+                                      cmap="plasma", linewidths=0)
+            circles.set_array(speed)
+            circles.set_clim(0, max(speed_max, 1e-6))
+            ax.add_collection(circles)
+            for ty, tz, tr in tubes(run):
+                ax.add_patch(Circle((ty, tz), tr, fill=False, color="k", lw=1))
+            ax.set_xlim(grid.y0, grid.y1)
+            # the bed and some freeboard
+            ax.set_ylim(0, min(grid.height, 1.4 * top + 0.02))
+            ax.set_aspect("equal")
+            ax.set_title("t = %s s" % t, fontsize=9)
+            ax.set_xticks([])
+        label = a.labels[r] if a.labels and r < len(a.labels) else ""
+        axes[r][0].set_ylabel(("%s\n" % label if label else "") + "height [m]")
+    fig.colorbar(circles, ax=axes.ravel().tolist(), label="sphere speed [m/s]", shrink=0.8)
     out = a.output or os.path.join(a.run, "bed.png")
     fig.savefig(out, dpi=110)
     print(out)

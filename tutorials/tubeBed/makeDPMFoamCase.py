@@ -5,7 +5,7 @@
 
 - <start>/U.air and <start>/p: ours at rest (0/), with the distributor as
   DPMFoam's interstitialInletVelocity at the superficial velocity ours
-  reaches at the start (2 m/s);
+  reaches at the start (2.5 m/s);
 - constant/kinematicCloudPositions: our spheres' centres at the start;
 - constant/kinematicCloudProperties: the Goldschmidt tutorial's, injected at
   the start time, rebounding at every patch of our mesh.
@@ -31,8 +31,8 @@ def sub(text, pattern, repl):
 U = open(os.path.join(here, "0/U.air")).read()
 U = sub(U, r"(    bottom\n    \{).*?(\n    \})", r"""\1
         type            interstitialInletVelocity;
-        inletVelocity   uniform (0 0 2);
-        value           uniform (0 0 2);
+        inletVelocity   uniform (0 0 2.5);
+        value           uniform (0 0 2.5);
         phi             phi.air;
         alpha           alpha.air;\2""")
 U = sub(U, r'location    "0";', 'location    "%s";' % start)
