@@ -74,9 +74,10 @@ class StructuredVoidFraction(BoxGrid):
 class DepthAveragedVoidFraction(BoxGrid):
     """alpha.air of any mesh inside the box (snappyHexMesh), averaged over the
     depth x and binned on a (y, z) grid of bin size `size`, volume-weighted;
-    bins holding no cell centre (inside an obstacle) are NaN. The cell centres
-    and volumes come from `postProcess -func writeCellCentres/writeCellVolumes
-    -time 0` (0/C, 0/V)."""
+    bins holding no cell centre (inside an obstacle) are NaN, so `size` must
+    be at least the background cell size. The cell centres and volumes come
+    from `postProcess -func writeCellCentres/writeCellVolumes -time 0` (0/C,
+    0/V)."""
 
     def __init__(self, case, size):
         super().__init__(case)
@@ -88,11 +89,15 @@ class DepthAveragedVoidFraction(BoxGrid):
         j = np.clip(((C[:, 1] - self.y0) / self.spacing[1]).astype(int), 0, self.ny - 1)
         k = np.clip((C[:, 2] / self.spacing[0]).astype(int), 0, self.nz - 1)
         self.bin = k * self.ny + j
-        self.V = V
+        self.C, self.V = C, V
         self.volume = np.bincount(self.bin, V, self.nz * self.ny)
 
+    def cells(self, time):
+        """The void fraction of each cell at `time`."""
+        return internal_field(os.path.join(self.case, time, "alpha.air"), len(self.V))[:, 0]
+
     def __call__(self, time):
-        eps = internal_field(os.path.join(self.case, time, "alpha.air"), len(self.V))[:, 0]
+        eps = self.cells(time)
         with np.errstate(invalid="ignore"):
             grid = np.bincount(self.bin, eps * self.V, self.nz * self.ny) / self.volume
         return grid.reshape(self.nz, self.ny)

@@ -7,8 +7,9 @@
 RUN is a case on a blockMesh box whose blockMeshDict defines x0 x1 y0 y1
 height nDepth nWidth nHeight (the bubblingBed and tubeBed tutorials). One
 panel per time, side by side: the y-z plane, the void fraction alpha.air as a
-grey map (the cell layer at mid-depth x; averaged over the depth on a 2.5 mm
-grid where the mesh was cut by snappyHexMesh, which 0/C and 0/V mark), and
+grey map (the cell layer at mid-depth x; averaged over the depth on a grid of
+the background cells, 5 mm, where snappyHexMesh cut the mesh, which 0/C and
+0/V mark), and
 the spheres whose centres lie within WIDTH/2 of the mid-plane (default: one
 cell; the whole depth on a cut mesh) as circles of their size coloured by
 speed. The searchableCylinder tubes of system/snappyHexMeshDict are drawn as
@@ -46,7 +47,7 @@ def tubes(case):
 def row(run, cloud_name, times, slab_width):
     """The panels of one run: (time, void fraction map, centres, diameters, speeds)."""
     cut = os.path.isfile(os.path.join(run, "0/C"))
-    grid = DepthAveragedVoidFraction(run, 0.0025) if cut else StructuredVoidFraction(run)
+    grid = DepthAveragedVoidFraction(run, 0.005) if cut else StructuredVoidFraction(run)
     nx = grid.n[0]
     slab = slab_width if slab_width else (grid.x1 - grid.x0) / (1 if cut else nx)
     xm = 0.5 * (grid.x0 + grid.x1)

@@ -4,18 +4,20 @@
     tubes.py [CASE] [--from T]      (CASE default: this directory; T: 1.0 s)
 
 The void fraction (written every 0.01 s) is averaged over the bed's depth
-on a 2.5 mm grid of the (y, z) plane (tools in ../common/bubbleTools.py);
-bubbles are its connected regions above 0.8 that do not reach the
-freeboard, of at least 16 grid cells (equivalent diameter 7 mm and more).
+on the 5 mm grid of the background cells in the (y, z) plane (tools in
+../common/bubbleTools.py); bubbles are its connected regions above 0.8 that
+do not reach the freeboard, of at least 4 grid cells (equivalent diameter
+11 mm and more).
 
 Bubbles, by zone: below the tube row, in it, above it: count per frame and
 mean equivalent diameter (splitting in the row, coalescence above it).
 For each tube: how often a bubble arrives at its underside (frequency of
-the events "a bubble reaches the ring of cells within 2.5 mm of the tube's
-lower half") and the mean size of those bubbles.
+the events "a bubble reaches a grid cell within 5 mm of the tube's lower
+half") and the mean size of those bubbles.
 
 Around each tube, in eight 45-degree sectors of the ring R < r < R + 3 d
-(d the sphere diameter), time-averaged: solid fraction (from the grid),
+(d the sphere diameter), time-averaged: solid fraction (of the mesh cells
+whose centres lie there, volume-weighted),
 spheres' mean speed and mean vertical velocity (from the cloud written every
 0.05 s). The signatures of the flow patterns are printed from these numbers
 (see README.md). Writes tubes.dat.
@@ -32,8 +34,8 @@ from bubbleTools import DepthAveragedVoidFraction, entry, find_bubbles  # noqa: 
 from plotBed import tubes as read_tubes  # noqa: E402
 from plotCloud import find_file, read_field  # noqa: E402
 
-GRID = 0.0025
-MIN_CELLS = 16
+GRID = 0.005
+MIN_CELLS = 4
 SECTORS = ["right", "upper right", "top", "upper left", "left", "lower left", "bottom", "lower right"]
 
 
@@ -75,21 +77,21 @@ def main():
     zone_D = {"below": [], "row": [], "above": []}
     solid = np.zeros((len(tubes), 8))
     solid_n = np.zeros((len(tubes), 8))
-    underside = []      # per tube: the ring cells below its centre
-    rings = []          # per tube: (sector index per grid cell, inside-ring mask)
+    underside = []      # per tube: the grid cells next to its lower half
+    rings = []          # per tube: (sector of each mesh cell, in-ring mask)
     for ty, tz, R in tubes:
         r = np.hypot(Y - ty, Z - tz)
-        ring = (r > R) & (r < R + 3 * d)
-        rings.append((sector_of(Y - ty, Z - tz), ring))
         underside.append((r < R + GRID) & (Z < tz))
+        rc = np.hypot(grid.C[:, 1] - ty, grid.C[:, 2] - tz)
+        rings.append((sector_of(grid.C[:, 1] - ty, grid.C[:, 2] - tz), (rc > R) & (rc < R + 3 * d)))
     touching = np.zeros((len(frames), len(tubes)), bool)
     arrival_D = [[] for _ in tubes]
     for f, t in enumerate(frames):
-        eps = grid(t)
+        cells = grid.cells(t)
         for i, (sector, ring) in enumerate(rings):
-            ok = ring & np.isfinite(eps)
-            solid[i] += np.bincount(sector[ok], 1 - eps[ok], 8)
-            solid_n[i] += np.bincount(sector[ok], None, 8)
+            solid[i] += np.bincount(sector[ring], (1 - cells[ring]) * grid.V[ring], 8)
+            solid_n[i] += np.bincount(sector[ring], grid.V[ring], 8)
+        eps = grid(t)
         for D, bz, by, mask in find_bubbles(eps, grid.spacing, MIN_CELLS):
             zone = "below" if bz < row_lo else ("above" if bz > row_hi else "row")
             zone_count[zone] += 1
@@ -99,7 +101,7 @@ def main():
                     touching[f, i] = True
                     if f == 0 or not touching[f - 1, i]:
                         arrival_D[i].append(D)
-    solid /= np.maximum(solid_n, 1)
+    solid /= np.where(solid_n > 0, solid_n, np.nan)
 
     # spheres in the rings, from the full writes
     speed = np.zeros((len(tubes), 8))
@@ -146,15 +148,19 @@ def main():
         for k in range(8):
             lines.append("%4d  %-12s  %14.3f  %7.1f  %11.4f  %23.4f"
                          % (i + 1, SECTORS[k], solid[i, k], occupancy[i, k], speed[i, k], uz[i, k]))
-    top, bottom, sides = 2, 6, [0, 4]
+    top, bottom = 2, 6
     mean_speed = np.mean(bed_speed) if bed_speed else np.nan
     lines.append("# pattern signatures (mean over the tubes)")
     lines.append("stagnant cap on top: solid fraction %.3f, speed %.3f m/s (%.0f %% of the bed mean)"
                  % (solid[:, top].mean(), speed[:, top].mean(), 100 * speed[:, top].mean() / mean_speed))
     lines.append("gas pocket under the tube: solid fraction %.3f (top %.3f); underside in a bubble %.0f %% of the time"
                  % (solid[:, bottom].mean(), solid[:, top].mean(), 100 * touching.mean()))
-    lines.append("streams down the sides: vertical velocity %.4f m/s (top %.4f, bottom %.4f)"
-                 % (uz[:, sides].mean(), uz[:, top].mean(), uz[:, bottom].mean()))
+    # the side facing the nearer side wall (outer) and the bed's centre (inner)
+    outer = np.array([uz[i, 4 if ty < 0.5 * (grid.y0 + grid.y1) else 0] for i, (ty, _, _) in enumerate(tubes)])
+    inner = np.array([uz[i, 0 if ty < 0.5 * (grid.y0 + grid.y1) else 4] for i, (ty, _, _) in enumerate(tubes)])
+    lines.append("streams past the sides: vertical velocity on the outer sides %.4f m/s, on the inner sides "
+                 "%.4f m/s (top %.4f, bottom %.4f)"
+                 % (outer.mean(), inner.mean(), uz[:, top].mean(), uz[:, bottom].mean()))
     row, above = zone_D["row"], zone_D["above"]
     lines.append("coalescence above the row: mean diameter %.4f m above against %.4f m in the row; "
                  "%.3f against %.3f bubbles per frame"
