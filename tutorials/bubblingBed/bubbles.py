@@ -195,7 +195,7 @@ def main():
         h = np.linspace(0, max(r.H, 0.01), 50)
         ax.plot(h, r.darton(h), ":", color=line.get_color(),
                 label="Darton, U - U_mf = %.2f m/s" % (r.U - r.Umf))
-        axs.plot(r.solid, r.z, style[:-1] if r.dim == 3 else "--", color=line.get_color(), label=r.name)
+        axs.plot(r.solid, r.z, "-" if r.dim == 3 else "--", color=line.get_color(), label=r.name)
     by_dim = {d: [r.deviation for r in runs if r.dim == d] for d in (2, 3)}
     if by_dim[2] and by_dim[3]:
         lines += ["", "closer to Darton: %s (mean |D/D_Darton - 1| 2D %.3f, 3D %.3f)"
@@ -207,6 +207,7 @@ def main():
     ax.legend(fontsize=7)
     axs.set_xlabel("time-averaged solid fraction [-]")
     axs.set_ylabel("height [m]")
+    axs.set_ylim(0, 1.6 * max(r.H for r in runs))
     axs.set_title("solid fraction profile")
     axs.legend(fontsize=7)
     fig.tight_layout()

@@ -12,6 +12,7 @@ and the particles' speeds (mean |U|, rms vertical velocity).
 """
 import json
 import os
+import re
 import sys
 
 import numpy as np
@@ -36,19 +37,47 @@ def last_time(case):
 
 
 def pressure(case):
+    """Time and pressure drop of every step; a restarted run writes one
+    folder per start time, and the later run wins where they overlap."""
     def average(name):
-        base = os.path.join(case, "postProcessing", name, "0")
-        f = sorted(os.listdir(base))[-1]
-        return np.loadtxt(os.path.join(base, f))
+        rows = None
+        root = os.path.join(case, "postProcessing", name)
+        for start in sorted(os.listdir(root), key=float):
+            base = os.path.join(root, start)
+            part = np.loadtxt(os.path.join(base, sorted(os.listdir(base))[-1]))
+            rows = part if rows is None else np.vstack([rows[rows[:, 0] < part[0, 0]], part])
+        return rows
     b, t = average("pBottom"), average("pTop")
     n = min(len(b), len(t))
     return b[:n, 0], RHO * (b[:n, 1] - t[:n, 1])
 
 
+def run_times(case, solver):
+    """Wall and CPU time [s] of the run. A run restarted once keeps its first
+    leg's log as log.<solver>.leg1, the second's as log.<solver> with its
+    wall time in time.leg2.txt; the first leg counts up to the restart time
+    (its wall time from its log's ClockTime there, its CPU time from
+    ExecutionTime)."""
+    def steps(log):
+        return [(float(t), float(e), float(c)) for t, e, c in re.findall(
+            r"^Time = (\S+)\n.*?ExecutionTime = (\S+) s\s+ClockTime = (\S+) s", log, re.M | re.S)]
+    log = open(os.path.join(case, "log." + solver)).read()
+    cpu = float(re.findall(r"ExecutionTime = (\S+) s", log)[-1])
+    leg1 = os.path.join(case, "log.%s.leg1" % solver)
+    if not os.path.isfile(leg1):
+        return float(open(os.path.join(case, "time.txt")).read().split()[-1]), cpu
+    restart = steps(log)[0][0]
+    before = [s for s in steps(open(leg1).read()) if s[0] < restart - 1e-12][-1]
+    wall2 = float(open(os.path.join(case, "time.leg2.txt")).read().split()[-1])
+    return before[2] + wall2, before[1] + cpu
+
+
 rows = {}
 for solver in ["DPMFoam", "rigidDemFoam"]:
     case = os.path.join(work, solver)
-    wall = float(open(os.path.join(case, "time.txt")).read().split()[-1])
+    # the CPU time too (OpenFOAM's ExecutionTime), which other work on the
+    # machine does not inflate as it does the wall time
+    wall, cpu = run_times(case, solver)
     t, dp = pressure(case)
     late = t > interval / 2
     time = last_time(case)
@@ -57,7 +86,7 @@ for solver in ["DPMFoam", "rigidDemFoam"]:
     alpha = internal_field(os.path.join(case, time, "alpha.air"), NX * NY * NZ)[:, 0]
     profile = 1 - alpha.reshape(NZ, NX * NY).mean(axis=1)
     rows[solver] = dict(
-        wall=wall, per_second=wall / interval, dp=dp[late].mean(), dp_std=dp[late].std(),
+        wall=wall, cpu=cpu, per_second=wall / interval, dp=dp[late].mean(), dp_std=dp[late].std(),
         height=np.percentile(pos[:, 2], 95), n=len(pos), speed=np.linalg.norm(U, axis=1).mean(),
         uz_rms=np.sqrt((U[:, 2] ** 2).mean()), profile=profile, t=t, dp_series=dp, time=time)
 
@@ -68,6 +97,8 @@ lines = [
     "wall time [s]                       %-14.1f %.1f" % (d["wall"], o["wall"]),
     "wall time per simulated second [s]  %-14.1f %.1f" % (d["per_second"], o["per_second"]),
     "speed-up (DPMFoam / rigidDemFoam)   %.2f" % (d["wall"] / o["wall"]),
+    "CPU time [s]                        %-14.1f %.1f" % (d["cpu"], o["cpu"]),
+    "speed-up by CPU time                %.2f" % (d["cpu"] / o["cpu"]),
     "pressure drop, 2nd half [Pa]        %-14.1f %.1f" % (d["dp"], o["dp"]),
     "  its standard deviation [Pa]       %-14.1f %.1f" % (d["dp_std"], o["dp_std"]),
     "bed weight per area [Pa]            %.1f (reached once the bed has settled)"
