@@ -2,9 +2,10 @@
 """The 2D bubbling bed (bubblingBed tutorial, smoke run): 1000 spheres of
 2.5 mm in one layer, one cell deep (front and back empty), 1.9 m/s from 0.4 s.
 
-- The layer stays planar: every sphere's centre has x = 0 exactly at every
+- The layer stays planar: every sphere's centre has |x| <= 1e-15 m at every
   write (no force across the plane can arise: gas, contacts and walls all
-  lie in it).
+  lie in it; the written positions come from OpenFOAM's barycentric
+  coordinates, whose conversion leaves round-off of 1e-19 m).
 - The settled bed's void fraction (bubbles.py, at 0.3 s) lies between the
   hexagonal monolayer's 1 - (2/3) pi/sqrt(12) = 0.3954, the densest a layer
   one diameter deep can pack, and 0.5.
@@ -31,7 +32,7 @@ writes = sorted((d for d in os.listdir(run)
                  if re.fullmatch(r"[\d.]+", d) and os.path.isdir(os.path.join(run, d, "lagrangian"))),
                 key=float)
 worst = max(np.abs(cloud(run, t)[0][:, 0]).max() for t in writes)
-check("2D layer stays in its plane", worst == 0.0 and len(writes) >= 10,
+check("2D layer stays in its plane", worst <= 1e-15 and len(writes) >= 10,
       "largest |x| of a sphere centre over %d writes: %g m" % (len(writes), worst))
 
 text = open(dat).read()
