@@ -182,7 +182,9 @@ pub fn fill_box(
             first[k] = 0.5 * (lo[k] + hi[k]);
             cells[k] = 1;
         } else {
-            first[k] = lo[k] + 0.5 * b.diameter + gap;
+            // (lo + (d/2 + gap), rounded as before monolayers existed, so
+            // that every earlier box gives the same particles to the bit)
+            first[k] = lo[k] + (0.5 * b.diameter + gap);
             cells[k] = ((width - 2.0 * gap - b.diameter) / pitch).floor() as usize + 1;
         }
     }
