@@ -3,8 +3,9 @@
 
 1. No sphere leaks: the solver reports no centre crossing a wall face, and
    at every write every centre lies inside the hopper, at least R minus the
-   largest overlap an impact can make, v_max sqrt(m/k) with v_max the speed
-   of a fall from the lid, from every wall plane.
+   largest overlap a wall contact can reach from every wall plane: an
+   impact at the speed of a fall from the lid, v sqrt(m/k), plus the whole
+   bin's weight resting on that one contact, N m g / k.
 2. The spheres leave through the slot only, and nothing is lost:
    left + remaining = 800 at every step, and most of the bed has drained.
 3. The wall contacts include the slanted walls and their edges: the spheres
@@ -74,11 +75,13 @@ for _, t in times:
     for n, c in (left, right):
         d[lower] = np.minimum(d[lower], x[lower] @ n - c)
     worst = min(worst, d[x[:, 2] > 10 * mm].min() if np.any(x[:, 2] > 10 * mm) else np.inf)
-# largest overlap possible: an impact at the speed of a fall from the lid, v sqrt(m / k)
+# largest overlap a wall contact can reach: an impact at the speed of a fall
+# from the lid, v sqrt(m / k), plus the weight of all 800 spheres on it
 mass, k_n = 2500.0 * np.pi / 6 * (2 * R) ** 3, 1.0e4
-overlap_max = np.sqrt(2 * 9.81 * 0.1) * np.sqrt(mass / k_n)
+overlap_max = np.sqrt(2 * 9.81 * 0.1) * np.sqrt(mass / k_n) + 800 * mass * 9.81 / k_n
 check("inside the hopper", worst > R - overlap_max,
-      "smallest distance of a centre from a wall plane %.4g m; R - v_max sqrt(m/k) = %.4g m" % (worst, R - overlap_max))
+      "smallest distance of a centre from a wall plane %.4g m; R - v sqrt(m/k) - N m g/k = %.4g m"
+      % (worst, R - overlap_max))
 
 steps = [(int(p), int(l)) for p, l in re.findall(r"^Time = \S+\s+particles (\d+) .* left (\d+) ", log, re.M)]
 check("nothing lost", steps and all(p + l == N for p, l in steps), "particles + left = %d at every one of %d steps" % (N, len(steps)))
