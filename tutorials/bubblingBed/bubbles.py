@@ -96,10 +96,9 @@ class Run:
     def analyse(self):
         self.settled_bed()
         frames = [t for t in times(self.path, "alpha.air") if float(t) >= T_STATISTICS]
-        if len(frames) < 2:
-            sys.exit("bubbles.py: %s: no void fraction written after %g s (run longer)"
-                     % (self.path, T_STATISTICS))
         self.frames = len(frames)
+        if self.frames < 2:
+            return False        # too short for statistics
         self.found, rises, solid = [], [], []
         previous = None
         for t in frames:
@@ -116,6 +115,7 @@ class Run:
         full = [t for t in times(self.path, "lagrangian/demCloud/positions") if float(t) >= T_STATISTICS]
         self.H = np.mean([np.percentile(self.particle_heights(t), 95) for t in full]) if full else np.nan
         self.pressure()
+        return True
 
     @staticmethod
     def match(before, after, dt):
@@ -169,8 +169,14 @@ def main():
     lines = ["# bubbling beds: bubbles from the void fraction (> %g), statistics from %g s"
              % (THRESHOLD, T_STATISTICS)]
     fig, (ax, axs) = plt.subplots(1, 2, figsize=(11, 5))
+    analysed = []
     for r in runs:
-        r.analyse()
+        if not r.analyse():
+            lines += ["", "%s: %dD, U = %g m/s: settled bed void fraction %.4f, height %.4f m, Ergun U_mf %.3f m/s;"
+                      % (r.name, r.dim, r.U, r.eps0, r.H0, r.Umf),
+                      "  no statistics: it ends before %g s (run it longer: ./Allrun study)" % T_STATISTICS]
+            continue
+        analysed.append(r)
         bins = np.arange(0, r.height, 0.01)
         prof = r.profile(bins)
         darton = r.darton(prof[:, 0]) if len(prof) else np.array([])
@@ -196,7 +202,7 @@ def main():
         ax.plot(h, r.darton(h), ":", color=line.get_color(),
                 label="Darton, U - U_mf = %.2f m/s" % (r.U - r.Umf))
         axs.plot(r.solid, r.z, "-" if r.dim == 3 else "--", color=line.get_color(), label=r.name)
-    by_dim = {d: [r.deviation for r in runs if r.dim == d] for d in (2, 3)}
+    by_dim = {d: [r.deviation for r in analysed if r.dim == d] for d in (2, 3)}
     if by_dim[2] and by_dim[3]:
         lines += ["", "closer to Darton: %s (mean |D/D_Darton - 1| 2D %.3f, 3D %.3f)"
                   % ("3D" if np.mean(by_dim[3]) < np.mean(by_dim[2]) else "2D",
@@ -207,7 +213,8 @@ def main():
     ax.legend(fontsize=7)
     axs.set_xlabel("time-averaged solid fraction [-]")
     axs.set_ylabel("height [m]")
-    axs.set_ylim(0, 1.6 * max(r.H for r in runs))
+    if analysed:
+        axs.set_ylim(0, 1.6 * max(r.H for r in analysed))
     axs.set_title("solid fraction profile")
     axs.legend(fontsize=7)
     fig.tight_layout()
