@@ -29,6 +29,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "../common"))
 from bubbleTools import THRESHOLD, StructuredVoidFraction, entry, find_bubbles  # noqa: E402
+from fields import pressure_drop, time_names as times  # noqa: E402
 from plotCloud import find_file, read_field  # noqa: E402
 
 import matplotlib  # noqa: E402
@@ -40,13 +41,6 @@ T_SETTLED = 0.3         # [s] end of settling: the gas switches on
 T_STATISTICS = 1.0      # [s] averages from here on
 A0 = 5e-4               # [m^2] catchment area per orifice in Darton's correlation
 G = 9.81
-
-
-def times(run, needs):
-    """Time directories (as strings, sorted) that hold the file `needs`."""
-    out = [d for d in os.listdir(run)
-           if re.fullmatch(r"[\d.eE+-]+", d) and d != "0" and find_file(os.path.join(run, d, needs))]
-    return sorted(out, key=float)
 
 
 class Run:
@@ -134,13 +128,8 @@ class Run:
         return out
 
     def pressure(self):
-        def average(name):
-            base = os.path.join(self.path, "postProcessing", name, "0")
-            return np.loadtxt(os.path.join(base, sorted(os.listdir(base))[-1]))
-        b, t = average("pBottom"), average("pTop")
-        n = min(len(b), len(t))
-        late = b[:n, 0] >= T_STATISTICS
-        dp = self.rho * (b[:n, 1] - t[:n, 1])[late]
+        t, dp = pressure_drop(self.path, "pBottom", "pTop", self.rho)
+        dp = dp[t >= T_STATISTICS]
         self.dp, self.dp_std = dp.mean(), dp.std()
         n_spheres = len(self.particle_heights(times(self.path, "lagrangian/demCloud/positions")[0]))
         self.weight = n_spheres * np.pi / 6 * self.d**3 * (self.rho_p - self.rho) * G \

@@ -24,25 +24,19 @@ spheres' mean speed and mean vertical velocity (from the cloud written every
 """
 import argparse
 import os
-import re
 import sys
 
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "../common"))
 from bubbleTools import DepthAveragedVoidFraction, entry, find_bubbles  # noqa: E402
+from fields import time_names as times  # noqa: E402
 from plotBed import tubes as read_tubes  # noqa: E402
 from plotCloud import find_file, read_field  # noqa: E402
 
 GRID = 0.005
 MIN_CELLS = 4
 SECTORS = ["right", "upper right", "top", "upper left", "left", "lower left", "bottom", "lower right"]
-
-
-def times(case, needs):
-    out = [d for d in os.listdir(case)
-           if re.fullmatch(r"[\d.eE+-]+", d) and d != "0" and find_file(os.path.join(case, d, needs))]
-    return sorted(out, key=float)
 
 
 def sector_of(dy, dz):

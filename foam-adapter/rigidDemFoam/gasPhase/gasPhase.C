@@ -187,11 +187,11 @@ Foam::gasPhase::gasPhase
     particleVolume_(0),
     fieldSolidVolume_(0),
     unplacedVolume_(0),
+    SfHat_("SfHat", mesh.Sf()/mesh.magSf()),
     fluxToVectorInv_(mesh.nCells())
 {
     {
-        const surfaceVectorField SfHat(mesh.Sf()/mesh.magSf());
-        const volTensorField T(fvc::surfaceSum(SfHat*mesh.Sf()));
+        const volTensorField T(fvc::surfaceSum(SfHat_*mesh.Sf()));
         // A direction the mesh does not resolve (the normal of the empty
         // patches of a 2D case) has no faces: a unit diagonal there keeps
         // the tensor invertible, and the vector's component there is zero
@@ -228,8 +228,7 @@ Foam::tmp<Foam::volVectorField> Foam::gasPhase::cellVector
     const surfaceScalarField& flux
 ) const
 {
-    const surfaceVectorField SfHat(mesh_.Sf()/mesh_.magSf());
-    const volVectorField sum(fvc::surfaceSum(SfHat*flux));
+    const volVectorField sum(fvc::surfaceSum(SfHat_*flux));
 
     tmp<volVectorField> tresult
     (

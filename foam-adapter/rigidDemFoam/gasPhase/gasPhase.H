@@ -150,8 +150,10 @@ private:
         //- Solid volume the bounding could not place [m^3], last update
         scalar unplacedVolume_;
 
-        //- Per cell, the inverse of sum_f (S_f S_f/|S_f|): the least-squares
-        //  map from face fluxes to a cell vector (the mesh is static)
+        //- Unit face normals, and per cell the inverse of
+        //  sum_f (S_f S_f/|S_f|): the least-squares map from face fluxes to
+        //  a cell vector (the mesh is static)
+        const surfaceVectorField SfHat_;
         tensorField fluxToVectorInv_;
 
 

@@ -19,6 +19,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "../../cases/common"))
 from foamFields import internal_field, read_field, find_file  # noqa: E402
+from fields import pressure_drop  # noqa: E402
 
 work, interval = sys.argv[1], float(sys.argv[2])
 small = len(sys.argv) > 3 and sys.argv[3] == "small"
@@ -34,22 +35,6 @@ CLOUDS = {"DPMFoam": "kinematicCloud", "rigidDemFoam": "demCloud"}
 def last_time(case):
     times = [d for d in os.listdir(case) if d.replace(".", "").replace("e-", "").isdigit() and d != "0"]
     return max(times, key=float)
-
-
-def pressure(case):
-    """Time and pressure drop of every step; a restarted run writes one
-    folder per start time, and the later run wins where they overlap."""
-    def average(name):
-        rows = None
-        root = os.path.join(case, "postProcessing", name)
-        for start in sorted(os.listdir(root), key=float):
-            base = os.path.join(root, start)
-            part = np.loadtxt(os.path.join(base, sorted(os.listdir(base))[-1]))
-            rows = part if rows is None else np.vstack([rows[rows[:, 0] < part[0, 0]], part])
-        return rows
-    b, t = average("pBottom"), average("pTop")
-    n = min(len(b), len(t))
-    return b[:n, 0], RHO * (b[:n, 1] - t[:n, 1])
 
 
 def run_times(case, solver):
@@ -78,7 +63,7 @@ for solver in ["DPMFoam", "rigidDemFoam"]:
     # the CPU time too (OpenFOAM's ExecutionTime), which other work on the
     # machine does not inflate as it does the wall time
     wall, cpu = run_times(case, solver)
-    t, dp = pressure(case)
+    t, dp = pressure_drop(case, "pBottom", "pTop", RHO)
     late = t > interval / 2
     time = last_time(case)
     pos = read_field(find_file(os.path.join(case, time, "lagrangian", CLOUDS[solver], "positions")))[:, :3]

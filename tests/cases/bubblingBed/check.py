@@ -22,15 +22,13 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "../common"))
-from foamFields import Checks, check_gas_log, cloud  # noqa: E402
+from foamFields import Checks, check_gas_log, cloud, time_names  # noqa: E402
 
 run, dat = sys.argv[1], sys.argv[2]
 N = 1000
 check = Checks()
 
-writes = sorted((d for d in os.listdir(run)
-                 if re.fullmatch(r"[\d.]+", d) and os.path.isdir(os.path.join(run, d, "lagrangian"))),
-                key=float)
+writes = time_names(run, "lagrangian")
 worst = max(np.abs(cloud(run, t)[0][:, 0]).max() for t in writes)
 check("2D layer stays in its plane", worst <= 1e-15 and len(writes) >= 10,
       "largest |x| of a sphere centre over %d writes: %g m" % (len(writes), worst))

@@ -9,7 +9,7 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "../../../tutorials/common"))
 from plotCloud import find_file, read_field  # noqa: E402,F401
-from fields import internal_field  # noqa: E402,F401
+from fields import internal_field, time_names  # noqa: E402,F401
 
 
 def cloud(case, time):

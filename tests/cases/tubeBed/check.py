@@ -22,7 +22,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "../common"))
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "../../../tutorials/common"))
-from foamFields import Checks, check_gas_log, cloud  # noqa: E402
+from foamFields import Checks, check_gas_log, cloud, time_names  # noqa: E402
 from plotBed import tubes  # noqa: E402
 from plotCloud import read_boundary, read_faces, read_field  # noqa: E402
 
@@ -65,9 +65,7 @@ def distance(points, tris):
 
 tube_list = tubes(case)
 triangles = [tube_triangles(name) for name in ("tube1", "tube2")]
-writes = sorted((d for d in os.listdir(case)
-                 if re.fullmatch(r"[\d.]+", d) and os.path.isdir(os.path.join(case, d, "lagrangian"))),
-                key=float)
+writes = time_names(case, "lagrangian")
 closest, outside = np.inf, 0
 for t in writes:
     pos = cloud(case, t)[0]
