@@ -8,7 +8,7 @@
     const scalar known =
         partTimes[timeGasSolve] + partTimes[timeTracking]
       + partTimes[timeVoidFraction] + partTimes[timeCoupling]
-      + dem[0] + dem[1] + dem[2];
+      + dem[0] + dem[1] + dem[2] + dem[3];
     const scalar t = max(total, VSMALL);
 
     Info<< "Run time shares (" << total << " s):"
@@ -16,8 +16,9 @@
         << " tracking " << 100*partTimes[timeTracking]/t << " %,"
         << " void fraction " << 100*partTimes[timeVoidFraction]/t << " %,"
         << " gas-particle exchange " << 100*partTimes[timeCoupling]/t << " %,"
-        << " DEM pairs " << 100*dem[0]/t << " %,"
-        << " DEM walls " << 100*dem[1]/t << " %,"
-        << " DEM integration " << 100*dem[2]/t << " %,"
+        << " DEM neighbour lists " << 100*dem[0]/t << " %,"
+        << " DEM pairs " << 100*dem[1]/t << " %,"
+        << " DEM walls " << 100*dem[2]/t << " %,"
+        << " DEM integration " << 100*dem[3]/t << " %,"
         << " other " << 100*max(total - known, 0)/t << " %" << endl;
 }

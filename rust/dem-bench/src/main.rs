@@ -268,5 +268,24 @@ fn run() -> Result<(), String> {
     println!("rotational_energy {rke:.6e}");
     println!("zmax {zmax:.6e}");
     println!("neighbour_builds {}", scene.neighbour_builds());
+    // FNV-1a over the bits of every centre and velocity, in id order: equal
+    // hashes mean bitwise-equal states (threads, runs, code changes)
+    let mut order: Vec<usize> = (0..ps.len()).collect();
+    order.sort_by_key(|&i| ps.id[i]);
+    let mut hash: u64 = 0xcbf2_9ce4_8422_2325;
+    for &i in &order {
+        for x in ps.pos[i].iter().chain(ps.vel[i].iter()) {
+            hash = (hash ^ x.to_bits()).wrapping_mul(0x0100_0000_01b3);
+        }
+    }
+    println!("state_hash {hash:016x}");
+    let t = scene.pass_times();
+    println!(
+        "pass_seconds neighbour {:.4} pairs {:.4} walls {:.4} integration {:.4}",
+        t.neighbour.as_secs_f64(),
+        t.pair.as_secs_f64(),
+        t.wall.as_secs_f64(),
+        t.integrate.as_secs_f64()
+    );
     Ok(())
 }

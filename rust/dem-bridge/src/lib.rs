@@ -133,7 +133,7 @@ mod ffi {
         fn gas_momentum_n_s(self: &Engine) -> Vec<f64>;
         /// Total momentum of the particles [kg m/s] (3).
         fn momentum_kg_m_per_s(self: &Engine) -> Vec<f64>;
-        /// Run time of the DEM passes so far [s]: pairs, walls, integration.
+        /// Run time of the DEM passes so far [s]: neighbour lists, pairs, walls, integration.
         fn pass_times_s(self: &Engine) -> Vec<f64>;
     }
 }
@@ -476,6 +476,7 @@ impl Engine {
     fn pass_times_s(&self) -> Vec<f64> {
         let t = self.scene.pass_times();
         vec![
+            t.neighbour.as_secs_f64(),
             t.pair.as_secs_f64(),
             t.wall.as_secs_f64(),
             t.integrate.as_secs_f64(),

@@ -304,7 +304,7 @@ pub fn wall_forces<L: ContactLaw + ?Sized>(
                     &store.mass,
                 );
                 detect(candidates.of(k), &pos[i], radius[i], contacts);
-                let old = store.wall_history[i];
+                let old = &store.wall_history[i];
                 o.len = 0;
                 o.overlap_fraction = 0.0;
                 o.energy = 0.0;
@@ -367,6 +367,11 @@ pub fn wall_forces<L: ContactLaw + ?Sized>(
         let i = i as usize;
         p.force[i] += o.force_total;
         p.torque[i] += o.torque_total;
-        p.wall_history[i] = o.history;
+        // only the springs in use: the arrays are mostly empty
+        let (new, h) = (&o.history, &mut p.wall_history[i]);
+        let len = new.len as usize;
+        h.len = new.len;
+        h.normal[..len].copy_from_slice(&new.normal[..len]);
+        h.xi[..len].copy_from_slice(&new.xi[..len]);
     }
 }

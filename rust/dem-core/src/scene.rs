@@ -121,7 +121,9 @@ pub struct StepStats {
 /// Run time spent in each pass of the DEM, summed over the run.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct PassTimes {
-    /// Pair contacts, including neighbour-list rebuilds.
+    /// Neighbour-list rebuilds (with the reordering and the wall candidates).
+    pub neighbour: Duration,
+    /// Pair contacts.
     pub pair: Duration,
     /// Wall contacts.
     pub wall: Duration,
@@ -694,10 +696,12 @@ impl Scene {
     /// is the step over which the tangential springs advance (0: none).
     /// Leaves the per-patch load of this instant in `patch_now`.
     fn compute_forces(&mut self, h: Real) {
-        let start = Instant::now();
+        let check = Instant::now();
         if self.pairs.needs_rebuild(&self.particles.pos) {
             self.rebuild_pairs();
         }
+        let start = Instant::now();
+        self.times.neighbour += start - check;
         let p = &mut self.particles;
         let totals = self.pair_law.pair_pass(
             &mut self.pairs,

@@ -97,6 +97,14 @@ impl FaceBins {
 
     /// Faces whose bins meet the box `[lo, hi]`, each once, into `out` (cleared first).
     pub fn candidates(&self, lo: &Vec3, hi: &Vec3, out: &mut Vec<u32>) {
+        self.gather(lo, hi, out);
+        out.sort_unstable();
+        out.dedup();
+    }
+
+    /// The same faces, in bin order and as often as they are binned: for a
+    /// caller that filters them before removing the repeats.
+    pub fn gather(&self, lo: &Vec3, hi: &Vec3, out: &mut Vec<u32>) {
         out.clear();
         if self.dims[0] == 0 {
             return;
@@ -109,8 +117,6 @@ impl FaceBins {
         self.for_each_bin(lo, hi, |b| {
             out.extend_from_slice(&self.faces[self.start[b]..self.start[b + 1]])
         });
-        out.sort_unstable();
-        out.dedup();
     }
 }
 

@@ -320,8 +320,10 @@ impl RigidSurface {
         if (on_plane - face.centre).norm_squared() > reach * reach {
             return;
         }
+        // the next corner after k (no integer division in these hot loops)
+        let next = |k: usize| if k + 1 == m { 0 } else { k + 1 };
         let inside = (0..m).all(|k| {
-            let e = v[(k + 1) % m] - v[k];
+            let e = v[next(k)] - v[k];
             e.cross(&(on_plane - v[k])).dot(&n_out) >= -1e-12 * e.norm_squared()
         });
         let tol = 1e-9 * radius;
@@ -331,7 +333,7 @@ impl RigidSurface {
             // the closest point of the boundary: on an edge, or at a corner
             let mut best = (Real::INFINITY, Vec3::zeros(), 0usize, 0.0_f64);
             for k in 0..m {
-                let (a, b) = (v[k], v[(k + 1) % m]);
+                let (a, b) = (v[k], v[next(k)]);
                 let e = b - a;
                 let t = ((centre - a).dot(&e) / e.norm_squared()).clamp(0.0, 1.0);
                 let q = a + e * t;
@@ -347,12 +349,12 @@ impl RigidSurface {
             let minimum = if t <= 0.0 {
                 self.vertex_is_minimum(centre, ids[k], tol)
             } else if t >= 1.0 {
-                self.vertex_is_minimum(centre, ids[(k + 1) % m], tol)
+                self.vertex_is_minimum(centre, ids[next(k)], tol)
             } else {
                 let c = self.corner_start[fi as usize] as usize + k;
                 let tris = &self.corner_edge_triangles
                     [self.corner_edge_start[c] as usize..self.corner_edge_start[c + 1] as usize];
-                self.edge_is_minimum_among(centre, &q, ids[k], ids[(k + 1) % m], tris, tol)
+                self.edge_is_minimum_among(centre, &q, ids[k], ids[next(k)], tris, tol)
             };
             (q, minimum)
         };

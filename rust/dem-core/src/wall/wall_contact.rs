@@ -9,7 +9,7 @@
 //! not two: candidates whose points coincide (to 1e-6 R) are merged.
 
 use super::face_bins::FaceBins;
-use super::wall_set::WallSet;
+use super::wall_set::{WallFace, WallSet};
 use crate::math::{Real, Vec3};
 
 /// One sphere–wall contact.
@@ -42,9 +42,56 @@ pub fn find_face_interior_contacts(
     face_interior_contacts(walls, scratch, centre, radius, out);
 }
 
-/// Faces whose bins meet the sphere (`centre`, `reach`) and whose plane it
-/// reaches, into `out`: the wall candidates of a particle for as long as it
-/// moves less than `reach` minus its radius.
+/// What a quick test needs of a face to tell whether a sphere may reach it,
+/// kept compact (64 B) so that a particle's candidates are read in one stream.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FaceReach {
+    /// Centre of the face [m].
+    pub centre: Vec3,
+    /// Unit normal.
+    pub normal: Vec3,
+    /// Largest distance of a vertex from the centre [m].
+    pub circumradius: Real,
+    /// Largest distance of a vertex from the face's plane [m].
+    pub warp: Real,
+}
+
+impl FaceReach {
+    /// The test data of `face`.
+    pub fn of(face: &WallFace) -> Self {
+        Self {
+            centre: face.centre,
+            normal: face.normal,
+            circumradius: face.circumradius,
+            warp: face.warp,
+        }
+    }
+
+    /// Whether the sphere (`centre`, `reach`) may reach the face: it reaches
+    /// the (warp-widened) plane and, in that plane, the disk it cuts meets
+    /// the face's circumscribed circle. Every point of the face lies within
+    /// `warp` of its plane and `circumradius` of its centre, so a face the
+    /// sphere reaches always passes (the test is conservative, never exact).
+    #[inline]
+    pub fn reached_by(&self, centre: &Vec3, reach: Real) -> bool {
+        let offset = centre - self.centre;
+        let plane_distance = offset.dot(&self.normal);
+        if reach + plane_distance + self.warp <= 0.0 || plane_distance - self.warp >= reach {
+            return false;
+        }
+        let nearest_plane = (plane_distance.abs() - self.warp).max(0.0);
+        let disk = (reach * reach - nearest_plane * nearest_plane).sqrt();
+        let in_plane2 = offset.norm_squared() - plane_distance * plane_distance;
+        let limit = self.circumradius + disk;
+        in_plane2 <= limit * limit * (1.0 + 1e-12)
+    }
+}
+
+/// Faces whose bins meet the sphere (`centre`, `reach`) and which the sphere
+/// may reach ([`FaceReach::reached_by`]), into `out`: the wall candidates of a
+/// particle for as long as it moves less than `reach` minus its radius. On a
+/// finely meshed wall this keeps the few faces under the particle instead of
+/// every face in the bins of its bounding box.
 pub fn near_faces(
     walls: &WallSet,
     bins: &FaceBins,
@@ -53,12 +100,10 @@ pub fn near_faces(
     out: &mut Vec<u32>,
 ) {
     let r = Vec3::repeat(reach);
-    bins.candidates(&(centre - r), &(centre + r), out);
-    out.retain(|&fi| {
-        let face = &walls.faces[fi as usize];
-        let plane_distance = (centre - face.centre).dot(&face.normal);
-        reach + plane_distance + face.warp > 0.0 && plane_distance - face.warp < reach
-    });
+    bins.gather(&(centre - r), &(centre + r), out);
+    out.retain(|&fi| FaceReach::of(&walls.faces[fi as usize]).reached_by(centre, reach));
+    out.sort_unstable();
+    out.dedup();
 }
 
 /// Contacts of the sphere (`centre`, `radius`) with the listed wall `faces`,
@@ -128,6 +173,54 @@ fn inside_triangle(p: &Vec3, a: &Vec3, b: &Vec3, c: &Vec3, n: &Vec3) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::math::SplitMix64;
+    use crate::wall::rigid::closest_point_on_triangle;
+
+    /// The quick reach test against the exact distance to the face (its fan
+    /// triangles), for random flat and warped polygons and random spheres:
+    /// no face within reach is ever dropped, and most far faces are.
+    #[test]
+    fn reach_test_never_drops_a_face_within_reach() {
+        let mut rng = SplitMix64::new(17);
+        let mut u = |lo: Real, hi: Real| lo + (hi - lo) * rng.next_unit();
+        let (mut kept_far, mut far) = (0, 0);
+        for _ in 0..2000 {
+            let m = 3 + (u(0.0, 4.0) as usize).min(3);
+            let warp = if u(0.0, 1.0) < 0.5 { 0.0 } else { u(0.0, 0.2) };
+            let vertices: Vec<Vec3> = (0..m)
+                .map(|k| {
+                    let a = std::f64::consts::TAU * (k as Real + u(0.0, 0.5)) / m as Real;
+                    let z = if k % 2 == 0 { warp } else { -warp };
+                    Vec3::new(a.cos() * u(0.5, 1.0), a.sin() * u(0.5, 1.0), z)
+                })
+                .collect();
+            let Some(face) = WallFace::new(0, vertices) else {
+                continue;
+            };
+            let test = FaceReach::of(&face);
+            for _ in 0..20 {
+                let centre = Vec3::new(u(-2.0, 2.0), u(-2.0, 2.0), u(-1.5, 1.5));
+                let reach = u(0.05, 1.0);
+                let distance = face
+                    .triangles()
+                    .map(|[a, b, c]| {
+                        (centre - closest_point_on_triangle(&centre, &a, &b, &c).0).norm()
+                    })
+                    .fold(Real::INFINITY, Real::min);
+                let kept = test.reached_by(&centre, reach);
+                if distance < reach {
+                    assert!(kept, "dropped a face at {distance} < reach {reach}");
+                } else if distance > 1.5 * reach + 0.5 {
+                    far += 1;
+                    kept_far += kept as usize;
+                }
+            }
+        }
+        assert!(
+            far > 1000 && kept_far * 10 < far,
+            "{kept_far} of {far} far faces kept"
+        );
+    }
 
     /// A floor z = 0 of `n` x `n` unit quads (domain above, so normals point -z).
     fn floor(n: usize) -> WallSet {
