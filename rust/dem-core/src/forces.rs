@@ -5,7 +5,7 @@
 //! [`pair_forces`]), each particle's wall contacts are its own, and totals
 //! (contact counts, energies, wall loads) are summed in a fixed order.
 
-use crate::contact::{effective, ContactKinematics, ContactLaw};
+use crate::contact::{effective, rolling, ContactKinematics, ContactLaw};
 use crate::math::{Real, Vec3};
 use crate::neighbour::PairList;
 use crate::particles::store::{WallHistory, MAX_WALL_CONTACTS};
@@ -27,6 +27,8 @@ pub struct PairOutput {
     pub overlap_fraction: Real,
     /// Elastic energy in the contact [J].
     pub energy: Real,
+    /// Rolling-resistance torque on a [N m] (b receives the opposite).
+    pub rolling: Vec3,
 }
 
 /// Totals of the pair pass.
@@ -55,9 +57,11 @@ fn pair_contact<L: ContactLaw + ?Sized>(
     omega: &[Vec3],
     radius: &[Real],
     mass: &[Real],
+    inertia: &[Real],
     law: &L,
     dt: Real,
     with_energy: bool,
+    rolling_friction: Real,
 ) -> Option<PairOutput> {
     let d = pos[i] - pos[j];
     let reach = radius[i] + radius[j];
@@ -79,6 +83,19 @@ fn pair_contact<L: ContactLaw + ?Sized>(
         m_eff: effective(mass[i], mass[j]),
     };
     let force = law.force(&k, xi, dt);
+    let rolling = if rolling_friction > 0.0 {
+        rolling::torque(
+            rolling_friction,
+            k.r_eff,
+            force.dot(&normal),
+            &normal,
+            &(omega[i] - omega[j]),
+            effective(inertia[i], inertia[j]),
+            dt,
+        )
+    } else {
+        Vec3::zeros()
+    };
     Some(PairOutput {
         force,
         arm: normal.cross(&force),
@@ -88,6 +105,7 @@ fn pair_contact<L: ContactLaw + ?Sized>(
         } else {
             0.0
         },
+        rolling,
     })
 }
 
@@ -118,6 +136,7 @@ pub struct DeferredForce {
 ///
 /// Generic over the law so that each law's pass is compiled with its force
 /// inlined; [`ContactLaw::pair_pass`] is the one dynamic call per step.
+#[allow(clippy::too_many_arguments)]
 pub fn pair_forces<L: ContactLaw + ?Sized>(
     list: &mut PairList,
     p: &mut ParticleStore,
@@ -125,6 +144,7 @@ pub fn pair_forces<L: ContactLaw + ?Sized>(
     dt: Real,
     gravity: Vec3,
     with_energy: bool,
+    rolling_friction: Real,
     deferred: &mut Vec<Vec<DeferredForce>>,
 ) -> PairTotals {
     let n = p.len();
@@ -148,11 +168,12 @@ pub fn pair_forces<L: ContactLaw + ?Sized>(
         omega,
         radius,
         mass,
+        inertia,
         force,
         torque,
         ..
     } = p;
-    let store = (&*pos, &*vel, &*omega, &*radius, &*mass);
+    let store = (&*pos, &*vel, &*omega, &*radius, &*mass, &*inertia);
     let block_totals: Vec<PairTotals> = force
         .par_chunks_mut(PAIR_BLOCK)
         .zip(torque.par_chunks_mut(PAIR_BLOCK))
@@ -160,7 +181,7 @@ pub fn pair_forces<L: ContactLaw + ?Sized>(
         .zip(deferred.par_iter_mut())
         .enumerate()
         .map(|(blk, (((f, t), (first, xis)), owed))| {
-            let (pos, vel, omega, radius, mass) = store;
+            let (pos, vel, omega, radius, mass, inertia) = store;
             let lo = blk * PAIR_BLOCK;
             for (k, (fi, ti)) in f.iter_mut().zip(t.iter_mut()).enumerate() {
                 *fi = gravity * mass[lo + k];
@@ -179,22 +200,31 @@ pub fn pair_forces<L: ContactLaw + ?Sized>(
                     omega,
                     radius,
                     mass,
+                    inertia,
                     law,
                     dt,
                     with_energy,
+                    rolling_friction,
                 ) else {
                     continue;
                 };
+                // the torques are summed as arms, turned into torques by −r
+                // at the end: a rolling torque M enters as −M / r
+                let (arm_i, arm_j) = if rolling_friction > 0.0 {
+                    (o.arm - o.rolling / radius[i], o.arm + o.rolling / radius[j])
+                } else {
+                    (o.arm, o.arm)
+                };
                 f[i - lo] += o.force;
-                t[i - lo] += o.arm;
+                t[i - lo] += arm_i;
                 if (lo..lo + f.len()).contains(&j) {
                     f[j - lo] -= o.force;
-                    t[j - lo] += o.arm;
+                    t[j - lo] += arm_j;
                 } else {
                     owed.push(DeferredForce {
                         particle: j as u32,
                         force: -o.force,
-                        arm: o.arm,
+                        arm: arm_j,
                     });
                 }
                 totals.contacts += 1;
@@ -283,6 +313,7 @@ pub fn wall_forces<L: ContactLaw + ?Sized>(
     law: &L,
     dt: Real,
     with_energy: bool,
+    rolling_friction: Real,
     out: &mut Vec<WallOutput>,
 ) {
     out.resize(candidates.active.len(), WallOutput::default());
@@ -296,12 +327,13 @@ pub fn wall_forces<L: ContactLaw + ?Sized>(
             .with_min_len(1024)
             .for_each_init(Vec::new, |contacts, (k, (&i, o))| {
                 let i = i as usize;
-                let (pos, vel, omega, radius, mass) = (
+                let (pos, vel, omega, radius, mass, inertia) = (
                     &store.pos,
                     &store.vel,
                     &store.omega,
                     &store.radius,
                     &store.mass,
+                    &store.inertia,
                 );
                 detect(candidates.of(k), &pos[i], radius[i], contacts);
                 let old = &store.wall_history[i];
@@ -347,6 +379,17 @@ pub fn wall_forces<L: ContactLaw + ?Sized>(
                     let fw = law.force(&kin, &mut xi, dt);
                     o.force_total += fw;
                     o.torque_total += (-c.normal * radius[i]).cross(&fw);
+                    if rolling_friction > 0.0 {
+                        o.torque_total += rolling::torque(
+                            rolling_friction,
+                            radius[i],
+                            fw.dot(&c.normal),
+                            &c.normal,
+                            &(omega[i] - motions[c.patch].angular_velocity()),
+                            inertia[i],
+                            dt,
+                        );
+                    }
                     let h = o.history.len as usize;
                     o.history.normal[h] = c.normal;
                     o.history.xi[h] = xi;

@@ -7,7 +7,7 @@
 //! particles the flow solver removed.
 
 use crate::config::{ConfigError, ConfigErrorKind, DemProperties, DictSource, Injector};
-use crate::contact::{effective, select_contact_law, ContactLaw, ContactSide};
+use crate::contact::{effective, rolling, select_contact_law, ContactLaw, ContactSide};
 use crate::coupling::{self, GasCoupling, GasMomentum, GasProperties};
 use crate::forces::{DeferredForce, WallCandidates, WallOutput};
 use crate::integrate;
@@ -144,6 +144,8 @@ pub struct Scene {
     pair_law: Box<dyn ContactLaw>,
     /// Particle–wall contact law.
     wall_law: Box<dyn ContactLaw>,
+    /// Rolling friction μ_r of pairs and of walls [-] (0: no rolling resistance).
+    rolling_friction: [Real; 2],
     /// Wall detection method.
     wall_method: WallMethod,
     /// Wall faces.
@@ -295,15 +297,24 @@ impl Scene {
         for (name, tree) in &props.injection {
             Injector::from_tree(tree, &format!("injection.{name}"), &src)?;
         }
-        let pair_law =
-            select_contact_law(&props.collision, "collision", ContactSide::Pair, &[], &src)?;
+        let pair_law = select_contact_law(
+            &props.collision,
+            "collision",
+            ContactSide::Pair,
+            &[rolling::ENTRY],
+            &src,
+        )?;
         let wall_law = select_contact_law(
             &props.walls.tree,
             "walls",
             ContactSide::Wall,
-            &["method", "gluedSpheres", "motion"],
+            &["method", "gluedSpheres", "motion", rolling::ENTRY],
             &src,
         )?;
+        let rolling_friction = [
+            rolling::read_coefficient(&props.collision, "collision", &src)?,
+            rolling::read_coefficient(&props.walls.tree, "walls", &src)?,
+        ];
         let wall_method = match props.walls.tree.get("method") {
             None => WallMethod::Rigid,
             Some(Value::String(name)) => WALL_METHODS
@@ -358,6 +369,7 @@ impl Scene {
             particles,
             pair_law,
             wall_law,
+            rolling_friction,
             wall_method,
             walls: WallSet::default(),
             bins: FaceBins::default(),
@@ -709,6 +721,7 @@ impl Scene {
             h,
             self.gravity,
             self.track_energy,
+            self.rolling_friction[0],
             &mut self.pair_deferred,
         );
         let pair_done = Instant::now();
@@ -724,6 +737,7 @@ impl Scene {
             &self.wall_candidates,
             h,
             self.track_energy,
+            self.rolling_friction[1],
             &mut self.wall_out,
         );
         let wall_done = Instant::now();
@@ -1052,23 +1066,32 @@ impl Scene {
             .iter()
             .find(|(_, m)| *m == self.wall_method)
             .map_or("", |(n, _)| n);
+        let rolling = |mu: Real| {
+            if mu > 0.0 {
+                format!(", rolling friction {mu}")
+            } else {
+                String::new()
+            }
+        };
+        let [rolling_pair, rolling_wall] = self.rolling_friction;
         format!(
             "DEM scene ({})\n    particles          : {} (diameter {:e} .. {:e} m, density {} kg/m^3)\n    \
-             pair contact       : {}\n    wall contact       : {} with {}\n    \
+             pair contact       : {}{}\n    wall contact       : {} with {}{}\n    \
              wall patches       : {} ({} faces)\n    gravity            : ({} {} {}) m/s^2\n    \
              DEM time step      : {:e} s (shortest contact time {:e} s, {})\n    \
              neighbour list     : skin {:e} m, {} thread(s)\n    \
              gas phase          : {}\n    \
-             models off         : rolling resistance, cohesion{}{}{}",
+             models off         : {}cohesion{}{}{}",
             self.src.file,
             p.len(), dmin, dmax, self.props.particles.density,
-            self.pair_law.describe(),
-            method, self.wall_law.describe(),
+            self.pair_law.describe(), rolling(rolling_pair),
+            method, self.wall_law.describe(), rolling(rolling_wall),
             self.walls.patch_names.join(" "), self.walls.faces.len(),
             self.gravity.x, self.gravity.y, self.gravity.z,
             self.dt, self.contact_time.0, self.contact_time.1,
             self.pairs.skin(), self.pool.current_num_threads(),
             self.gas.as_ref().map_or("off (DEM only)".to_string(), |g| g.describe()),
+            if rolling_pair > 0.0 || rolling_wall > 0.0 { "" } else { "rolling resistance, " },
             if self.gas.is_some() { "" } else { ", gas phase" },
             if self.pair_law.has_friction() || self.wall_law.has_friction() { "" } else { ", friction" },
             if self.props.particles.fixed { "\n    particles fixed    : yes (a fixed bed: no DEM steps)" } else { "" },

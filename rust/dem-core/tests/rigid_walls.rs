@@ -440,3 +440,62 @@ fn rotating_faceted_drum_holds_its_tumbling_bed() {
     assert!(mean_x > 0.002, "bed centre x {mean_x}");
     assert_eq!(s.particles.len(), n as usize);
 }
+
+/// A sphere rolling on a floor with rolling friction μ_r slows down at
+/// (5/7) μ_r g (constant torque μ_r R m g against the rolling, friction
+/// keeping it from slipping), stops at v0² / (2 a), and then stays at rest.
+#[test]
+fn rolling_friction_stops_a_rolling_sphere_at_five_sevenths_mu_r_g() {
+    let (r, v0, mu_r) = (0.002, 0.1, 0.05);
+    let mut st = settings("rigid", 0.5, 0.5, 2e-6);
+    st["walls"]["rollingFriction"] = mu_r.into();
+    let mut s = scene(&st, &[floor(4)]);
+    let m = sphere_mass(r, 2500.0);
+    let x0 = 0.02;
+    add(
+        &mut s,
+        0,
+        Vec3::new(x0, 0.05, r - m * 9.81 / 1.0e4),
+        2.0 * r,
+        Vec3::new(v0, 0.0, 0.0),
+        Vec3::new(0.0, v0 / r, 0.0),
+    );
+    s.finalise().expect("valid");
+    assert!(
+        s.summary().contains("rolling friction 0.05"),
+        "{}",
+        s.summary()
+    );
+    let a = 5.0 / 7.0 * mu_r * 9.81;
+    for _ in 0..100 {
+        s.evolve(1e-3).expect("runs");
+    }
+    let v = s.particles.vel[0].x;
+    let expected = v0 - a * 0.1;
+    println!("speed at 0.1 s {v:.6} m/s, v0 - (5/7) mu_r g t = {expected:.6} m/s");
+    assert!((v - expected).abs() < 0.01 * (v0 - expected), "speed {v}");
+    for _ in 0..400 {
+        s.evolve(1e-3).expect("runs");
+    }
+    let (x, v, w) = (
+        s.particles.pos[0].x,
+        s.particles.vel[0],
+        s.particles.omega[0],
+    );
+    let stop = v0 * v0 / (2.0 * a);
+    println!(
+        "stopped after {:.6} m (v0^2 / 2a = {stop:.6} m), speed {:.2e}, spin {:.2e}",
+        x - x0,
+        v.norm(),
+        w.norm()
+    );
+    assert!(
+        ((x - x0) - stop).abs() < 0.01 * stop,
+        "travelled {}",
+        x - x0
+    );
+    assert!(
+        v.norm() < 1e-5 && w.norm() * r < 1e-5,
+        "still moving: {v:?} {w:?}"
+    );
+}

@@ -10,6 +10,7 @@
 //! For a wall, `r_eff` is the particle radius and `m_eff` the particle mass.
 
 pub mod laws;
+pub mod rolling;
 pub mod tangential;
 
 use crate::math::{Real, Vec3};

@@ -51,6 +51,14 @@ struct RotationSettings {
 }
 
 impl WallMotion {
+    /// Angular velocity of the wall [rad/s] (zero unless it turns).
+    pub fn angular_velocity(&self) -> Vec3 {
+        match *self {
+            WallMotion::Rotation { axis, omega, .. } => axis * omega,
+            _ => Vec3::zeros(),
+        }
+    }
+
     /// Velocity of the wall's surface at `point` [m/s].
     pub fn velocity_at(&self, point: &Vec3) -> Vec3 {
         match *self {

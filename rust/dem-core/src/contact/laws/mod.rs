@@ -53,9 +53,19 @@ pub trait ContactLaw: Send + Sync + std::fmt::Debug {
         dt: Real,
         gravity: Vec3,
         with_energy: bool,
+        rolling_friction: Real,
         deferred: &mut Vec<Vec<DeferredForce>>,
     ) -> PairTotals {
-        forces::pair_forces(list, p, self, dt, gravity, with_energy, deferred)
+        forces::pair_forces(
+            list,
+            p,
+            self,
+            dt,
+            gravity,
+            with_energy,
+            rolling_friction,
+            deferred,
+        )
     }
 
     /// The wall pass of a step with this law (see [`crate::forces::wall_forces`]).
@@ -68,9 +78,20 @@ pub trait ContactLaw: Send + Sync + std::fmt::Debug {
         candidates: &WallCandidates,
         dt: Real,
         with_energy: bool,
+        rolling_friction: Real,
         out: &mut Vec<WallOutput>,
     ) {
-        forces::wall_forces(p, detect, motions, candidates, self, dt, with_energy, out)
+        forces::wall_forces(
+            p,
+            detect,
+            motions,
+            candidates,
+            self,
+            dt,
+            with_energy,
+            rolling_friction,
+            out,
+        )
     }
 }
 
