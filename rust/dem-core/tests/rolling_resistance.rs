@@ -3,7 +3,7 @@
 mod common;
 
 use common::{add, boxed_scene, linear_settings, sphere_mass};
-use dem_core::math::{Real, Vec3};
+use dem_core::math::Vec3;
 
 /// Two frictionless, elastic spheres start pressed together (overlap δ0, at
 /// rest) and spinning against each other about an axis across the contact.
