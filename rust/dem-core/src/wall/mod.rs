@@ -12,6 +12,6 @@ pub use glued_spheres::{GluedSpheres, GluedSpheresSettings};
 pub use motion::WallMotion;
 pub use rigid::RigidSurface;
 pub use wall_contact::{
-    face_interior_contacts, find_face_interior_contacts, near_faces, FaceReach, WallContact,
+    face_interior_contacts, find_face_interior_contacts, near_faces, WallContact,
 };
 pub use wall_set::{WallFace, WallSet};

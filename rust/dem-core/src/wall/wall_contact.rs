@@ -9,7 +9,7 @@
 //! not two: candidates whose points coincide (to 1e-6 R) are merged.
 
 use super::face_bins::FaceBins;
-use super::wall_set::{WallFace, WallSet};
+use super::wall_set::WallSet;
 use crate::math::{Real, Vec3};
 
 /// One sphere–wall contact.
@@ -42,53 +42,8 @@ pub fn find_face_interior_contacts(
     face_interior_contacts(walls, scratch, centre, radius, out);
 }
 
-/// What a quick test needs of a face to tell whether a sphere may reach it,
-/// kept compact (64 B) so that a particle's candidates are read in one stream.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct FaceReach {
-    /// Centre of the face [m].
-    pub centre: Vec3,
-    /// Unit normal.
-    pub normal: Vec3,
-    /// Largest distance of a vertex from the centre [m].
-    pub circumradius: Real,
-    /// Largest distance of a vertex from the face's plane [m].
-    pub warp: Real,
-}
-
-impl FaceReach {
-    /// The test data of `face`.
-    pub fn of(face: &WallFace) -> Self {
-        Self {
-            centre: face.centre,
-            normal: face.normal,
-            circumradius: face.circumradius,
-            warp: face.warp,
-        }
-    }
-
-    /// Whether the sphere (`centre`, `reach`) may reach the face: it reaches
-    /// the (warp-widened) plane and, in that plane, the disk it cuts meets
-    /// the face's circumscribed circle. Every point of the face lies within
-    /// `warp` of its plane and `circumradius` of its centre, so a face the
-    /// sphere reaches always passes (the test is conservative, never exact).
-    #[inline]
-    pub fn reached_by(&self, centre: &Vec3, reach: Real) -> bool {
-        let offset = centre - self.centre;
-        let plane_distance = offset.dot(&self.normal);
-        if reach + plane_distance + self.warp <= 0.0 || plane_distance - self.warp >= reach {
-            return false;
-        }
-        let nearest_plane = (plane_distance.abs() - self.warp).max(0.0);
-        let disk = (reach * reach - nearest_plane * nearest_plane).sqrt();
-        let in_plane2 = offset.norm_squared() - plane_distance * plane_distance;
-        let limit = self.circumradius + disk;
-        in_plane2 <= limit * limit * (1.0 + 1e-12)
-    }
-}
-
 /// Faces whose bins meet the sphere (`centre`, `reach`) and which the sphere
-/// may reach ([`FaceReach::reached_by`]), into `out`: the wall candidates of a
+/// may reach ([`crate::wall::WallFace::reached_by`]), into `out`: the wall candidates of a
 /// particle for as long as it moves less than `reach` minus its radius. On a
 /// finely meshed wall this keeps the few faces under the particle instead of
 /// every face in the bins of its bounding box.
@@ -101,7 +56,7 @@ pub fn near_faces(
 ) {
     let r = Vec3::repeat(reach);
     bins.gather(&(centre - r), &(centre + r), out);
-    out.retain(|&fi| FaceReach::of(&walls.faces[fi as usize]).reached_by(centre, reach));
+    out.retain(|&fi| walls.faces[fi as usize].reached_by(centre, reach));
     out.sort_unstable();
     out.dedup();
 }
@@ -175,6 +130,7 @@ mod tests {
     use super::*;
     use crate::math::SplitMix64;
     use crate::wall::rigid::closest_point_on_triangle;
+    use crate::wall::WallFace;
 
     /// The quick reach test against the exact distance to the face (its fan
     /// triangles), for random flat and warped polygons and random spheres:
@@ -197,7 +153,6 @@ mod tests {
             let Some(face) = WallFace::new(0, vertices) else {
                 continue;
             };
-            let test = FaceReach::of(&face);
             for _ in 0..20 {
                 let centre = Vec3::new(u(-2.0, 2.0), u(-2.0, 2.0), u(-1.5, 1.5));
                 let reach = u(0.05, 1.0);
@@ -207,7 +162,7 @@ mod tests {
                         (centre - closest_point_on_triangle(&centre, &a, &b, &c).0).norm()
                     })
                     .fold(Real::INFINITY, Real::min);
-                let kept = test.reached_by(&centre, reach);
+                let kept = face.reached_by(&centre, reach);
                 if distance < reach {
                     assert!(kept, "dropped a face at {distance} < reach {reach}");
                 } else if distance > 1.5 * reach + 0.5 {

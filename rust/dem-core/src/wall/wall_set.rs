@@ -143,6 +143,25 @@ impl WallFace {
     pub fn triangles(&self) -> impl Iterator<Item = [Vec3; 3]> + '_ {
         fan_edges(&self.vertices).map(move |(a, b)| [self.centre, a, b])
     }
+
+    /// Whether the sphere (`centre`, `reach`) may reach the face: it reaches
+    /// the (warp-widened) plane and, in that plane, the disk it cuts meets
+    /// the face's circumscribed circle. Every point of the face lies within
+    /// `warp` of its plane and `circumradius` of its centre, so a face the
+    /// sphere reaches always passes (the test is conservative, never exact).
+    #[inline]
+    pub fn reached_by(&self, centre: &Vec3, reach: Real) -> bool {
+        let offset = centre - self.centre;
+        let plane_distance = offset.dot(&self.normal);
+        if reach + plane_distance + self.warp <= 0.0 || plane_distance - self.warp >= reach {
+            return false;
+        }
+        let nearest_plane = (plane_distance.abs() - self.warp).max(0.0);
+        let disk = (reach * reach - nearest_plane * nearest_plane).sqrt();
+        let in_plane2 = offset.norm_squared() - plane_distance * plane_distance;
+        let limit = self.circumradius + disk;
+        in_plane2 <= limit * limit * (1.0 + 1e-12)
+    }
 }
 
 /// Consecutive vertex pairs around a polygon, closing the loop.
