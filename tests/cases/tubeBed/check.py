@@ -1,15 +1,15 @@
 #!/usr/bin/python3
 """The immersed-tube bed (tubeBed tutorial, smoke run): 10,300 spheres of
 2.5 mm poured onto two tubes that snappyHexMesh cut out of the mesh (wall
-patches of polygon faces), at rest by 0.5 s, gas on from 0.5 s.
+patches of polygon faces), at rest by 0.3 s, gas on from 0.35 s.
 
 - No sphere leaks: none lost (the log), and at every write no centre is
   closer to a tube's surface than r (1 - 0.05) (the exact distance to the
   patch's faces, each split into triangles about its centre as OpenFOAM
   and RIGID do), none outside the box.
-- At rest (0.45 to 0.5 s, gas still), the walls carry the bed: the vertical
+- At rest (0.30 to 0.35 s, gas still), the walls carry the bed: the vertical
   force on all wall patches (postProcessing/wallForces) equals the weight of
-  the spheres less buoyancy within 0.1 % (measured 5e-6), and each tube carries a part of it
+  the spheres less buoyancy within 0.1 % (measured 7e-5), and each tube carries a part of it
   (the tubes are mirror images: their loads agree within 25 %).
 - tubes.py runs on the last frames and the gas log balances hold.
 """
@@ -84,7 +84,7 @@ path = os.path.join(case, "postProcessing/wallForces/0/wallForces.dat")
 header = [ln for ln in open(path) if ln.startswith("#")]
 names = re.findall(r"(\w+):Fx", "".join(header))
 rows = np.loadtxt(path)
-rest = (rows[:, 0] > 0.45) & (rows[:, 0] <= 0.5)
+rest = (rows[:, 0] > 0.30) & (rows[:, 0] <= 0.35)
 # the spheres press down on the walls: the walls push up by -Fz
 Fz = {n: -rows[rest, 1 + 6 * k + 2].mean() for k, n in enumerate(names)}
 weight = N * math.pi / 6 * D**3 * (RHO_P - RHO) * G
