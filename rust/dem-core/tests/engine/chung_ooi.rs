@@ -14,8 +14,7 @@
 //!   spin. The sticking regime (small angles) has no closed form and is left
 //!   to a later comparison with the paper's curves.
 
-mod common;
-use common::*;
+use crate::common::*;
 use dem_core::math::{Real, Vec3};
 use std::f64::consts::PI;
 

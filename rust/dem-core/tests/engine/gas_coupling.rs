@@ -2,9 +2,7 @@
 //! from the gas is the momentum its particles gained, and a sphere in still
 //! gas settles at the terminal velocity of its drag law.
 
-mod common;
-
-use common::boxed_scene;
+use crate::common::boxed_scene;
 use dem_core::coupling::GasProperties;
 use dem_core::math::{Real, Vec3};
 use dem_core::particles::Origin;

@@ -1,7 +1,6 @@
 //! Results are bitwise identical for one and two threads, and from run to run.
 
-mod common;
-use common::*;
+use crate::common::*;
 use dem_core::math::Vec3;
 
 /// 3000 frictional spheres poured into a box for 2000 steps, with `threads`.

@@ -1,8 +1,6 @@
 //! The default DEM step follows the shortest contact time of the laws in use.
 
-mod common;
-
-use common::floor_scene;
+use crate::common::floor_scene;
 use dem_core::math::{Real, Vec3};
 use dem_core::particles::Origin;
 use serde_json::json;

@@ -1,8 +1,6 @@
 //! Rolling resistance between two particles (the wall case is in rigid_walls.rs).
 
-mod common;
-
-use common::{add, boxed_scene, linear_settings, sphere_mass};
+use crate::common::{add, boxed_scene, linear_settings, sphere_mass};
 use dem_core::math::Vec3;
 
 /// Two frictionless, elastic spheres start pressed together (overlap δ0, at

@@ -2,8 +2,7 @@
 //! smooth surfaces they tessellate, convex edges are felt, grooves share the
 //! load as statics says.
 
-mod common;
-use common::*;
+use crate::common::*;
 use dem_core::math::{Real, Vec3};
 use dem_core::{DictSource, Scene};
 use serde_json::Value;

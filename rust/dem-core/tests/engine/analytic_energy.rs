@@ -1,7 +1,6 @@
 //! Energy balances of whole scenes.
 
-mod common;
-use common::*;
+use crate::common::*;
 
 /// An elastic, frictionless gas of spheres in a box conserves energy, with
 /// an error of second order in the time step.

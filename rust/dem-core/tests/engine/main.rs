@@ -1,0 +1,13 @@
+//! The engine's integration tests: whole scenes built in Rust, each checked
+//! against an analytical or published answer. One test binary for all of
+//! them (a module each), so the optimized build links once, not once a file.
+
+mod common;
+
+mod analytic_energy;
+mod chung_ooi;
+mod determinism;
+mod gas_coupling;
+mod rigid_walls;
+mod rolling_resistance;
+mod time_step;
