@@ -15,7 +15,8 @@ OpenFOAM's surfaceFieldValue, every step) is compared with:
   the weight of the bed per area less buoyancy plus the gas column, dp = (rho_p - rho) g V_solid / A + rho g H (model A momentum
   balance: -grad p = eps rho g + (1 - eps) rho_p g, integrated).
 The packed branch is checked at each write time against Ergun on that
-time's layers (the bed rearranges a little as the gas rises). The minimum
+time's layers (the bed rearranges a little as the gas rises), with the
+median pressure drop of the 11 steps about the write. The minimum
 fluidization velocity is where a quadratic a U + b U^2 fitted to the packed
 branch reaches the plateau; Ergun's estimate is where the layered Ergun
 drop of the last packed state reaches the bed weight (the estimate from the
@@ -93,9 +94,13 @@ for w in writes:
     uw = float(superficial(np.array(tw)))
     if not 0.05 < uw < 0.7 * u_mf_ergun or tw > 1.2:
         continue
+    # the median over the 11 steps about the write: a sphere hopping to the
+    # next cell layer moves the pressure for a step or two (by up to 3 %)
+    # before the bed is back at the write's state
     k = np.argmin(abs(t - tw))
+    dp_w = np.median(dp[max(k - 5, 0):k + 6])
     e_now = internal_field(os.path.join(case, w, "alpha.air"), NZ)[:, 0]
-    devs.append((uw, (dp[k] - layered_ergun(uw, e_now)) / layered_ergun(uw, e_now)))
+    devs.append((uw, (dp_w - layered_ergun(uw, e_now)) / layered_ergun(uw, e_now)))
 devs = np.array(devs)
 check("packed branch follows Ergun", len(devs) > 5 and np.abs(devs[:, 1]).max() < 0.02,
       "%d writes at U = %.3f .. %.3f m/s: deviation %+.2f .. %+.2f %%"
