@@ -101,6 +101,12 @@ fn detect_wall_contacts(
     }
 }
 
+/// Neighbour-list builds between two reorderings of the particles. Particles
+/// drift apart in memory slowly (a build happens when one has moved half the
+/// skin), while a reordering moves every array and carries the history by
+/// id: 8 keeps memory order and saves most of that work.
+const REORDER_EVERY: usize = 8;
+
 /// Counts from the last evolve call.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct StepStats {
@@ -776,15 +782,18 @@ impl Scene {
         self.times.integrate += wall_done.elapsed();
     }
 
-    /// Rebuild the pair list, first putting the particles in cell order so
-    /// that neighbours sit close in memory. History follows the ids.
+    /// Rebuild the pair list; every [`REORDER_EVERY`]th time, first put the
+    /// particles in cell order so that neighbours sit close in memory
+    /// (history then follows the ids; otherwise it is merged by index).
     fn rebuild_pairs(&mut self) {
         let p = &mut self.particles;
-        self.pairs.detach(&p.id);
-        self.grid
-            .rebuild(&p.pos, 2.0 * p.max_radius() + self.pairs.skin());
-        let order = self.grid.cell_order().to_vec();
-        p.permute(&order);
+        if self.pairs.builds.is_multiple_of(REORDER_EVERY) || self.pairs.is_detached() {
+            self.pairs.detach(&p.id);
+            self.grid
+                .rebuild(&p.pos, 2.0 * p.max_radius() + self.pairs.skin());
+            let order = self.grid.cell_order().to_vec();
+            p.permute(&order);
+        }
         self.pairs.rebuild(&mut self.grid, &p.pos, &p.radius, &p.id);
         // faces a particle can reach before the next rebuild (it moves < skin/2)
         // glued spheres stand out of the faces by their radius

@@ -41,6 +41,12 @@ impl PairList {
         self.skin
     }
 
+    /// Whether the history is held by ids (after removals, reordering or a
+    /// restart) rather than by the particle indices of the list.
+    pub fn is_detached(&self) -> bool {
+        self.detached.is_some()
+    }
+
     /// Whether the list must be rebuilt for positions `pos`.
     pub fn needs_rebuild(&self, pos: &[Vec3]) -> bool {
         if self.detached.is_some() || self.ref_pos.len() != pos.len() {
