@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""Chart of error against run time for each wall method (from dem-wallcost)."""
+"""Chart of error against run time for each wall method (from dem-wallcost
+and dpmfoamWalls.py)."""
 import sys
 
 import matplotlib
@@ -12,8 +13,9 @@ fig, axes = plt.subplots(1, 2, figsize=(10, 4.2))
 for ax, (err_col, t_col, title, unit) in zip(axes, [(2, 3, "sphere rolling across a tessellated floor", "largest deviation / R"),
                                                      (4, 5, "sphere at rest in a 30° V-groove", "wall force error (relative)")]):
     for r in rows:
-        label = r[0] if r[0] != "gluedSpheres" else "glued spheres, r = %s R" % r[1]
-        marker = {"rigid": "o", "faceInterior": "s"}.get(r[0], "^")
+        label = {"gluedSpheres": "glued spheres, r = %s R" % r[1],
+                 "DPMFoam": "DPMFoam wallSpringSliderDashpot (whole solver, gas included)"}.get(r[0], r[0])
+        marker = {"rigid": "o", "faceInterior": "s", "DPMFoam": "D"}.get(r[0], "^")
         ax.loglog(float(r[t_col]), max(float(r[err_col]), FLOOR), marker, ms=9, label=label)
     ax.set_xlabel("run time [s]")
     ax.set_ylabel(unit + " (exact drawn at 1e-16)")
