@@ -101,6 +101,23 @@ fn detect_wall_contacts(
     }
 }
 
+/// Move the face whose centre is nearest to `x` to the front of `faces` (the
+/// others keep their order): RIGID looks at it first, and when the sphere's
+/// contact disk lies inside it, skips the rest of its plane
+/// ([`RigidSurface::contacts`]).
+pub(crate) fn nearest_face_first(walls: &WallSet, x: &Vec3, faces: &mut [u32]) {
+    let nearest = faces
+        .iter()
+        .enumerate()
+        .map(|(k, &f)| (k, (walls.faces[f as usize].centre - x).norm_squared()))
+        .fold(
+            (0, Real::INFINITY),
+            |best, kd| if kd.1 < best.1 { kd } else { best },
+        )
+        .0;
+    faces[..=nearest].rotate_right(1);
+}
+
 /// Neighbour-list builds between two reorderings of the particles. Particles
 /// drift apart in memory slowly (a build happens when one has moved half the
 /// skin), while a reordering moves every array and carries the history by
@@ -815,6 +832,9 @@ impl Scene {
             if near.is_empty() {
                 p.wall_history[i].len = 0; // no wall within reach: no contact to remember
                 continue;
+            }
+            if self.rigid.is_some() {
+                nearest_face_first(&self.walls, &p.pos[i], &mut near);
             }
             c.active.push(i as u32);
             c.faces.extend_from_slice(&near);

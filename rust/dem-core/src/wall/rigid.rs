@@ -105,7 +105,14 @@ pub struct RigidSurface {
     /// aligned with `corners`), so the polygon path needs no hashing.
     corner_edge_start: Vec<u32>,
     corner_edge_triangles: Vec<u32>,
+    /// Plane of each flat convex face: faces in one plane (same outward
+    /// normal and offset, to 1e-12) share a number; [`NO_PLANE`] for the
+    /// others. See [`Self::contacts`] for what it saves.
+    plane: Vec<u32>,
 }
+
+/// The plane number of a face that is not flat and convex.
+const NO_PLANE: u32 = u32::MAX;
 
 impl RigidSurface {
     /// Build from the wall faces. Coincident points of different faces are
@@ -152,6 +159,7 @@ impl RigidSurface {
             }
             s.face_start.push(s.triangles.len() as u32);
         }
+        s.plane = planes(walls, &s.flat_convex, (hi - lo).norm());
         let mut links: Vec<(u32, u32)> = Vec::new();
         for (t, tri) in s.triangles.iter().enumerate() {
             for k in 0..3 {
@@ -247,7 +255,15 @@ impl RigidSurface {
     }
 
     /// RIGID contacts of the sphere (`centre`, `radius`) with the triangles of
-    /// the listed polygon `faces`, into `out` (cleared first).
+    /// the listed polygon `faces`, into `out` (cleared first), in ascending
+    /// face order whatever the order of `faces`.
+    ///
+    /// The first face listed is looked at first (the neighbour-list build puts
+    /// there the face nearest to the sphere). When its plane is out of the
+    /// sphere's reach, or the disk the sphere cuts from its plane lies inside
+    /// it, no other face of that plane can touch the sphere (faces of a mesh
+    /// do not overlap), and those faces are skipped unread: on a finely
+    /// meshed wall, most of a sphere's candidates.
     pub fn contacts(
         &self,
         walls: &WallSet,
@@ -257,13 +273,54 @@ impl RigidSurface {
         out: &mut Vec<WallContact>,
     ) {
         out.clear();
-        for &fi in faces {
+        let Some(&first) = faces.first() else {
+            return;
+        };
+        let cleared = if self.plane_clears_others(walls, first, centre, radius) {
+            self.plane[first as usize]
+        } else {
+            NO_PLANE
+        };
+        for (k, &fi) in faces.iter().enumerate() {
+            if k > 0 && cleared != NO_PLANE && self.plane[fi as usize] == cleared {
+                continue;
+            }
             if self.flat_convex[fi as usize] {
                 self.polygon_contact(walls, fi, centre, radius, out);
             } else {
                 self.fan_contacts(walls, fi, centre, radius, out);
             }
         }
+        // (stable: contacts of one face keep their order)
+        out.sort_by_key(|c| c.face);
+    }
+
+    /// Whether face `fi` shows that no other face of its plane touches the
+    /// sphere: the plane is behind the sphere's centre or out of its reach,
+    /// or the disk of radius √(R² − s²) that the sphere cuts from the plane
+    /// lies inside the face (with a margin of 1e-9 of that radius for
+    /// round-off). Every other face of the plane is then at least √(R² − s²)
+    /// from the sphere's foot point, so at least R from its centre.
+    fn plane_clears_others(&self, walls: &WallSet, fi: u32, centre: &Vec3, radius: Real) -> bool {
+        if self.plane[fi as usize] == NO_PLANE {
+            return false;
+        }
+        let face = &walls.faces[fi as usize];
+        let n_out = face.normal;
+        let signed = (centre - face.centre).dot(&n_out);
+        if signed > 0.0 || -signed >= radius {
+            return true;
+        }
+        let disk2 = (radius * radius - signed * signed) * (1.0 + 2e-9);
+        let on_plane = centre - n_out * signed;
+        let v = &face.vertices;
+        let m = v.len();
+        (0..m).all(|k| {
+            let e = v[if k + 1 == m { 0 } else { k + 1 }] - v[k];
+            // e × (q − v_k) · n = |e| times the distance of q inside edge k
+            let inside = e.cross(&(on_plane - v[k])).dot(&n_out);
+            inside >= 0.0 && inside * inside >= disk2 * e.norm_squared()
+        })
     }
 
     /// The same contacts found through every face's triangle fan (any face,
@@ -282,14 +339,18 @@ impl RigidSurface {
         }
     }
 
-    /// Add `contact` unless a contact at the same point is there already.
+    /// Add `contact` unless a contact at the same point is there already; of
+    /// two at one point (faces sharing an edge or a corner) the one of the
+    /// lower face stays, whichever came first.
     fn push_unique(out: &mut Vec<WallContact>, contact: WallContact, radius: Real) {
         let merge2 = (1e-6 * radius).powi(2);
-        if !out
-            .iter()
-            .any(|k| (k.point - contact.point).norm_squared() <= merge2)
+        match out
+            .iter_mut()
+            .find(|k| (k.point - contact.point).norm_squared() <= merge2)
         {
-            out.push(contact);
+            Some(k) if contact.face < k.face => *k = contact,
+            Some(_) => {}
+            None => out.push(contact),
         }
     }
 
@@ -428,6 +489,33 @@ impl RigidSurface {
     }
 }
 
+/// The plane number of each face (see [`RigidSurface::plane`]): flat convex
+/// faces with the same outward normal and offset, both rounded to 1e-12 (the
+/// offset of the surface's extent `size`), share one.
+fn planes(walls: &WallSet, flat_convex: &[bool], size: Real) -> Vec<u32> {
+    let mut index: HashMap<[i64; 4], u32> = HashMap::new();
+    let q = |x: Real| (x * 1e12).round() as i64;
+    walls
+        .faces
+        .iter()
+        .zip(flat_convex)
+        .map(|(face, &flat)| {
+            if !flat {
+                return NO_PLANE;
+            }
+            let n = face.normal;
+            let key = [
+                q(n.x),
+                q(n.y),
+                q(n.z),
+                q(n.dot(&face.centre) / size.max(Real::MIN_POSITIVE)),
+            ];
+            let next = index.len() as u32;
+            *index.entry(key).or_insert(next)
+        })
+        .collect()
+}
+
 /// Whether a face is planar (to 1e-12 of its size) and convex.
 fn is_flat_convex(face: &WallFace) -> bool {
     let v = &face.vertices;
@@ -511,6 +599,108 @@ mod tests {
             compared += a.len();
         }
         assert!(compared > 1000);
+    }
+
+    /// Skipping the rest of a plane once its first face clears it loses no
+    /// contact and adds none: against the triangle fans of every face, for
+    /// spheres over a mixed plane, a concave wall, a convex drop and floors
+    /// with a slot and a hole (whose rims are real contacts next to a face
+    /// interior of the same plane),
+    /// with the nearest face first (as the neighbour-list build orders them)
+    /// and with a random face first.
+    #[test]
+    fn skipping_a_cleared_plane_loses_no_contact() {
+        let mut w = mixed_plane();
+        patch(
+            &mut w,
+            "wall",
+            &[
+                [2.0, 0.0, 0.0],
+                [2.0, 0.0, 1.0],
+                [2.0, 2.0, 1.0],
+                [2.0, 2.0, 0.0],
+            ],
+            &[&[0, 1, 2, 3]],
+        );
+        patch(
+            &mut w,
+            "drop",
+            &[
+                [0.0, 2.0, 0.0],
+                [2.0, 2.0, 0.0],
+                [2.0, 2.0, -1.0],
+                [0.0, 2.0, -1.0],
+            ],
+            &[&[0, 1, 2, 3]],
+        );
+        // beside it, in the same plane: two floors of 0.25 squares, [3, 3.5] and
+        // [3.55, 4.05] by [0, 1], a slot of 0.05 between them and a hole in
+        // the first (its square (1, 1)): a sphere over a face next to the slot
+        // also touches the slot's far rim, a real contact in the same plane
+        for (name, x0, hole) in [("left", 3.0, Some((1, 1))), ("right", 3.55, None)] {
+            let mut pts = Vec::new();
+            for j in 0..5 {
+                for i in 0..3 {
+                    pts.push([x0 + 0.25 * i as Real, 0.25 * j as Real, 0.0]);
+                }
+            }
+            let quads: Vec<Vec<i32>> = (0..4)
+                .flat_map(|j| (0..2).map(move |i| (i, j)))
+                .filter(|&ij| Some(ij) != hole)
+                .map(|(i, j)| {
+                    let id = |a: i32, b: i32| a + 3 * b;
+                    vec![id(i, j), id(i, j + 1), id(i + 1, j + 1), id(i + 1, j)]
+                })
+                .collect();
+            let quad_refs: Vec<&[i32]> = quads.iter().map(|q| &q[..]).collect();
+            patch(&mut w, name, &pts, &quad_refs);
+        }
+        let s = RigidSurface::build(&w);
+        let faces = all_faces(&w);
+        let (mut a, mut b) = (Vec::new(), Vec::new());
+        let mut rng = crate::math::SplitMix64::new(11);
+        let (mut compared, mut rims) = (0, 0);
+        for n in 0..40_000 {
+            let c = if n % 2 == 0 {
+                Vec3::new(
+                    2.2 * rng.next_unit(),
+                    2.2 * rng.next_unit(),
+                    0.3 * rng.next_unit() - 0.1,
+                )
+            } else {
+                Vec3::new(
+                    3.0 + rng.next_unit(),
+                    rng.next_unit(),
+                    0.2 * rng.next_unit(),
+                )
+            };
+            let r = 0.05 + 0.15 * rng.next_unit();
+            s.contacts_by_triangles(&w, &faces, &c, r, &mut b);
+            let mut ordered = faces.clone();
+            crate::scene::nearest_face_first(&w, &c, &mut ordered);
+            let mut shuffled = faces.clone();
+            let k = (rng.next_unit() * faces.len() as Real) as usize % faces.len();
+            shuffled[..=k].rotate_right(1);
+            for list in [&ordered, &shuffled] {
+                s.contacts(&w, list, &c, r, &mut a);
+                assert_eq!(a.len(), b.len(), "at {c:?}, r {r}: {a:?} vs {b:?}");
+                for (x, y) in a.iter().zip(&b) {
+                    assert!(
+                        (x.point - y.point).norm() < 1e-9 && (x.overlap - y.overlap).abs() < 1e-12,
+                        "at {c:?}, r {r}: {a:?} vs {b:?}"
+                    );
+                }
+                compared += a.len();
+            }
+            // a face interior and the slot's far rim at once
+            if c.x > 3.0 && a.len() == 2 && b.iter().any(|k| k.normal.z < 0.999) {
+                rims += 1;
+            }
+        }
+        assert!(
+            compared > 10_000 && rims > 100,
+            "{compared} contacts, {rims} at the rim"
+        );
     }
 
     fn all_faces(w: &WallSet) -> Vec<u32> {
