@@ -9,8 +9,10 @@ patches of polygon faces), at rest by 0.3 s, gas on from 0.35 s.
   and RIGID do), none outside the box.
 - At rest (0.30 to 0.35 s, gas still), the walls carry the bed: the vertical
   force on all wall patches (postProcessing/wallForces) equals the weight of
-  the spheres less buoyancy within 0.1 % (measured 7e-5), and each tube carries a part of it
-  (the tubes are mirror images: their loads agree within 25 %).
+  the spheres less buoyancy within 0.1 % (measured 7e-5 and 8e-5 in two
+  runs), and each tube carries a part of it. The tubes are mirror images, but
+  the arches of a random packing share the load unevenly: their loads agree
+  within 40 % (measured 4 % and 21 % apart in two runs).
 - tubes.py runs on the last frames and the gas log balances hold.
 """
 import math
@@ -93,7 +95,7 @@ check("walls carry the bed's weight at rest", abs(total / weight - 1) < 0.001,
       "%.5f N against %.5f N (%+.3f %%); %s"
       % (total, weight, 100 * (total / weight - 1), ", ".join("%s %.4f" % kv for kv in Fz.items())))
 t1, t2 = Fz.get("tube1", 0.0), Fz.get("tube2", 0.0)
-check("both tubes carry spheres", t1 > 0 and t2 > 0 and abs(t1 - t2) < 0.25 * max(t1, t2),
+check("both tubes carry spheres", t1 > 0 and t2 > 0 and abs(t1 - t2) < 0.4 * max(t1, t2),
       "tube1 %.4f N, tube2 %.4f N" % (t1, t2))
 check("tubes.py", os.path.isfile(os.path.join(case, "tubes.dat"))
       and "stagnant cap" in open(os.path.join(case, "tubes.dat")).read(), "tubes.dat written")
