@@ -109,6 +109,10 @@ pub struct RigidSurface {
     /// normal and offset, to 1e-12) share a number; [`NO_PLANE`] for the
     /// others. See [`Self::contacts`] for what it saves.
     plane: Vec<u32>,
+    /// For each face of a plane: a lower bound of its distance to the rim of
+    /// its plane (the edges no other face of the plane shares), 0 where one
+    /// of its corners is on the rim. See [`Self::plane_clears_others`].
+    rim_clearance: Vec<Real>,
 }
 
 /// The plane number of a face that is not flat and convex.
@@ -182,6 +186,7 @@ impl RigidSurface {
             s.neighbour_start[v + 1] += s.neighbour_start[v];
         }
         s.neighbours = links.iter().map(|&(_, w)| w).collect();
+        s.rim_clearance = s.rim_clearances();
         s.corner_edge_start.push(0);
         for fi in 0..walls.faces.len() {
             let ids = &s.corners[s.corner_start[fi] as usize..s.corner_start[fi + 1] as usize];
@@ -296,11 +301,14 @@ impl RigidSurface {
     }
 
     /// Whether face `fi` shows that no other face of its plane touches the
-    /// sphere: the plane is behind the sphere's centre or out of its reach,
-    /// or the disk of radius √(R² − s²) that the sphere cuts from the plane
-    /// lies inside the face (with a margin of 1e-9 of that radius for
-    /// round-off). Every other face of the plane is then at least √(R² − s²)
-    /// from the sphere's foot point, so at least R from its centre.
+    /// sphere: the plane is behind the sphere's centre or out of its reach;
+    /// or the sphere's foot point q is on the face and the disk of radius
+    /// ρ = √(R² − s²) that the sphere cuts from the plane lies inside the face
+    /// (every other face of the plane is then at least ρ from q, so at least
+    /// R from the centre), or misses the plane's rim (another face's nearest
+    /// point to the centre is then on an edge or corner it shares within the
+    /// plane, from where the surface leads on towards q: no local minimum of
+    /// the distance, no contact). Margins of 1e-9 cover round-off.
     fn plane_clears_others(&self, walls: &WallSet, fi: u32, centre: &Vec3, radius: Real) -> bool {
         if self.plane[fi as usize] == NO_PLANE {
             return false;
@@ -315,12 +323,101 @@ impl RigidSurface {
         let on_plane = centre - n_out * signed;
         let v = &face.vertices;
         let m = v.len();
-        (0..m).all(|k| {
+        // the foot point inside the face, and how far inside
+        let mut disk_inside = true;
+        for k in 0..m {
             let e = v[if k + 1 == m { 0 } else { k + 1 }] - v[k];
             // e × (q − v_k) · n = |e| times the distance of q inside edge k
             let inside = e.cross(&(on_plane - v[k])).dot(&n_out);
-            inside >= 0.0 && inside * inside >= disk2 * e.norm_squared()
-        })
+            if inside < 0.0 {
+                return false;
+            }
+            disk_inside &= inside * inside >= disk2 * e.norm_squared();
+        }
+        // the disk inside the face, or clear of the plane's rim
+        let clear = self.rim_clearance[fi as usize];
+        disk_inside || disk2 <= clear * clear
+    }
+
+    /// [`Self::rim_clearance`] of every face. A face with no corner on its
+    /// plane's rim is surrounded by the faces of its plane that share a corner
+    /// with it (every edge at its corners is shared within the plane); the rim
+    /// is then no nearer than the far edges of those faces, the edges touching
+    /// none of its corners, and the bound is its distance to the nearest of
+    /// those (the distance of two convex polygons in a plane lies between a
+    /// corner of one and an edge of the other).
+    fn rim_clearances(&self) -> Vec<Real> {
+        let n_faces = self.plane.len();
+        let corners = |f: usize| {
+            &self.corners[self.corner_start[f] as usize..self.corner_start[f + 1] as usize]
+        };
+        let edge = |ids: &[u32], k: usize| {
+            let (u, w) = (ids[k], ids[(k + 1) % ids.len()]);
+            (u.min(w), u.max(w))
+        };
+        // faces of one plane at each edge, and the faces at each vertex
+        let mut at_edge: HashMap<(u32, u32, u32), u32> = HashMap::new();
+        let mut at_vertex: Vec<Vec<u32>> = vec![Vec::new(); self.vertices.len()];
+        for f in 0..n_faces {
+            if self.plane[f] == NO_PLANE {
+                continue;
+            }
+            let ids = corners(f);
+            for k in 0..ids.len() {
+                let (u, w) = edge(ids, k);
+                *at_edge.entry((u, w, self.plane[f])).or_insert(0) += 1;
+                at_vertex[ids[k] as usize].push(f as u32);
+            }
+        }
+        let mut on_rim = vec![false; self.vertices.len()];
+        for (&(u, w, _), &n) in &at_edge {
+            if n < 2 {
+                on_rim[u as usize] = true;
+                on_rim[w as usize] = true;
+            }
+        }
+        let segment_distance = |x: &Vec3, a: &Vec3, b: &Vec3| {
+            let e = b - a;
+            let t = ((x - a).dot(&e) / e.norm_squared()).clamp(0.0, 1.0);
+            (x - (a + e * t)).norm()
+        };
+        (0..n_faces)
+            .map(|f| {
+                let ids = corners(f);
+                if self.plane[f] == NO_PLANE || ids.iter().any(|&v| on_rim[v as usize]) {
+                    return 0.0;
+                }
+                let mut clear = Real::INFINITY;
+                for &v in ids {
+                    for &h in &at_vertex[v as usize] {
+                        let hs = corners(h as usize);
+                        for k in 0..hs.len() {
+                            let (a, b) = (hs[k], hs[(k + 1) % hs.len()]);
+                            if ids.contains(&a) || ids.contains(&b) {
+                                continue;
+                            }
+                            let (pa, pb) = (self.vertices[a as usize], self.vertices[b as usize]);
+                            for j in 0..ids.len() {
+                                let (c, d) = (
+                                    self.vertices[ids[j] as usize],
+                                    self.vertices[ids[(j + 1) % ids.len()] as usize],
+                                );
+                                clear = clear
+                                    .min(segment_distance(&c, &pa, &pb))
+                                    .min(segment_distance(&pa, &c, &d))
+                                    .min(segment_distance(&pb, &c, &d));
+                            }
+                        }
+                    }
+                }
+                // (a face with no far edge at all: the whole plane is its ring)
+                if clear.is_finite() {
+                    clear * (1.0 - 1e-9)
+                } else {
+                    0.0
+                }
+            })
+            .collect()
     }
 
     /// The same contacts found through every face's triangle fan (any face,
@@ -605,7 +702,7 @@ mod tests {
     /// contact and adds none: against the triangle fans of every face, for
     /// spheres over a mixed plane, a concave wall, a convex drop and floors
     /// with a slot and a hole (whose rims are real contacts next to a face
-    /// interior of the same plane),
+    /// interior of the same plane, and bound the rim clearance),
     /// with the nearest face first (as the neighbour-list build orders them)
     /// and with a random face first.
     #[test]
@@ -633,22 +730,23 @@ mod tests {
             ],
             &[&[0, 1, 2, 3]],
         );
-        // beside it, in the same plane: two floors of 0.25 squares, [3, 3.5] and
-        // [3.55, 4.05] by [0, 1], a slot of 0.05 between them and a hole in
-        // the first (its square (1, 1)): a sphere over a face next to the slot
-        // also touches the slot's far rim, a real contact in the same plane
-        for (name, x0, hole) in [("left", 3.0, Some((1, 1))), ("right", 3.55, None)] {
+        // beside it, in the same plane: two floors of 8 x 8 squares of 0.125,
+        // [3, 4] and [4.05, 5.05] by [0, 1], a slot of 0.05 between them and a
+        // hole in the first (its square (3, 2)): a sphere over a face near the
+        // slot or the hole also touches their far rim, a real contact in the
+        // same plane; faces away from the rims have a clearance to skip by
+        for (name, x0, hole) in [("left", 3.0, Some((3, 2))), ("right", 4.05, None)] {
             let mut pts = Vec::new();
-            for j in 0..5 {
-                for i in 0..3 {
-                    pts.push([x0 + 0.25 * i as Real, 0.25 * j as Real, 0.0]);
+            for j in 0..9 {
+                for i in 0..9 {
+                    pts.push([x0 + 0.125 * i as Real, 0.125 * j as Real, 0.0]);
                 }
             }
-            let quads: Vec<Vec<i32>> = (0..4)
-                .flat_map(|j| (0..2).map(move |i| (i, j)))
+            let quads: Vec<Vec<i32>> = (0..8)
+                .flat_map(|j| (0..8).map(move |i| (i, j)))
                 .filter(|&ij| Some(ij) != hole)
                 .map(|(i, j)| {
-                    let id = |a: i32, b: i32| a + 3 * b;
+                    let id = |a: i32, b: i32| a + 9 * b;
                     vec![id(i, j), id(i, j + 1), id(i + 1, j + 1), id(i + 1, j)]
                 })
                 .collect();
@@ -659,7 +757,7 @@ mod tests {
         let faces = all_faces(&w);
         let (mut a, mut b) = (Vec::new(), Vec::new());
         let mut rng = crate::math::SplitMix64::new(11);
-        let (mut compared, mut rims) = (0, 0);
+        let (mut compared, mut rims, mut cleared) = (0, 0, 0);
         for n in 0..40_000 {
             let c = if n % 2 == 0 {
                 Vec3::new(
@@ -669,12 +767,12 @@ mod tests {
                 )
             } else {
                 Vec3::new(
-                    3.0 + rng.next_unit(),
+                    3.0 + 2.05 * rng.next_unit(),
                     rng.next_unit(),
-                    0.2 * rng.next_unit(),
+                    0.35 * rng.next_unit(),
                 )
             };
-            let r = 0.05 + 0.15 * rng.next_unit();
+            let r = 0.05 + 0.35 * rng.next_unit();
             s.contacts_by_triangles(&w, &faces, &c, r, &mut b);
             let mut ordered = faces.clone();
             crate::scene::nearest_face_first(&w, &c, &mut ordered);
@@ -692,14 +790,25 @@ mod tests {
                 }
                 compared += a.len();
             }
-            // a face interior and the slot's far rim at once
+            // the rim clearance at work: a disk crossing its first face's
+            // edges, and clear of the rim
+            let first = ordered[0] as usize;
+            if c.x > 3.0 && s.rim_clearance[first] > 0.0 && c.z < r {
+                let rho = (r * r - c.z * c.z).sqrt();
+                let centre = w.faces[first].centre;
+                let out_x = (c.x - centre.x).abs() + rho > 0.0625;
+                if out_x && rho <= s.rim_clearance[first] {
+                    cleared += 1;
+                }
+            }
+            // a face interior and a far rim at once
             if c.x > 3.0 && a.len() == 2 && b.iter().any(|k| k.normal.z < 0.999) {
                 rims += 1;
             }
         }
         assert!(
-            compared > 10_000 && rims > 100,
-            "{compared} contacts, {rims} at the rim"
+            compared > 10_000 && rims > 100 && cleared > 1000,
+            "{compared} contacts, {rims} at a rim, {cleared} spheres cleared by a rim clearance"
         );
     }
 
