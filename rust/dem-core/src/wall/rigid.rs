@@ -644,12 +644,10 @@ mod tests {
             .expect("valid patch");
     }
 
-    /// The polygon path and the triangle-fan path find the same contacts, for
-    /// spheres all over a mesh of mixed polygons with edges, vertices and a groove.
-    #[test]
-    fn polygon_path_agrees_with_the_triangle_fans() {
+    /// [`mixed_plane`] with a wall rising from its edge x = 2 (a concave
+    /// valley) and a drop beyond y = 2 (a convex ridge).
+    fn mixed_plane_wall_and_drop() -> WallSet {
         let mut w = mixed_plane();
-        // a wall rising from the plane's edge x = 2 (concave), and a ridge beyond y = 2
         patch(
             &mut w,
             "wall",
@@ -672,6 +670,14 @@ mod tests {
             ],
             &[&[0, 1, 2, 3]],
         );
+        w
+    }
+
+    /// The polygon path and the triangle-fan path find the same contacts, for
+    /// spheres all over a mesh of mixed polygons with edges, vertices and a groove.
+    #[test]
+    fn polygon_path_agrees_with_the_triangle_fans() {
+        let w = mixed_plane_wall_and_drop();
         let s = RigidSurface::build(&w);
         let faces = all_faces(&w);
         let (mut a, mut b) = (Vec::new(), Vec::new());
@@ -707,29 +713,7 @@ mod tests {
     /// and with a random face first.
     #[test]
     fn skipping_a_cleared_plane_loses_no_contact() {
-        let mut w = mixed_plane();
-        patch(
-            &mut w,
-            "wall",
-            &[
-                [2.0, 0.0, 0.0],
-                [2.0, 0.0, 1.0],
-                [2.0, 2.0, 1.0],
-                [2.0, 2.0, 0.0],
-            ],
-            &[&[0, 1, 2, 3]],
-        );
-        patch(
-            &mut w,
-            "drop",
-            &[
-                [0.0, 2.0, 0.0],
-                [2.0, 2.0, 0.0],
-                [2.0, 2.0, -1.0],
-                [0.0, 2.0, -1.0],
-            ],
-            &[&[0, 1, 2, 3]],
-        );
+        let mut w = mixed_plane_wall_and_drop();
         // beside it, in the same plane: two floors of 8 x 8 squares of 0.125,
         // [3, 4] and [4.05, 5.05] by [0, 1], a slot of 0.05 between them and a
         // hole in the first (its square (3, 2)): a sphere over a face near the
