@@ -103,8 +103,8 @@ fn detect_wall_contacts(
 
 /// Move the face whose centre is nearest to `x` to the front of `faces` (the
 /// others keep their order): RIGID looks at it first, and when the sphere's
-/// contact disk lies inside it, skips the rest of its plane
-/// ([`RigidSurface::contacts`]).
+/// contact disk lies inside it or clear of its plane's rim, skips the rest of
+/// its plane ([`RigidSurface::contacts`]).
 pub(crate) fn nearest_face_first(walls: &WallSet, x: &Vec3, faces: &mut [u32]) {
     let nearest = faces
         .iter()

@@ -266,9 +266,9 @@ impl RigidSurface {
     /// The first face listed is looked at first (the neighbour-list build puts
     /// there the face nearest to the sphere). When its plane is out of the
     /// sphere's reach, or the disk the sphere cuts from its plane lies inside
-    /// it, no other face of that plane can touch the sphere (faces of a mesh
-    /// do not overlap), and those faces are skipped unread: on a finely
-    /// meshed wall, most of a sphere's candidates.
+    /// it or clear of the plane's rim ([`Self::plane_clears_others`]), no
+    /// other face of that plane can touch the sphere, and those faces are
+    /// skipped unread: on a finely meshed wall, most of a sphere's candidates.
     pub fn contacts(
         &self,
         walls: &WallSet,
@@ -387,26 +387,30 @@ impl RigidSurface {
                 if self.plane[f] == NO_PLANE || ids.iter().any(|&v| on_rim[v as usize]) {
                     return 0.0;
                 }
+                let mut ring: Vec<u32> = ids
+                    .iter()
+                    .flat_map(|&v| at_vertex[v as usize].iter().copied())
+                    .collect();
+                ring.sort_unstable();
+                ring.dedup();
                 let mut clear = Real::INFINITY;
-                for &v in ids {
-                    for &h in &at_vertex[v as usize] {
-                        let hs = corners(h as usize);
-                        for k in 0..hs.len() {
-                            let (a, b) = (hs[k], hs[(k + 1) % hs.len()]);
-                            if ids.contains(&a) || ids.contains(&b) {
-                                continue;
-                            }
-                            let (pa, pb) = (self.vertices[a as usize], self.vertices[b as usize]);
-                            for j in 0..ids.len() {
-                                let (c, d) = (
-                                    self.vertices[ids[j] as usize],
-                                    self.vertices[ids[(j + 1) % ids.len()] as usize],
-                                );
-                                clear = clear
-                                    .min(segment_distance(&c, &pa, &pb))
-                                    .min(segment_distance(&pa, &c, &d))
-                                    .min(segment_distance(&pb, &c, &d));
-                            }
+                for &h in &ring {
+                    let hs = corners(h as usize);
+                    for k in 0..hs.len() {
+                        let (a, b) = (hs[k], hs[(k + 1) % hs.len()]);
+                        if ids.contains(&a) || ids.contains(&b) {
+                            continue;
+                        }
+                        let (pa, pb) = (self.vertices[a as usize], self.vertices[b as usize]);
+                        for j in 0..ids.len() {
+                            let (c, d) = (
+                                self.vertices[ids[j] as usize],
+                                self.vertices[ids[(j + 1) % ids.len()] as usize],
+                            );
+                            clear = clear
+                                .min(segment_distance(&c, &pa, &pb))
+                                .min(segment_distance(&pa, &c, &d))
+                                .min(segment_distance(&pb, &c, &d));
                         }
                     }
                 }
