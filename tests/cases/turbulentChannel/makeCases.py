@@ -19,37 +19,14 @@ that cell. Every other entry (schemes, solvers, time step) is the same.
 import os
 import sys
 
-HEADER = """/*--------------------------------*- C++ -*----------------------------------*\\
-  =========                 |
-  \\\\      /  F ield         | OpenFOAM: The Open Source CFD Toolbox
-   \\\\    /   O peration     | Version:  v1912
-    \\\\  /    A nd           | rigidDemFoam case test: turbulentChannel
-     \\\\/     M anipulation  |
-\\*---------------------------------------------------------------------------*/
-FoamFile
-{{
-    version     2.0;
-    format      ascii;
-    class       {cls};
-    location    "{loc}";
-    object      {obj};
-}}
-// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
-
-"""
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "../common"))
+from gasColumn import write  # noqa: E402
 
 W, L, NX, NZ, DEPTH = 0.05, 0.5, 20, 50, 0.0025
 U_IN, NU = 10.0, 1.5e-5
 K_IN = 1.5 * (0.05 * U_IN) ** 2                 # 5 % intensity
 EPS_IN = 0.09**0.75 * K_IN**1.5 / (0.07 * W)    # mixing length 0.07 W
 DELTA_T, END_TIME = 2.5e-4, 0.2                 # Courant 0.25; four flow-throughs
-
-
-def write(path, cls, loc, obj, body):
-    os.makedirs(os.path.dirname(path), exist_ok=True)
-    with open(path, "w") as f:
-        f.write(HEADER.format(cls=cls, loc=loc, obj=obj) + body)
-        f.write("\n// ************************************************************************* //\n")
 
 
 def field(case, name, cls, dims, internal, walls, inlet, outlet):
