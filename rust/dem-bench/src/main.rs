@@ -185,7 +185,10 @@ fn main() {
 fn run() -> Result<(), String> {
     let args: Vec<String> = std::env::args().collect();
     if args.len() < 3 {
-        return Err("usage: dem-settle DATAFILE NSTEPS [--threads N] [--faces-per-side K]".into());
+        return Err(
+            "usage: dem-settle DATAFILE NSTEPS [--threads N] [--faces-per-side K] [--hertz E]"
+                .into(),
+        );
     }
     let nsteps: usize = args[2]
         .parse()
@@ -200,10 +203,21 @@ fn run() -> Result<(), String> {
     let (threads, k) = (opt("--threads", 1), opt("--faces-per-side", 1));
     let p = params();
     let data = read_data(&args[1])?;
-    let law = |e: Real| {
-        json!({"contactModel": "linearSpringDashpot", "linearSpringDashpotCoeffs": {
+    // --hertz E: Hertz-Mindlin with Young's modulus E [Pa] instead of the
+    // peers' linear law (E = 6e5 gives about the same stiffness at the dense
+    // state's overlaps), to time the law our gas-solid cases use
+    let hertz: Option<Real> = args
+        .iter()
+        .position(|a| a == "--hertz")
+        .and_then(|i| args.get(i + 1))
+        .and_then(|v| v.parse().ok());
+    let law = |e: Real| match hertz {
+        None => json!({"contactModel": "linearSpringDashpot", "linearSpringDashpotCoeffs": {
             "stiffness": p.kn, "restitution": e, "friction": p.mu,
-            "tangentialStiffness": 2.0 / 7.0 * p.kn, "tangentialDamping": 0.5}})
+            "tangentialStiffness": 2.0 / 7.0 * p.kn, "tangentialDamping": 0.5}}),
+        Some(young) => json!({"contactModel": "hertzMindlin", "hertzMindlinCoeffs": {
+            "youngsModulus": young, "poissonsRatio": 0.3, "restitution": e,
+            "friction": p.mu}}),
     };
     let settings = json!({
         "solution": {"timeStep": p.dt, "skin": 0.1, "threads": threads},

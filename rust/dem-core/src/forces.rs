@@ -44,27 +44,62 @@ pub struct PairTotals {
     pub energy: Real,
 }
 
-/// The contact of one listed pair: its force, or `None` when not touching (the
-/// history is then cleared).
+/// What the pair pass reads of a particle: one copy per run of pairs for the
+/// run's first particle, read straight from the store for its partners.
+#[derive(Clone, Copy, Debug)]
+struct PairBody {
+    pos: Vec3,
+    vel: Vec3,
+    omega: Vec3,
+    radius: Real,
+    mass: Real,
+    inertia: Real,
+}
+
+/// The particle arrays the pair pass reads.
+#[derive(Clone, Copy)]
+struct PairStore<'a> {
+    pos: &'a [Vec3],
+    vel: &'a [Vec3],
+    omega: &'a [Vec3],
+    radius: &'a [Real],
+    mass: &'a [Real],
+    inertia: &'a [Real],
+}
+
+impl PairStore<'_> {
+    #[inline(always)]
+    fn body(&self, i: usize) -> PairBody {
+        PairBody {
+            pos: self.pos[i],
+            vel: self.vel[i],
+            omega: self.omega[i],
+            radius: self.radius[i],
+            mass: self.mass[i],
+            inertia: self.inertia[i],
+        }
+    }
+}
+
+/// The contact of one listed pair (a, j): its force, or `None` when not
+/// touching (the history is then cleared).
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
 fn pair_contact<L: ContactLaw + ?Sized>(
-    i: usize,
+    a: &PairBody,
     j: usize,
     xi: &mut Vec3,
-    pos: &[Vec3],
-    vel: &[Vec3],
-    omega: &[Vec3],
-    radius: &[Real],
-    mass: &[Real],
-    inertia: &[Real],
+    store: &PairStore<'_>,
     law: &L,
     dt: Real,
     with_energy: bool,
     rolling_friction: Real,
 ) -> Option<PairOutput> {
-    let d = pos[i] - pos[j];
-    let reach = radius[i] + radius[j];
+    let pos_j = store.pos[j];
+    let rj = store.radius[j];
+    let d = a.pos - pos_j;
+    let ri = a.radius;
+    let reach = ri + rj;
     let dist2 = d.norm_squared();
     if dist2 >= reach * reach || dist2 == 0.0 {
         *xi = Vec3::zeros();
@@ -72,15 +107,15 @@ fn pair_contact<L: ContactLaw + ?Sized>(
     }
     let dist = dist2.sqrt();
     let normal = d / dist;
-    let (ri, rj) = (radius[i], radius[j]);
-    // velocity of i's surface relative to j's at the contact point
-    let rel_vel = vel[i] - vel[j] - (omega[i] * ri + omega[j] * rj).cross(&normal);
+    let omega_j = store.omega[j];
+    // velocity of a's surface relative to j's at the contact point
+    let rel_vel = a.vel - store.vel[j] - (a.omega * ri + omega_j * rj).cross(&normal);
     let k = ContactKinematics {
         overlap: reach - dist,
         normal,
         rel_vel,
         r_eff: effective(ri, rj),
-        m_eff: effective(mass[i], mass[j]),
+        m_eff: effective(a.mass, store.mass[j]),
     };
     let force = law.force(&k, xi, dt);
     let rolling = if rolling_friction > 0.0 {
@@ -89,8 +124,8 @@ fn pair_contact<L: ContactLaw + ?Sized>(
             k.r_eff,
             force.dot(&normal),
             &normal,
-            &(omega[i] - omega[j]),
-            effective(inertia[i], inertia[j]),
+            &(a.omega - omega_j),
+            effective(a.inertia, store.inertia[j]),
             dt,
         )
     } else {
@@ -150,17 +185,25 @@ pub fn pair_forces<L: ContactLaw + ?Sized>(
     let n = p.len();
     let n_blocks = n.div_ceil(PAIR_BLOCK).max(1);
     deferred.resize_with(n_blocks, Vec::new);
-    let (pairs, history) = list.pairs_and_history_mut();
-    // each block's run of pairs (pairs are sorted by their first index)
+    let (pairs, run_start, history) = list.runs_and_history_mut();
+    // before the first build there are no runs (and no pairs)
+    let listed = run_start.len() == n + 1;
+    debug_assert!(listed || pairs.is_empty());
+    let run_of = |a: usize| -> usize {
+        if listed {
+            run_start[a.min(n)] as usize
+        } else {
+            0
+        }
+    };
+    // each block's pairs: the runs of its particles, contiguous
     let mut runs = Vec::with_capacity(n_blocks);
     let mut rest: &mut [Vec3] = history;
-    let mut first = 0;
     for blk in 0..n_blocks {
-        let end = pairs.partition_point(|pair| (pair[0] as usize) < (blk + 1) * PAIR_BLOCK);
+        let (first, end) = (run_of(blk * PAIR_BLOCK), run_of((blk + 1) * PAIR_BLOCK));
         let (mine, tail) = std::mem::take(&mut rest).split_at_mut(end - first);
         runs.push((first, mine));
         rest = tail;
-        first = end;
     }
     let ParticleStore {
         pos,
@@ -173,7 +216,14 @@ pub fn pair_forces<L: ContactLaw + ?Sized>(
         torque,
         ..
     } = p;
-    let store = (&*pos, &*vel, &*omega, &*radius, &*mass, &*inertia);
+    let store = PairStore {
+        pos,
+        vel,
+        omega,
+        radius,
+        mass,
+        inertia,
+    };
     let block_totals: Vec<PairTotals> = force
         .par_chunks_mut(PAIR_BLOCK)
         .zip(torque.par_chunks_mut(PAIR_BLOCK))
@@ -181,56 +231,62 @@ pub fn pair_forces<L: ContactLaw + ?Sized>(
         .zip(deferred.par_iter_mut())
         .enumerate()
         .map(|(blk, (((f, t), (first, xis)), owed))| {
-            let (pos, vel, omega, radius, mass, inertia) = store;
             let lo = blk * PAIR_BLOCK;
             for (k, (fi, ti)) in f.iter_mut().zip(t.iter_mut()).enumerate() {
-                *fi = gravity * mass[lo + k];
+                *fi = gravity * store.mass[lo + k];
                 *ti = Vec3::zeros();
             }
             owed.clear();
             let mut totals = PairTotals::default();
-            for (pair, xi) in pairs[first..first + xis.len()].iter().zip(xis.iter_mut()) {
-                let (i, j) = (pair[0] as usize, pair[1] as usize);
-                let Some(o) = pair_contact(
-                    i,
-                    j,
-                    xi,
-                    pos,
-                    vel,
-                    omega,
-                    radius,
-                    mass,
-                    inertia,
-                    law,
-                    dt,
-                    with_energy,
-                    rolling_friction,
-                ) else {
+            if xis.is_empty() {
+                return totals;
+            }
+            for a in lo..lo + f.len() {
+                let run = run_start[a] as usize..run_start[a + 1] as usize;
+                if run.is_empty() {
                     continue;
-                };
-                // the torques are summed as arms, turned into torques by −r
-                // at the end: a rolling torque M enters as −M / r
-                let (arm_i, arm_j) = if rolling_friction > 0.0 {
-                    (o.arm - o.rolling / radius[i], o.arm + o.rolling / radius[j])
-                } else {
-                    (o.arm, o.arm)
-                };
-                f[i - lo] += o.force;
-                t[i - lo] += arm_i;
-                if (lo..lo + f.len()).contains(&j) {
-                    f[j - lo] -= o.force;
-                    t[j - lo] += arm_j;
-                } else {
-                    owed.push(DeferredForce {
-                        particle: j as u32,
-                        force: -o.force,
-                        arm: arm_j,
-                    });
                 }
-                totals.contacts += 1;
-                totals.overlap_sum += o.overlap_fraction;
-                totals.overlap_max = totals.overlap_max.max(o.overlap_fraction);
-                totals.energy += o.energy;
+                let body = store.body(a);
+                // a's force and arm summed in registers, in the list's order,
+                // onto what earlier pairs gave it: the same sum as in memory
+                let (mut f_a, mut t_a) = (f[a - lo], t[a - lo]);
+                let xis = &mut xis[run.start - first..run.end - first];
+                for (pair, xi) in pairs[run].iter().zip(xis.iter_mut()) {
+                    let j = pair[1] as usize;
+                    let Some(o) =
+                        pair_contact(&body, j, xi, &store, law, dt, with_energy, rolling_friction)
+                    else {
+                        continue;
+                    };
+                    // the torques are summed as arms, turned into torques by −r
+                    // at the end: a rolling torque M enters as −M / r
+                    let (arm_a, arm_j) = if rolling_friction > 0.0 {
+                        (
+                            o.arm - o.rolling / body.radius,
+                            o.arm + o.rolling / store.radius[j],
+                        )
+                    } else {
+                        (o.arm, o.arm)
+                    };
+                    f_a += o.force;
+                    t_a += arm_a;
+                    if (lo..lo + f.len()).contains(&j) {
+                        f[j - lo] -= o.force;
+                        t[j - lo] += arm_j;
+                    } else {
+                        owed.push(DeferredForce {
+                            particle: j as u32,
+                            force: -o.force,
+                            arm: arm_j,
+                        });
+                    }
+                    totals.contacts += 1;
+                    totals.overlap_sum += o.overlap_fraction;
+                    totals.overlap_max = totals.overlap_max.max(o.overlap_fraction);
+                    totals.energy += o.energy;
+                }
+                f[a - lo] = f_a;
+                t[a - lo] = t_a;
             }
             totals
         })

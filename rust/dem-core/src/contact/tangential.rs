@@ -25,7 +25,7 @@ use crate::math::{Real, Vec3};
 /// limit is `friction * max(normal_force, 0)`), `k_t` [N/m] and `gamma_t`
 /// [kg/s] the spring and dashpot, `dt` the step [s].
 #[allow(clippy::too_many_arguments)]
-#[inline]
+#[inline(always)]
 pub fn spring_force(
     xi: &mut Vec3,
     normal: &Vec3,

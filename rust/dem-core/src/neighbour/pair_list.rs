@@ -17,6 +17,9 @@ pub struct PairList {
     pub pairs: Vec<[u32; 2]>,
     /// Tangential spring of each pair [m], oriented as the force on a.
     pub history: Vec<Vec3>,
+    /// Start of each particle's run of pairs as a (length particles + 1):
+    /// the pairs of a are `run_start[a]..run_start[a + 1]`.
+    run_start: Vec<u32>,
     /// Positions when the list was built [m].
     ref_pos: Vec<Vec3>,
     /// History kept by id pair while the list is invalid (after removals).
@@ -66,6 +69,7 @@ impl PairList {
         }
         self.pairs.clear();
         self.history.clear();
+        self.run_start.clear();
         self.ref_pos.clear();
     }
 
@@ -88,6 +92,7 @@ impl PairList {
         renumbered.sort_unstable_by_key(|(p, _)| (u64::from(p[0]) << 32) | u64::from(p[1]));
         self.pairs = renumbered.iter().map(|(p, _)| *p).collect();
         self.history = renumbered.iter().map(|(_, xi)| *xi).collect();
+        self.index_runs(order.len());
         self.ref_pos.clear();
     }
 
@@ -104,6 +109,7 @@ impl PairList {
         keyed.sort_unstable_by_key(|x| x.0);
         self.pairs.clear();
         self.history.clear();
+        self.run_start.clear();
         self.ref_pos.clear();
         self.detached = Some(keyed);
     }
@@ -141,6 +147,7 @@ impl PairList {
         // the history is carried over by one merge with the old sorted list
         pairs.sort_unstable_by_key(|&[a, b]| (u64::from(a) << 32) | u64::from(b));
         self.pairs = pairs;
+        self.index_runs(pos.len());
         self.history.clear();
         match detached {
             Some(old) => {
@@ -170,9 +177,24 @@ impl PairList {
         self.builds += 1;
     }
 
-    /// The pairs and their (mutable) history, borrowed together.
-    pub fn pairs_and_history_mut(&mut self) -> (&[[u32; 2]], &mut [Vec3]) {
-        (&self.pairs, &mut self.history)
+    /// Where each of `n` particles' run of pairs starts in the sorted list.
+    fn index_runs(&mut self, n: usize) {
+        self.run_start.clear();
+        self.run_start.reserve(n + 1);
+        let mut k = 0;
+        for a in 0..=n {
+            while k < self.pairs.len() && (self.pairs[k][0] as usize) < a {
+                k += 1;
+            }
+            self.run_start.push(k as u32);
+        }
+    }
+
+    /// The pairs, the start of each particle's run of them (length particles
+    /// + 1, empty before the first build) and their (mutable) history,
+    /// borrowed together.
+    pub fn runs_and_history_mut(&mut self) -> (&[[u32; 2]], &[u32], &mut [Vec3]) {
+        (&self.pairs, &self.run_start, &mut self.history)
     }
 }
 
@@ -205,7 +227,21 @@ mod tests {
         list.rebuild(&mut grid, &pos2, &radius, &ids2);
         let after = list.keyed_history(&ids2);
         assert_eq!(before, after);
-        // the list stays sorted by index pair, as the block pair pass needs
+        // the list stays sorted by index pair, as the block pair pass needs,
+        // and each particle's run starts where its first pair is
         assert!(list.pairs.windows(2).all(|w| w[0] < w[1]));
+        for a in 0..200 {
+            let run = list.run_start[a] as usize..list.run_start[a + 1] as usize;
+            assert!(list.pairs[run.clone()].iter().all(|p| p[0] as usize == a));
+            assert_eq!(
+                run.len(),
+                list.pairs.iter().filter(|p| p[0] as usize == a).count()
+            );
+        }
+        list.renumber(&order);
+        for a in 0..200 {
+            let run = list.run_start[a] as usize..list.run_start[a + 1] as usize;
+            assert!(list.pairs[run].iter().all(|p| p[0] as usize == a));
+        }
     }
 }

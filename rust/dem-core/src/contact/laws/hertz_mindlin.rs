@@ -252,6 +252,7 @@ impl ContactLaw for HertzMindlin {
         "hertzMindlin"
     }
 
+    #[inline(always)]
     fn force(&self, k: &ContactKinematics, xi: &mut Vec3, dt: Real) -> Vec3 {
         let delta = k.overlap.max(0.0);
         let kh = self.hertz_constant(k.r_eff);

@@ -154,6 +154,7 @@ impl ContactLaw for LinearSpringDashpot {
         "linearSpringDashpot"
     }
 
+    #[inline(always)]
     fn force(&self, k: &ContactKinematics, xi: &mut Vec3, dt: Real) -> Vec3 {
         let gamma_n = self.damping(k.m_eff);
         let f_n = self.stiffness * k.overlap - gamma_n * k.normal_speed();
