@@ -190,9 +190,9 @@ impl PairList {
         }
     }
 
-    /// The pairs, the start of each particle's run of them (length particles
-    /// + 1, empty before the first build) and their (mutable) history,
-    /// borrowed together.
+    /// The pairs, the start of each particle's run of them (one more entry
+    /// than particles; empty before the first build) and their (mutable)
+    /// history, borrowed together.
     pub fn runs_and_history_mut(&mut self) -> (&[[u32; 2]], &[u32], &mut [Vec3]) {
         (&self.pairs, &self.run_start, &mut self.history)
     }
