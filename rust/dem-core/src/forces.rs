@@ -16,6 +16,10 @@ use rayon::prelude::*;
 /// Smallest number of items a rayon task takes (keeps tiny scenes serial).
 const MIN_TASK: usize = 512;
 
+/// Smallest number of particles near walls a task of the wall pass takes:
+/// each costs about as much as a few hundred pair contacts.
+const WALL_TASK: usize = 64;
+
 /// The force of one pair.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct PairOutput {
@@ -380,7 +384,7 @@ pub fn wall_forces<L: ContactLaw + ?Sized>(
             .par_iter()
             .zip(out.par_iter_mut())
             .enumerate()
-            .with_min_len(1024)
+            .with_min_len(WALL_TASK)
             .for_each_init(Vec::new, |contacts, (k, (&i, o))| {
                 let i = i as usize;
                 let (pos, vel, omega, radius, mass, inertia) = (

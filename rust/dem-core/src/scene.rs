@@ -19,6 +19,7 @@ use crate::wall::{
     face_interior_contacts, near_faces, FaceBins, GluedSpheres, GluedSpheresSettings, RigidSurface,
     WallContact, WallMotion, WallSet,
 };
+use rayon::prelude::*;
 use serde_json::Value;
 use std::fmt;
 use std::path::Path;
@@ -123,6 +124,9 @@ pub(crate) fn nearest_face_first(walls: &WallSet, x: &Vec3, faces: &mut [u32]) {
 /// skin), while a reordering moves every array and carries the history by
 /// id: 8 keeps memory order and saves most of that work.
 const REORDER_EVERY: usize = 8;
+
+/// Particles per task when the wall faces near each particle are listed.
+const CANDIDATE_CHUNK: usize = 1024;
 
 /// Counts from the last evolve call.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -815,30 +819,47 @@ impl Scene {
         // faces a particle can reach before the next rebuild (it moves < skin/2)
         // glued spheres stand out of the faces by their radius
         let skin = self.pairs.skin() + self.glued.as_ref().map_or(0.0, |g| g.radius());
+        // in threads by fixed chunks of particles, joined in chunk order
+        let (walls, bins, rigid) = (&self.walls, &self.bins, self.rigid.is_some());
+        let (pos, radius) = (&p.pos, &p.radius);
+        let chunks: Vec<WallCandidates> = (0..p.len().div_ceil(CANDIDATE_CHUNK))
+            .into_par_iter()
+            .map(|chunk| {
+                let mut part = WallCandidates::default();
+                let mut near = Vec::new();
+                let first = chunk * CANDIDATE_CHUNK;
+                for i in first..(first + CANDIDATE_CHUNK).min(pos.len()) {
+                    near_faces(walls, bins, &pos[i], radius[i] + skin, &mut near);
+                    if near.is_empty() {
+                        continue;
+                    }
+                    if rigid {
+                        nearest_face_first(walls, &pos[i], &mut near);
+                    }
+                    part.active.push(i as u32);
+                    part.faces.extend_from_slice(&near);
+                    part.start.push(part.faces.len() as u32);
+                }
+                part
+            })
+            .collect();
         let c = &mut self.wall_candidates;
         c.active.clear();
         c.start.clear();
         c.faces.clear();
         c.start.push(0);
-        let mut near = Vec::new();
-        for i in 0..p.len() {
-            near_faces(
-                &self.walls,
-                &self.bins,
-                &p.pos[i],
-                p.radius[i] + skin,
-                &mut near,
-            );
-            if near.is_empty() {
-                p.wall_history[i].len = 0; // no wall within reach: no contact to remember
-                continue;
+        for part in chunks {
+            let offset = c.faces.len() as u32;
+            c.active.extend_from_slice(&part.active);
+            c.start.extend(part.start.iter().map(|s| s + offset));
+            c.faces.extend_from_slice(&part.faces);
+        }
+        // no wall within reach: no wall contact to remember
+        let mut active = c.active.iter().peekable();
+        for (i, h) in p.wall_history.iter_mut().enumerate() {
+            if active.next_if(|&&a| a as usize == i).is_none() {
+                h.len = 0;
             }
-            if self.rigid.is_some() {
-                nearest_face_first(&self.walls, &p.pos[i], &mut near);
-            }
-            c.active.push(i as u32);
-            c.faces.extend_from_slice(&near);
-            c.start.push(c.faces.len() as u32);
         }
     }
 

@@ -6,6 +6,7 @@
 //! has more than a few cells per particle.
 
 use crate::math::{Real, Vec3};
+use rayon::prelude::*;
 
 /// Cells and the particles in them.
 #[derive(Clone, Debug, Default)]
@@ -98,41 +99,69 @@ impl CellGrid {
 
     /// Call `f(i, j)` once for every pair i < j in the same or adjacent cells.
     pub fn for_each_candidate_pair(&self, mut f: impl FnMut(usize, usize)) {
+        for cz in 0..self.dims[2] {
+            self.for_each_candidate_pair_from_layer(cz, &mut f);
+        }
+    }
+
+    /// The pairs (i, j) in the same or adjacent cells that `keep` turns into
+    /// a listed pair, in threads by layers of cells; each layer's in the
+    /// order of [`CellGrid::for_each_candidate_pair`], layer after layer.
+    pub fn collect_candidate_pairs<T: Send>(
+        &self,
+        keep: impl Fn(usize, usize) -> Option<T> + Sync,
+    ) -> Vec<T> {
+        let layers: Vec<Vec<T>> = (0..self.dims[2])
+            .into_par_iter()
+            .map(|cz| {
+                let mut kept = Vec::new();
+                self.for_each_candidate_pair_from_layer(cz, |i, j| kept.extend(keep(i, j)));
+                kept
+            })
+            .collect();
+        let mut all = Vec::with_capacity(layers.iter().map(Vec::len).sum());
+        for layer in layers {
+            all.extend(layer);
+        }
+        all
+    }
+
+    /// The candidate pairs whose first cell is in layer `cz` (every pair of
+    /// cells once: the home cell with itself and with half its neighbours).
+    fn for_each_candidate_pair_from_layer(&self, cz: usize, mut f: impl FnMut(usize, usize)) {
         if self.dims[0] == 0 {
             return;
         }
-        for cz in 0..self.dims[2] {
-            for cy in 0..self.dims[1] {
-                for cx in 0..self.dims[0] {
-                    let home = self.cell_index([cx, cy, cz]);
-                    let home_run = &self.sorted[self.cell_start[home]..self.cell_start[home + 1]];
-                    if home_run.is_empty() {
+        for cy in 0..self.dims[1] {
+            for cx in 0..self.dims[0] {
+                let home = self.cell_index([cx, cy, cz]);
+                let home_run = &self.sorted[self.cell_start[home]..self.cell_start[home + 1]];
+                if home_run.is_empty() {
+                    continue;
+                }
+                // pairs inside the home cell
+                for (a, &i) in home_run.iter().enumerate() {
+                    for &j in &home_run[a + 1..] {
+                        f(i.min(j), i.max(j));
+                    }
+                }
+                // half of the 26 neighbours, so each pair of cells is visited once
+                for &(dx, dy, dz) in HALF_STENCIL {
+                    let (nx, ny, nz) = (cx as i64 + dx, cy as i64 + dy, cz as i64 + dz);
+                    if nx < 0
+                        || ny < 0
+                        || nz < 0
+                        || nx >= self.dims[0] as i64
+                        || ny >= self.dims[1] as i64
+                        || nz >= self.dims[2] as i64
+                    {
                         continue;
                     }
-                    // pairs inside the home cell
-                    for (a, &i) in home_run.iter().enumerate() {
-                        for &j in &home_run[a + 1..] {
+                    let other = self.cell_index([nx as usize, ny as usize, nz as usize]);
+                    let run = &self.sorted[self.cell_start[other]..self.cell_start[other + 1]];
+                    for &i in home_run {
+                        for &j in run {
                             f(i.min(j), i.max(j));
-                        }
-                    }
-                    // half of the 26 neighbours, so each pair of cells is visited once
-                    for &(dx, dy, dz) in HALF_STENCIL {
-                        let (nx, ny, nz) = (cx as i64 + dx, cy as i64 + dy, cz as i64 + dz);
-                        if nx < 0
-                            || ny < 0
-                            || nz < 0
-                            || nx >= self.dims[0] as i64
-                            || ny >= self.dims[1] as i64
-                            || nz >= self.dims[2] as i64
-                        {
-                            continue;
-                        }
-                        let other = self.cell_index([nx as usize, ny as usize, nz as usize]);
-                        let run = &self.sorted[self.cell_start[other]..self.cell_start[other + 1]];
-                        for &i in home_run {
-                            for &j in run {
-                                f(i.min(j), i.max(j));
-                            }
                         }
                     }
                 }
@@ -141,7 +170,6 @@ impl CellGrid {
     }
 }
 
-/// The 13 neighbour offsets (dx, dy, dz) with (dz, dy, dx) lexicographically positive.
 const HALF_STENCIL: &[(i64, i64, i64)] = &[
     (1, 0, 0),
     (-1, 1, 0),

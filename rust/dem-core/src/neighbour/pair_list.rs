@@ -9,6 +9,7 @@
 
 use super::CellGrid;
 use crate::math::{Real, Vec3};
+use rayon::prelude::*;
 
 /// Pairs that may touch (sorted by index pair) and their history.
 #[derive(Clone, Debug, Default)]
@@ -135,17 +136,17 @@ impl PairList {
         let r_max = radius.iter().copied().fold(0.0, Real::max);
         grid.rebuild(pos, 2.0 * r_max + self.skin);
         let skin = self.skin;
-        let mut pairs = Vec::with_capacity(old_pairs.len() + old_pairs.len() / 8);
-        grid.for_each_candidate_pair(|i, j| {
+        let mut pairs = grid.collect_candidate_pairs(|i, j| {
             let reach = radius[i] + radius[j] + skin;
-            if (pos[i] - pos[j]).norm_squared() < reach * reach {
+            ((pos[i] - pos[j]).norm_squared() < reach * reach).then(|| {
                 let (a, b) = if ids[i] < ids[j] { (i, j) } else { (j, i) };
-                pairs.push([a as u32, b as u32]);
-            }
+                [a as u32, b as u32]
+            })
         });
         // sorted by (a, b): each particle's pairs are contiguous in memory, and
         // the history is carried over by one merge with the old sorted list
-        pairs.sort_unstable_by_key(|&[a, b]| (u64::from(a) << 32) | u64::from(b));
+        // (the pairs are distinct, so the order is the same for any threads)
+        pairs.par_sort_unstable_by_key(|&[a, b]| (u64::from(a) << 32) | u64::from(b));
         self.pairs = pairs;
         self.index_runs(pos.len());
         self.history.clear();
