@@ -9,10 +9,12 @@ use crate::math::Real;
 use crate::particles::ParticleStore;
 use rayon::prelude::*;
 
-/// Particles per parallel task. A pass this cheap only pays off in parallel
-/// with many tasks: with few, moving the arrays between cores costs more than
-/// the arithmetic (measured at 1e4 particles on two cores).
-const CHUNK: usize = 65536;
+/// Particles per parallel task: the pair pass's block
+/// ([`crate::forces::PAIR_BLOCK`]). Once the other passes run in threads too,
+/// the thread that summed a block's forces has its arrays at hand (at 1e4
+/// particles on two cores: 0.25–0.39 ms a step against 0.37–0.41 ms with
+/// one task of 65536, measured faster before the other passes were split).
+const CHUNK: usize = crate::forces::PAIR_BLOCK;
 
 /// First half: half kick with the current forces, then the full drift.
 pub fn kick_drift(p: &mut ParticleStore, h: Real) {

@@ -57,8 +57,9 @@ impl PairList {
             return true;
         }
         let limit = 0.25 * self.skin * self.skin;
-        pos.iter()
+        pos.par_iter()
             .zip(&self.ref_pos)
+            .with_min_len(crate::forces::PAIR_BLOCK)
             .any(|(p, r)| (p - r).norm_squared() > limit)
     }
 
