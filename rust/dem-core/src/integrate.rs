@@ -5,7 +5,7 @@
 //! `fix nve/sphere`. The scheme is symplectic and second order for
 //! conservative forces.
 
-use crate::math::Real;
+use crate::math::{Real, Vec3};
 use crate::particles::ParticleStore;
 use rayon::prelude::*;
 
@@ -16,7 +16,17 @@ use rayon::prelude::*;
 /// one task of 65536, measured faster before the other passes were split).
 const CHUNK: usize = crate::forces::PAIR_BLOCK;
 
-/// First half: half kick with the current forces, then the full drift.
+/// Half kick of one particle with its force `f` and torque `t`.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn half_kick(v: &mut Vec3, w: &mut Vec3, f: &Vec3, t: &Vec3, mass: Real, inertia: Real, h: Real) {
+    *v += f * (0.5 * h / mass);
+    *w += t * (0.5 * h / inertia);
+}
+
+/// First half: half kick with the current forces, then the full drift. With
+/// gas, the drag in those forces is counted into each particle's impulse for
+/// the half step, in the same loop (one pass over the particles, not two).
 pub fn kick_drift(p: &mut ParticleStore, h: Real) {
     let ParticleStore {
         pos,
@@ -26,24 +36,44 @@ pub fn kick_drift(p: &mut ParticleStore, h: Real) {
         inertia,
         force,
         torque,
+        gas,
         ..
     } = p;
-    pos.par_chunks_mut(CHUNK)
+    let chunks = pos
+        .par_chunks_mut(CHUNK)
         .zip(vel.par_chunks_mut(CHUNK))
         .zip(omega.par_chunks_mut(CHUNK))
-        .enumerate()
-        .for_each(|(c, ((x, v), w))| {
+        .enumerate();
+    if gas.is_empty() {
+        chunks.for_each(|(c, ((x, v), w))| {
             let lo = c * CHUNK;
             for k in 0..x.len() {
                 let i = lo + k;
-                v[k] += force[i] * (0.5 * h / mass[i]);
-                w[k] += torque[i] * (0.5 * h / inertia[i]);
+                half_kick(
+                    &mut v[k], &mut w[k], &force[i], &torque[i], mass[i], inertia[i], h,
+                );
                 x[k] += v[k] * h;
             }
         });
+    } else {
+        chunks
+            .zip(gas.par_chunks_mut(CHUNK))
+            .for_each(|((c, ((x, v), w)), g)| {
+                let lo = c * CHUNK;
+                for k in 0..x.len() {
+                    let i = lo + k;
+                    g[k].drag_impulse += g[k].drag_force * (0.5 * h);
+                    half_kick(
+                        &mut v[k], &mut w[k], &force[i], &torque[i], mass[i], inertia[i], h,
+                    );
+                    x[k] += v[k] * h;
+                }
+            });
+    }
 }
 
-/// Second half: half kick with the new forces.
+/// Second half: half kick with the new forces (and, with gas, their drag
+/// counted into the impulse for the half step).
 pub fn kick(p: &mut ParticleStore, h: Real) {
     let ParticleStore {
         vel,
@@ -52,25 +82,42 @@ pub fn kick(p: &mut ParticleStore, h: Real) {
         inertia,
         force,
         torque,
+        gas,
         ..
     } = p;
-    vel.par_chunks_mut(CHUNK)
+    let chunks = vel
+        .par_chunks_mut(CHUNK)
         .zip(omega.par_chunks_mut(CHUNK))
-        .enumerate()
-        .for_each(|(c, (v, w))| {
+        .enumerate();
+    if gas.is_empty() {
+        chunks.for_each(|(c, (v, w))| {
             let lo = c * CHUNK;
             for k in 0..v.len() {
                 let i = lo + k;
-                v[k] += force[i] * (0.5 * h / mass[i]);
-                w[k] += torque[i] * (0.5 * h / inertia[i]);
+                half_kick(
+                    &mut v[k], &mut w[k], &force[i], &torque[i], mass[i], inertia[i], h,
+                );
             }
         });
+    } else {
+        chunks
+            .zip(gas.par_chunks_mut(CHUNK))
+            .for_each(|((c, (v, w)), g)| {
+                let lo = c * CHUNK;
+                for k in 0..v.len() {
+                    let i = lo + k;
+                    g[k].drag_impulse += g[k].drag_force * (0.5 * h);
+                    half_kick(
+                        &mut v[k], &mut w[k], &force[i], &torque[i], mass[i], inertia[i], h,
+                    );
+                }
+            });
+    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::math::Vec3;
 
     /// Free fall under constant force is integrated exactly.
     #[test]

@@ -714,7 +714,7 @@ impl Scene {
     fn step(&mut self, h: Real) {
         let start = Instant::now();
         // impulses count each half kick with the force that kick applies
-        coupling::accumulate_drag_impulse(&mut self.particles.gas, 0.5 * h);
+        // (the kicks count the particles' drag impulses)
         for (imp, f) in self.patch_impulse.iter_mut().zip(&self.patch_now) {
             *imp += f * (0.5 * h);
         }
@@ -722,7 +722,6 @@ impl Scene {
         self.times.integrate += start.elapsed();
         self.compute_forces(h);
         let start = Instant::now();
-        coupling::accumulate_drag_impulse(&mut self.particles.gas, 0.5 * h);
         integrate::kick(&mut self.particles, h);
         for (imp, f) in self.patch_impulse.iter_mut().zip(&self.patch_now) {
             *imp += f * (0.5 * h);

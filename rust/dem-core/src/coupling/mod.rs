@@ -18,6 +18,7 @@ pub use drag::{DragModel, GasProperties, DRAG_MODELS};
 
 use crate::config::{ConfigError, ConfigErrorKind, DictSource};
 use crate::math::{Real, Vec3};
+use rayon::prelude::*;
 use serde::Deserialize;
 
 /// The `gas` dictionary of `constant/demProperties`: its presence switches
@@ -223,18 +224,17 @@ pub struct GasMomentum {
 }
 
 /// Add each particle's drag (with the slip at the current velocity) and
-/// pressure-gradient force to `force`, remembering the drag part.
+/// pressure-gradient force to `force`, remembering the drag part (in threads
+/// by the integration's chunks of particles).
 pub fn add_gas_forces(gas: &mut [GasState], vel: &[Vec3], force: &mut [Vec3]) {
-    for ((g, v), f) in gas.iter_mut().zip(vel).zip(force.iter_mut()) {
-        g.drag_force = (g.gas_velocity - v) * g.drag_coefficient;
-        *f += g.drag_force + g.pressure_force;
-    }
-}
-
-/// Count `h` [s] of the current drag force into each particle's impulse
-/// (called for each half kick, with the force that kick applies).
-pub fn accumulate_drag_impulse(gas: &mut [GasState], h: Real) {
-    for g in gas.iter_mut() {
-        g.drag_impulse += g.drag_force * h;
-    }
+    const CHUNK: usize = crate::forces::PAIR_BLOCK;
+    gas.par_chunks_mut(CHUNK)
+        .zip(vel.par_chunks(CHUNK))
+        .zip(force.par_chunks_mut(CHUNK))
+        .for_each(|((gas, vel), force)| {
+            for ((g, v), f) in gas.iter_mut().zip(vel).zip(force.iter_mut()) {
+                g.drag_force = (g.gas_velocity - v) * g.drag_coefficient;
+                *f += g.drag_force + g.pressure_force;
+            }
+        });
 }
