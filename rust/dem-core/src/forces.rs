@@ -209,25 +209,16 @@ pub fn pair_forces<L: ContactLaw + ?Sized>(
         runs.push((first, mine));
         rest = tail;
     }
-    let ParticleStore {
-        pos,
-        vel,
-        omega,
-        radius,
-        mass,
-        inertia,
-        force,
-        torque,
-        ..
-    } = p;
+    // what the pass reads, beside the forces and torques it writes
     let store = PairStore {
-        pos,
-        vel,
-        omega,
-        radius,
-        mass,
-        inertia,
+        pos: &p.pos,
+        vel: &p.vel,
+        omega: &p.omega,
+        radius: &p.radius,
+        mass: &p.mass,
+        inertia: &p.inertia,
     };
+    let (force, torque) = (&mut p.force, &mut p.torque);
     let block_totals: Vec<PairTotals> = force
         .par_chunks_mut(PAIR_BLOCK)
         .zip(torque.par_chunks_mut(PAIR_BLOCK))
@@ -303,7 +294,7 @@ pub fn pair_forces<L: ContactLaw + ?Sized>(
     }
     torque
         .par_iter_mut()
-        .zip(radius.par_iter())
+        .zip(store.radius.par_iter())
         .with_min_len(MIN_TASK)
         .for_each(|(t, r)| *t = -*t * *r);
     let mut totals = PairTotals::default();
