@@ -18,7 +18,6 @@ const CHUNK: usize = crate::forces::PAIR_BLOCK;
 
 /// Half kick of one particle with its force `f` and torque `t`.
 #[inline(always)]
-#[allow(clippy::too_many_arguments)]
 fn half_kick(v: &mut Vec3, w: &mut Vec3, f: &Vec3, t: &Vec3, mass: Real, inertia: Real, h: Real) {
     *v += f * (0.5 * h / mass);
     *w += t * (0.5 * h / inertia);

@@ -170,6 +170,7 @@ impl CellGrid {
     }
 }
 
+/// The 13 neighbour offsets (dx, dy, dz) with (dz, dy, dx) lexicographically positive.
 const HALF_STENCIL: &[(i64, i64, i64)] = &[
     (1, 0, 0),
     (-1, 1, 0),

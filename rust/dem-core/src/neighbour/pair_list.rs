@@ -18,8 +18,9 @@ pub struct PairList {
     pub pairs: Vec<[u32; 2]>,
     /// Tangential spring of each pair [m], oriented as the force on a.
     pub history: Vec<Vec3>,
-    /// Start of each particle's run of pairs as a (length particles + 1):
-    /// the pairs of a are `run_start[a]..run_start[a + 1]`.
+    /// Start of each particle's run of pairs (those whose first particle it
+    /// is; length particles + 1): the pairs of a are
+    /// `run_start[a]..run_start[a + 1]`.
     run_start: Vec<u32>,
     /// Positions when the list was built [m].
     ref_pos: Vec<Vec3>,
