@@ -193,24 +193,22 @@ fn run() -> Result<(), String> {
     let nsteps: usize = args[2]
         .parse()
         .map_err(|_| "NSTEPS must be a whole number")?;
-    let opt = |name: &str, default: usize| -> usize {
+    // the value after option `name`, when given and readable
+    let opt = |name: &str| {
         args.iter()
             .position(|a| a == name)
             .and_then(|i| args.get(i + 1))
-            .and_then(|v| v.parse().ok())
-            .unwrap_or(default)
     };
-    let (threads, k) = (opt("--threads", 1), opt("--faces-per-side", 1));
+    let whole = |name: &str, default: usize| -> usize {
+        opt(name).and_then(|v| v.parse().ok()).unwrap_or(default)
+    };
+    let (threads, k) = (whole("--threads", 1), whole("--faces-per-side", 1));
     let p = params();
     let data = read_data(&args[1])?;
     // --hertz E: Hertz-Mindlin with Young's modulus E [Pa] instead of the
     // peers' linear law (E = 6e5 gives about the same stiffness at the dense
     // state's overlaps), to time the law our gas-solid cases use
-    let hertz: Option<Real> = args
-        .iter()
-        .position(|a| a == "--hertz")
-        .and_then(|i| args.get(i + 1))
-        .and_then(|v| v.parse().ok());
+    let hertz: Option<Real> = opt("--hertz").and_then(|v| v.parse().ok());
     let law = |e: Real| match hertz {
         None => json!({"contactModel": "linearSpringDashpot", "linearSpringDashpotCoeffs": {
             "stiffness": p.kn, "restitution": e, "friction": p.mu,

@@ -5,8 +5,10 @@
 //! `fix nve/sphere`. The scheme is symplectic and second order for
 //! conservative forces.
 
+use crate::coupling::GasState;
 use crate::math::{Real, Vec3};
 use crate::particles::ParticleStore;
+use rayon::iter::Either;
 use rayon::prelude::*;
 
 /// Particles per parallel task: the pair pass's block
@@ -14,13 +16,25 @@ use rayon::prelude::*;
 /// the thread that summed a block's forces has its arrays at hand (at 1e4
 /// particles on two cores: 0.25–0.39 ms a step against 0.37–0.41 ms with
 /// one task of 65536, measured faster before the other passes were split).
-const CHUNK: usize = crate::forces::PAIR_BLOCK;
+pub(crate) const CHUNK: usize = crate::forces::PAIR_BLOCK;
 
 /// Half kick of one particle with its force `f` and torque `t`.
 #[inline(always)]
 fn half_kick(v: &mut Vec3, w: &mut Vec3, f: &Vec3, t: &Vec3, mass: Real, inertia: Real, h: Real) {
     *v += f * (0.5 * h / mass);
     *w += t * (0.5 * h / inertia);
+}
+
+/// Each task's gas records (`None` without gas), alongside its particles.
+fn gas_chunks(
+    gas: &mut [GasState],
+    particles: usize,
+) -> impl IndexedParallelIterator<Item = Option<&mut [GasState]>> {
+    if gas.is_empty() {
+        Either::Left((0..particles.div_ceil(CHUNK)).into_par_iter().map(|_| None))
+    } else {
+        Either::Right(gas.par_chunks_mut(CHUNK).map(Some))
+    }
 }
 
 /// First half: half kick with the current forces, then the full drift. With
@@ -38,37 +52,25 @@ pub fn kick_drift(p: &mut ParticleStore, h: Real) {
         gas,
         ..
     } = p;
-    let chunks = pos
-        .par_chunks_mut(CHUNK)
+    let n = pos.len();
+    pos.par_chunks_mut(CHUNK)
         .zip(vel.par_chunks_mut(CHUNK))
         .zip(omega.par_chunks_mut(CHUNK))
-        .enumerate();
-    if gas.is_empty() {
-        chunks.for_each(|(c, ((x, v), w))| {
+        .zip(gas_chunks(gas, n))
+        .enumerate()
+        .for_each(|(c, (((x, v), w), mut g))| {
             let lo = c * CHUNK;
             for k in 0..x.len() {
                 let i = lo + k;
+                if let Some(g) = g.as_deref_mut() {
+                    g[k].drag_impulse += g[k].drag_force * (0.5 * h);
+                }
                 half_kick(
                     &mut v[k], &mut w[k], &force[i], &torque[i], mass[i], inertia[i], h,
                 );
                 x[k] += v[k] * h;
             }
         });
-    } else {
-        chunks
-            .zip(gas.par_chunks_mut(CHUNK))
-            .for_each(|((c, ((x, v), w)), g)| {
-                let lo = c * CHUNK;
-                for k in 0..x.len() {
-                    let i = lo + k;
-                    g[k].drag_impulse += g[k].drag_force * (0.5 * h);
-                    half_kick(
-                        &mut v[k], &mut w[k], &force[i], &torque[i], mass[i], inertia[i], h,
-                    );
-                    x[k] += v[k] * h;
-                }
-            });
-    }
 }
 
 /// Second half: half kick with the new forces (and, with gas, their drag
@@ -84,34 +86,23 @@ pub fn kick(p: &mut ParticleStore, h: Real) {
         gas,
         ..
     } = p;
-    let chunks = vel
-        .par_chunks_mut(CHUNK)
+    let n = vel.len();
+    vel.par_chunks_mut(CHUNK)
         .zip(omega.par_chunks_mut(CHUNK))
-        .enumerate();
-    if gas.is_empty() {
-        chunks.for_each(|(c, (v, w))| {
+        .zip(gas_chunks(gas, n))
+        .enumerate()
+        .for_each(|(c, ((v, w), mut g))| {
             let lo = c * CHUNK;
             for k in 0..v.len() {
                 let i = lo + k;
+                if let Some(g) = g.as_deref_mut() {
+                    g[k].drag_impulse += g[k].drag_force * (0.5 * h);
+                }
                 half_kick(
                     &mut v[k], &mut w[k], &force[i], &torque[i], mass[i], inertia[i], h,
                 );
             }
         });
-    } else {
-        chunks
-            .zip(gas.par_chunks_mut(CHUNK))
-            .for_each(|((c, (v, w)), g)| {
-                let lo = c * CHUNK;
-                for k in 0..v.len() {
-                    let i = lo + k;
-                    g[k].drag_impulse += g[k].drag_force * (0.5 * h);
-                    half_kick(
-                        &mut v[k], &mut w[k], &force[i], &torque[i], mass[i], inertia[i], h,
-                    );
-                }
-            });
-    }
 }
 
 #[cfg(test)]

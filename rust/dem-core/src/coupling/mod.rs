@@ -227,7 +227,7 @@ pub struct GasMomentum {
 /// pressure-gradient force to `force`, remembering the drag part (in threads
 /// by the integration's chunks of particles).
 pub fn add_gas_forces(gas: &mut [GasState], vel: &[Vec3], force: &mut [Vec3]) {
-    const CHUNK: usize = crate::forces::PAIR_BLOCK;
+    use crate::integrate::CHUNK;
     gas.par_chunks_mut(CHUNK)
         .zip(vel.par_chunks(CHUNK))
         .zip(force.par_chunks_mut(CHUNK))
