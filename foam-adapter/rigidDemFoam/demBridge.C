@@ -591,4 +591,11 @@ Foam::List<Foam::scalar> Foam::demEngine::passTimes() const
 }
 
 
+Foam::labelPair Foam::demEngine::stepCounts() const
+{
+    const rust::Vec<uint64_t> n(handle_->engine->step_counts());
+    return labelPair(label(n[0]), label(n[1]));
+}
+
+
 // ************************************************************************* //

@@ -28,6 +28,7 @@ SourceFiles
 #include "vectorField.H"
 #include "scalarField.H"
 #include "labelList.H"
+#include "labelPair.H"
 #include "polyPatch.H"
 
 #include <memory>
@@ -196,8 +197,12 @@ public:
             //- Total momentum of the particles [kg m/s]
             vector momentum() const;
 
-            //- Run time of the DEM passes [s]: pairs, walls, integration
+            //- Run time of the DEM passes [s]: neighbour lists, pairs,
+            //  walls, integration
             List<scalar> passTimes() const;
+
+            //- DEM steps taken so far, and neighbour-list builds among them
+            labelPair stepCounts() const;
 };
 
 

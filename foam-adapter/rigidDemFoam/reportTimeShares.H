@@ -1,6 +1,7 @@
 // Where the run time went: gas, tracking, void fraction, DEM passes
 {
     const List<scalar> dem(engine.passTimes());
+    const labelPair counts(engine.stepCounts());
     const scalar total = std::chrono::duration<double>
     (
         std::chrono::steady_clock::now() - startClock
@@ -16,7 +17,9 @@
         << " tracking " << 100*partTimes[timeTracking]/t << " %,"
         << " void fraction " << 100*partTimes[timeVoidFraction]/t << " %,"
         << " gas-particle exchange " << 100*partTimes[timeCoupling]/t << " %,"
-        << " DEM neighbour lists " << 100*dem[0]/t << " %,"
+        << " DEM neighbour lists " << 100*dem[0]/t << " %"
+        << " (" << counts.second() << " builds in " << counts.first()
+        << " steps),"
         << " DEM pairs " << 100*dem[1]/t << " %,"
         << " DEM walls " << 100*dem[2]/t << " %,"
         << " DEM integration " << 100*dem[3]/t << " %,"

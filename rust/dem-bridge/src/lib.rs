@@ -135,6 +135,8 @@ mod ffi {
         fn momentum_kg_m_per_s(self: &Engine) -> Vec<f64>;
         /// Run time of the DEM passes so far [s]: neighbour lists, pairs, walls, integration.
         fn pass_times_s(self: &Engine) -> Vec<f64>;
+        /// DEM steps taken so far, and neighbour-list builds among them.
+        fn step_counts(self: &Engine) -> Vec<u64>;
     }
 }
 
@@ -213,10 +215,7 @@ impl Engine {
                     d[i],
                     vec_at(vel, i),
                     vec_at(omega, i),
-                    Origin::File {
-                        file: "restart cloud".into(),
-                        line: i,
-                    },
+                    Origin::Restart { index: i },
                 )
                 .map_err(|e| e.to_string())?;
         }
@@ -480,6 +479,13 @@ impl Engine {
             t.pair.as_secs_f64(),
             t.wall.as_secs_f64(),
             t.integrate.as_secs_f64(),
+        ]
+    }
+
+    fn step_counts(&self) -> Vec<u64> {
+        vec![
+            self.scene.pass_times().steps,
+            self.scene.neighbour_builds() as u64,
         ]
     }
 }

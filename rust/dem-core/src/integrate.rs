@@ -37,10 +37,18 @@ fn gas_chunks(
     }
 }
 
-/// First half: half kick with the current forces, then the full drift. With
-/// gas, the drag in those forces is counted into each particle's impulse for
-/// the half step, in the same loop (one pass over the particles, not two).
-pub fn kick_drift(p: &mut ParticleStore, h: Real) {
+/// The two halves of a step meet here: `HALF_KICKS` half kicks (one, or two
+/// where the end of one step and the start of the next are done in one pass)
+/// with the current forces, then the drift if `DRIFT`. With gas, the drag
+/// in those forces is counted into each particle's impulse for each half
+/// step in the same loop. Returns the largest squared distance of a drifted
+/// particle from `reference` [m²] (the pair list's build positions; zero
+/// without), so that the rebuild check needs no pass of its own.
+fn kicks_and_drift<const HALF_KICKS: usize, const DRIFT: bool>(
+    p: &mut ParticleStore,
+    h: Real,
+    reference: Option<&[Vec3]>,
+) -> Real {
     let ParticleStore {
         pos,
         vel,
@@ -53,56 +61,54 @@ pub fn kick_drift(p: &mut ParticleStore, h: Real) {
         ..
     } = p;
     let n = pos.len();
+    let reference = reference.filter(|r| r.len() == n);
     pos.par_chunks_mut(CHUNK)
         .zip(vel.par_chunks_mut(CHUNK))
         .zip(omega.par_chunks_mut(CHUNK))
         .zip(gas_chunks(gas, n))
         .enumerate()
-        .for_each(|(c, (((x, v), w), mut g))| {
+        .map(|(c, (((x, v), w), mut g))| {
             let lo = c * CHUNK;
+            let mut moved: Real = 0.0;
             for k in 0..x.len() {
                 let i = lo + k;
-                if let Some(g) = g.as_deref_mut() {
-                    g[k].drag_impulse += g[k].drag_force * (0.5 * h);
+                // (each half kick on its own: the same sums as two passes)
+                for _ in 0..HALF_KICKS {
+                    if let Some(g) = g.as_deref_mut() {
+                        g[k].drag_impulse += g[k].drag_force * (0.5 * h);
+                    }
+                    half_kick(
+                        &mut v[k], &mut w[k], &force[i], &torque[i], mass[i], inertia[i], h,
+                    );
                 }
-                half_kick(
-                    &mut v[k], &mut w[k], &force[i], &torque[i], mass[i], inertia[i], h,
-                );
-                x[k] += v[k] * h;
+                if DRIFT {
+                    x[k] += v[k] * h;
+                    if let Some(r) = reference {
+                        moved = moved.max((x[k] - r[i]).norm_squared());
+                    }
+                }
             }
-        });
+            moved
+        })
+        .reduce(|| 0.0, Real::max)
 }
 
-/// Second half: half kick with the new forces (and, with gas, their drag
-/// counted into the impulse for the half step).
+/// First half of a step: half kick with the current forces, then the full
+/// drift. Returns the largest squared displacement from `reference` [m²].
+pub fn kick_drift(p: &mut ParticleStore, h: Real, reference: Option<&[Vec3]>) -> Real {
+    kicks_and_drift::<1, true>(p, h, reference)
+}
+
+/// The second half of one step and the first half of the next in one pass
+/// (bitwise the same as [`kick`] then [`kick_drift`]: both use the forces of
+/// this instant). Returns the largest squared displacement from `reference`.
+pub fn kick_kick_drift(p: &mut ParticleStore, h: Real, reference: Option<&[Vec3]>) -> Real {
+    kicks_and_drift::<2, true>(p, h, reference)
+}
+
+/// Second half of a step: half kick with the new forces.
 pub fn kick(p: &mut ParticleStore, h: Real) {
-    let ParticleStore {
-        vel,
-        omega,
-        mass,
-        inertia,
-        force,
-        torque,
-        gas,
-        ..
-    } = p;
-    let n = vel.len();
-    vel.par_chunks_mut(CHUNK)
-        .zip(omega.par_chunks_mut(CHUNK))
-        .zip(gas_chunks(gas, n))
-        .enumerate()
-        .for_each(|(c, ((v, w), mut g))| {
-            let lo = c * CHUNK;
-            for k in 0..v.len() {
-                let i = lo + k;
-                if let Some(g) = g.as_deref_mut() {
-                    g[k].drag_impulse += g[k].drag_force * (0.5 * h);
-                }
-                half_kick(
-                    &mut v[k], &mut w[k], &force[i], &torque[i], mass[i], inertia[i], h,
-                );
-            }
-        });
+    kicks_and_drift::<1, false>(p, h, None);
 }
 
 #[cfg(test)]
@@ -125,7 +131,7 @@ mod tests {
         let h = 1e-3;
         for _ in 0..1000 {
             p.force[0] = g * p.mass[0];
-            kick_drift(&mut p, h);
+            kick_drift(&mut p, h, None);
             p.force[0] = g * p.mass[0];
             kick(&mut p, h);
         }

@@ -156,6 +156,8 @@ pub struct PassTimes {
     pub wall: Duration,
     /// Integration and gas forces.
     pub integrate: Duration,
+    /// DEM steps taken.
+    pub steps: u64,
 }
 
 /// Everything the DEM advances.
@@ -556,7 +558,7 @@ impl Scene {
         self.pairs
             .set_history_by_ids(restored.history_by_ids(&self.particles.id));
         let pool = Arc::clone(&self.pool);
-        pool.install(|| self.compute_forces(0.0));
+        pool.install(|| self.compute_forces(0.0, 0.0));
         self.ready = true;
         Ok(())
     }
@@ -565,8 +567,17 @@ impl Scene {
         let tol = self.props.particles.overlap_tolerance;
         let p = &self.particles;
         self.grid.rebuild(&p.pos, 2.0 * p.max_radius());
+        // a restarted particle's overlaps with others restarted are contacts
+        let restarted: Vec<bool> = self
+            .origins
+            .iter()
+            .map(|o| matches!(o, Origin::Restart { .. }))
+            .collect();
         let mut worst: Option<(usize, usize, Real)> = None;
         self.grid.for_each_candidate_pair(|i, j| {
+            if restarted[i] && restarted[j] {
+                return;
+            }
             let allowed = 2.0 * tol * p.radius[i].min(p.radius[j]);
             let overlap = p.radius[i] + p.radius[j] - (p.pos[i] - p.pos[j]).norm();
             if overlap > allowed && worst.is_none_or(|w| overlap > w.2) {
@@ -585,7 +596,7 @@ impl Scene {
         let bins = FaceBins::build(&self.walls.faces, 2.0 * p.max_radius());
         let mut scratch = Vec::new();
         let mut contacts = Vec::new();
-        for i in 0..p.len() {
+        for i in (0..p.len()).filter(|&i| !restarted[i]) {
             let reach = Vec3::repeat(p.radius[i]);
             bins.candidates(&(p.pos[i] - reach), &(p.pos[i] + reach), &mut scratch);
             detect_wall_contacts(
@@ -686,11 +697,7 @@ impl Scene {
         let h = duration / n as Real;
         self.patch_impulse.iter_mut().for_each(|x| *x = 0.0);
         let pool = Arc::clone(&self.pool);
-        pool.install(|| {
-            for _ in 0..n {
-                self.step(h);
-            }
-        });
+        pool.install(|| self.steps(n, h));
         for (load, imp) in self.patch_loads.iter_mut().zip(&self.patch_impulse) {
             *load = imp / duration;
         }
@@ -710,32 +717,43 @@ impl Scene {
         Ok(())
     }
 
-    /// One velocity-Verlet step of length `h` [s].
-    fn step(&mut self, h: Real) {
+    /// `n` velocity-Verlet steps of length `h` [s]. The closing half kick of
+    /// each step and the opening half kick and drift of the next are one pass
+    /// over the particles (the same sums as two), and the drift measures how
+    /// far the particles have moved since the pair list was built.
+    fn steps(&mut self, n: usize, h: Real) {
         let start = Instant::now();
-        // impulses count each half kick with the force that kick applies
-        // (the kicks count the particles' drag impulses)
-        for (imp, f) in self.patch_impulse.iter_mut().zip(&self.patch_now) {
-            *imp += f * (0.5 * h);
-        }
-        integrate::kick_drift(&mut self.particles, h);
+        let mut moved = integrate::kick_drift(&mut self.particles, h, self.pairs.reference());
         self.times.integrate += start.elapsed();
-        self.compute_forces(h);
-        let start = Instant::now();
-        integrate::kick(&mut self.particles, h);
-        for (imp, f) in self.patch_impulse.iter_mut().zip(&self.patch_now) {
-            *imp += f * (0.5 * h);
+        for s in 0..n {
+            // impulses count each half kick with the force that kick applies
+            // (the kicks count the particles' drag impulses)
+            for (imp, f) in self.patch_impulse.iter_mut().zip(&self.patch_now) {
+                *imp += f * (0.5 * h);
+            }
+            self.compute_forces(h, moved);
+            let start = Instant::now();
+            for (imp, f) in self.patch_impulse.iter_mut().zip(&self.patch_now) {
+                *imp += f * (0.5 * h);
+            }
+            if s + 1 < n {
+                moved = integrate::kick_kick_drift(&mut self.particles, h, self.pairs.reference());
+            } else {
+                integrate::kick(&mut self.particles, h);
+            }
+            self.times.integrate += start.elapsed();
+            self.time += h;
         }
-        self.times.integrate += start.elapsed();
-        self.time += h;
+        self.times.steps += n as u64;
     }
 
     /// Gravity, pair contacts and wall contacts at the current state; `h` [s]
     /// is the step over which the tangential springs advance (0: none).
-    /// Leaves the per-patch load of this instant in `patch_now`.
-    fn compute_forces(&mut self, h: Real) {
+    /// Leaves the per-patch load of this instant in `patch_now`. `moved` is
+    /// the largest squared displacement since the pair list was built [m²].
+    fn compute_forces(&mut self, h: Real, moved: Real) {
         let check = Instant::now();
-        if self.pairs.needs_rebuild(&self.particles.pos) {
+        if self.pairs.needs_rebuild(self.particles.len(), moved) {
             self.rebuild_pairs();
         }
         let start = Instant::now();
@@ -864,8 +882,20 @@ impl Scene {
 
     /// Remove particles by global id (those that left the domain). Returns how many.
     pub fn remove_ids(&mut self, ids: &[i64]) -> usize {
+        // the solver asks after every fluid step, mostly with none to remove:
+        // the pair list stays valid unless one goes
+        let mut gone = ids.to_vec();
+        gone.sort_unstable();
+        if !self
+            .particles
+            .id
+            .iter()
+            .any(|i| gone.binary_search(i).is_ok())
+        {
+            return 0;
+        }
         self.pairs.detach(&self.particles.id);
-        self.particles.remove_ids(ids)
+        self.particles.remove_ids(&gone)
     }
 
     /// Where the particle at index `idx` was defined (`constant/demPositions:4`,

@@ -126,6 +126,77 @@ impl CellGrid {
         all
     }
 
+    /// For every particle i in index order, the particles j of its own and
+    /// the 26 adjacent cells that `keep(i, j)` accepts, in increasing j: the
+    /// runs of a pair list sorted by (i, j), with no sort of the whole list.
+    /// `keep` must accept each pair in one orientation only. In threads by
+    /// fixed chunks of `chunk` particles, joined in chunk order, so the list is
+    /// the same for any number of threads. Returns the pairs and the start of
+    /// each particle's run (one more entry than particles).
+    pub fn collect_runs(
+        &self,
+        chunk: usize,
+        keep: impl Fn(usize, usize) -> bool + Sync,
+    ) -> (Vec<[u32; 2]>, Vec<u32>) {
+        let n = self.cell_of.len();
+        let parts: Vec<(Vec<[u32; 2]>, Vec<u32>)> = (0..n.div_ceil(chunk.max(1)))
+            .into_par_iter()
+            .map(|c| {
+                let lo = c * chunk;
+                let hi = (lo + chunk).min(n);
+                let mut pairs = Vec::new();
+                let mut run_len = Vec::with_capacity(hi - lo);
+                for i in lo..hi {
+                    let first = pairs.len();
+                    self.for_each_near(self.cell_of[i], |j| {
+                        if keep(i, j) {
+                            pairs.push([i as u32, j as u32]);
+                        }
+                    });
+                    // a handful of pairs: insertion sort by partner
+                    let run = &mut pairs[first..];
+                    for k in 1..run.len() {
+                        let mut m = k;
+                        while m > 0 && run[m - 1][1] > run[m][1] {
+                            run.swap(m - 1, m);
+                            m -= 1;
+                        }
+                    }
+                    run_len.push((pairs.len() - first) as u32);
+                }
+                (pairs, run_len)
+            })
+            .collect();
+        let mut pairs = Vec::with_capacity(parts.iter().map(|p| p.0.len()).sum());
+        let mut run_start = Vec::with_capacity(n + 1);
+        run_start.push(0u32);
+        for (part, run_len) in parts {
+            pairs.extend_from_slice(&part);
+            for len in run_len {
+                let last = *run_start.last().unwrap_or(&0);
+                run_start.push(last + len);
+            }
+        }
+        (pairs, run_start)
+    }
+
+    /// Call `f(j)` for every particle j in cell `home` and its adjacent cells.
+    #[inline]
+    fn for_each_near(&self, home: usize, mut f: impl FnMut(usize)) {
+        let [nx, ny, nz] = self.dims;
+        let (cx, cy, cz) = (home % nx, (home / nx) % ny, home / (nx * ny));
+        for z in cz.saturating_sub(1)..(cz + 2).min(nz) {
+            for y in cy.saturating_sub(1)..(cy + 2).min(ny) {
+                // the cells of one row in x are adjacent in the CSR: one run
+                let row = self.cell_index([0, y, z]);
+                let (x0, x1) = (cx.saturating_sub(1), (cx + 2).min(nx));
+                for &j in &self.sorted[self.cell_start[row + x0]..self.cell_start[row + x1]] {
+                    f(j);
+                }
+            }
+        }
+    }
+
     /// The candidate pairs whose first cell is in layer `cz` (every pair of
     /// cells once: the home cell with itself and with half its neighbours).
     fn for_each_candidate_pair_from_layer(&self, cz: usize, mut f: impl FnMut(usize, usize)) {
@@ -220,6 +291,45 @@ mod tests {
         }
         assert_eq!(found, brute);
         assert!(!brute.is_empty());
+    }
+
+    /// The runs hold, for each particle in turn, exactly the pairs the half
+    /// stencil finds, with the particle first where it has the lower id.
+    #[test]
+    fn runs_are_the_sorted_pair_list() {
+        let mut rng = SplitMix64::new(5);
+        let pos: Vec<Vec3> = (0..500)
+            .map(|_| {
+                Vec3::new(
+                    rng.next_unit(),
+                    0.5 * rng.next_unit(),
+                    0.3 * rng.next_unit(),
+                )
+            })
+            .collect();
+        let ids: Vec<u64> = (0..500).map(|_| rng.next_u64()).collect();
+        let cutoff = 0.07;
+        let mut grid = CellGrid::default();
+        grid.rebuild(&pos, cutoff);
+        let near = |i: usize, j: usize| (pos[i] - pos[j]).norm() < cutoff;
+        let mut expected = Vec::new();
+        grid.for_each_candidate_pair(|i, j| {
+            if near(i, j) {
+                let (a, b) = if ids[i] < ids[j] { (i, j) } else { (j, i) };
+                expected.push([a as u32, b as u32]);
+            }
+        });
+        expected.sort_unstable();
+        assert!(expected.len() > 500);
+        for chunk in [1, 7, 64, 4096] {
+            let (pairs, start) = grid.collect_runs(chunk, |i, j| ids[i] < ids[j] && near(i, j));
+            assert_eq!(pairs, expected);
+            assert_eq!(start.len(), pos.len() + 1);
+            for a in 0..pos.len() {
+                let run = &pairs[start[a] as usize..start[a + 1] as usize];
+                assert!(run.iter().all(|p| p[0] as usize == a));
+            }
+        }
     }
 
     #[test]

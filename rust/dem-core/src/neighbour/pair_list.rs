@@ -9,7 +9,9 @@
 
 use super::CellGrid;
 use crate::math::{Real, Vec3};
-use rayon::prelude::*;
+
+/// Particles per task of the list build.
+const BUILD_CHUNK: usize = 1024;
 
 /// Pairs that may touch (sorted by index pair) and their history.
 #[derive(Clone, Debug, Default)]
@@ -52,16 +54,16 @@ impl PairList {
         self.detached.is_some()
     }
 
-    /// Whether the list must be rebuilt for positions `pos`.
-    pub fn needs_rebuild(&self, pos: &[Vec3]) -> bool {
-        if self.detached.is_some() || self.ref_pos.len() != pos.len() {
-            return true;
-        }
-        let limit = 0.25 * self.skin * self.skin;
-        pos.par_iter()
-            .zip(&self.ref_pos)
-            .with_min_len(crate::forces::PAIR_BLOCK)
-            .any(|(p, r)| (p - r).norm_squared() > limit)
+    /// Whether the list must be rebuilt for `n` particles of which the
+    /// farthest has moved by √`moved` [m] since the build (see
+    /// [`Self::reference`]).
+    pub fn needs_rebuild(&self, n: usize, moved: Real) -> bool {
+        self.detached.is_some() || self.ref_pos.len() != n || moved > 0.25 * self.skin * self.skin
+    }
+
+    /// The positions at the last build [m] (empty when there is none valid).
+    pub fn reference(&self) -> Option<&[Vec3]> {
+        (!self.ref_pos.is_empty()).then_some(self.ref_pos.as_slice())
     }
 
     /// Keep the history by id pairs and drop the list: call before particles
@@ -138,19 +140,16 @@ impl PairList {
         let r_max = radius.iter().copied().fold(0.0, Real::max);
         grid.rebuild(pos, 2.0 * r_max + self.skin);
         let skin = self.skin;
-        let mut pairs = grid.collect_candidate_pairs(|i, j| {
+        // each particle's pairs with the partners of higher id, in index
+        // order: the list sorted by (a, b), so each particle's pairs are
+        // contiguous in memory and the history is carried over by one merge
+        // with the old sorted list
+        let (pairs, run_start) = grid.collect_runs(BUILD_CHUNK, |i, j| {
             let reach = radius[i] + radius[j] + skin;
-            ((pos[i] - pos[j]).norm_squared() < reach * reach).then(|| {
-                let (a, b) = if ids[i] < ids[j] { (i, j) } else { (j, i) };
-                [a as u32, b as u32]
-            })
+            ids[i] < ids[j] && (pos[i] - pos[j]).norm_squared() < reach * reach
         });
-        // sorted by (a, b): each particle's pairs are contiguous in memory, and
-        // the history is carried over by one merge with the old sorted list
-        // (the pairs are distinct, so the order is the same for any threads)
-        pairs.par_sort_unstable_by_key(|&[a, b]| (u64::from(a) << 32) | u64::from(b));
         self.pairs = pairs;
-        self.index_runs(pos.len());
+        self.run_start = run_start;
         self.history.clear();
         match detached {
             Some(old) => {

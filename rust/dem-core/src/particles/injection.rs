@@ -22,6 +22,9 @@ pub enum Origin {
     File { file: String, line: usize },
     /// Particle `index` of the box injector `name`.
     Box { name: String, index: usize },
+    /// Particle `index` of the cloud a run restarts from: its overlaps are the
+    /// contacts it was in when written, not an input error.
+    Restart { index: usize },
 }
 
 impl fmt::Display for Origin {
@@ -29,6 +32,7 @@ impl fmt::Display for Origin {
         match self {
             Origin::File { file, line } => write!(f, "{file}:{line}"),
             Origin::Box { name, index } => write!(f, "injection.{name} particle {index}"),
+            Origin::Restart { index } => write!(f, "restart cloud particle {index}"),
         }
     }
 }
