@@ -551,8 +551,14 @@ impl Scene {
         self.check_initial_overlaps()?;
         self.choose_time_step()?;
         let bin_size = 2.0 * self.particles.max_radius();
-        self.bins = FaceBins::build(&self.walls.faces, bin_size);
         let skin = self.props.solution.skin * 2.0 * self.particles.max_radius();
+        // the farthest a particle's wall candidates are looked for (see
+        // rebuild_pairs): the bin of its centre then lists them all
+        // (a hair more, for the round-off of the same sum in another order)
+        let reach =
+            (self.particles.max_radius() + skin + self.glued.as_ref().map_or(0.0, |g| g.radius()))
+                * (1.0 + 1e-12);
+        self.bins = FaceBins::build_with_margin(&self.walls.faces, bin_size, reach);
         let restored = std::mem::take(&mut self.pairs);
         self.pairs = PairList::new(skin);
         self.pairs

@@ -23,6 +23,17 @@ pub struct CellGrid {
     sorted: Vec<usize>,
     /// Cell of each particle.
     cell_of: Vec<usize>,
+    /// The particles in cell order, as the pair-list build reads them.
+    members: Vec<Member>,
+}
+
+/// What the pair-list build reads of a candidate particle, side by side.
+#[derive(Clone, Copy, Debug, Default)]
+struct Member {
+    pos: Vec3,
+    radius: Real,
+    id: i64,
+    index: u32,
 }
 
 impl CellGrid {
@@ -82,8 +93,10 @@ impl CellGrid {
     fn coords(&self, p: &Vec3) -> [usize; 3] {
         let mut c = [0usize; 3];
         for k in 0..3 {
-            let f = ((p[k] - self.origin[k]) / self.cell_size).floor();
-            c[k] = (f.max(0.0) as usize).min(self.dims[k] - 1);
+            // (the cast truncates, which is the floor here: the grid spans
+            // the particles, and it saturates below zero)
+            let f = (p[k] - self.origin[k]) / self.cell_size;
+            c[k] = (f as usize).min(self.dims[k] - 1);
         }
         c
     }
@@ -104,41 +117,36 @@ impl CellGrid {
         }
     }
 
-    /// The pairs (i, j) in the same or adjacent cells that `keep` turns into
-    /// a listed pair, in threads by layers of cells; each layer's in the
-    /// order of [`CellGrid::for_each_candidate_pair`], layer after layer.
-    pub fn collect_candidate_pairs<T: Send>(
-        &self,
-        keep: impl Fn(usize, usize) -> Option<T> + Sync,
-    ) -> Vec<T> {
-        let layers: Vec<Vec<T>> = (0..self.dims[2])
-            .into_par_iter()
-            .map(|cz| {
-                let mut kept = Vec::new();
-                self.for_each_candidate_pair_from_layer(cz, |i, j| kept.extend(keep(i, j)));
-                kept
-            })
-            .collect();
-        let mut all = Vec::with_capacity(layers.iter().map(Vec::len).sum());
-        for layer in layers {
-            all.extend(layer);
-        }
-        all
-    }
-
-    /// For every particle i in index order, the particles j of its own and
-    /// the 26 adjacent cells that `keep(i, j)` accepts, in increasing j: the
-    /// runs of a pair list sorted by (i, j), with no sort of the whole list.
-    /// `keep` must accept each pair in one orientation only. In threads by
-    /// fixed chunks of `chunk` particles, joined in chunk order, so the list is
-    /// the same for any number of threads. Returns the pairs and the start of
-    /// each particle's run (one more entry than particles).
-    pub fn collect_runs(
-        &self,
+    /// The pair list's runs: for every particle i in index order, the
+    /// particles j of its own and the 26 adjacent cells with a higher id
+    /// whose centres are closer than r_i + r_j + `skin`, in increasing j.
+    /// The list comes out sorted by (i, j), so no sort of the whole list is
+    /// needed. The candidates are read from a copy of the particles in cell
+    /// order (centre, radius, id, index side by side), so each row of cells
+    /// is one contiguous run of memory. In threads by fixed chunks of `chunk`
+    /// particles, joined in chunk order: the same list for any number of
+    /// threads. Returns the pairs and the start of each particle's run (one
+    /// more entry than particles).
+    pub fn pairs_within(
+        &mut self,
         chunk: usize,
-        keep: impl Fn(usize, usize) -> bool + Sync,
+        pos: &[Vec3],
+        radius: &[Real],
+        ids: &[i64],
+        skin: Real,
     ) -> (Vec<[u32; 2]>, Vec<u32>) {
         let n = self.cell_of.len();
+        debug_assert!(pos.len() == n && radius.len() == n && ids.len() == n);
+        let mut members = std::mem::take(&mut self.members);
+        members.clear();
+        members.extend(self.sorted.iter().map(|&j| Member {
+            pos: pos[j],
+            radius: radius[j],
+            id: ids[j],
+            index: j as u32,
+        }));
+        self.members = members;
+        let this = &*self;
         let parts: Vec<(Vec<[u32; 2]>, Vec<u32>)> = (0..n.div_ceil(chunk.max(1)))
             .into_par_iter()
             .map(|c| {
@@ -146,15 +154,26 @@ impl CellGrid {
                 let hi = (lo + chunk).min(n);
                 let mut pairs = Vec::new();
                 let mut run_len = Vec::with_capacity(hi - lo);
+                let mut run: Vec<[u32; 2]> = Vec::new();
                 for i in lo..hi {
-                    let first = pairs.len();
-                    self.for_each_near(self.cell_of[i], |j| {
-                        if keep(i, j) {
-                            pairs.push([i as u32, j as u32]);
+                    let rows = this.near_rows(this.cell_of[i]);
+                    run.resize(rows.iter().map(|r| r.1 - r.0).sum(), [0; 2]);
+                    let (pos_i, reach_i, id_i) = (pos[i], radius[i] + skin, ids[i]);
+                    // every candidate written, the count advanced only for
+                    // those kept: no branch on the test, whose outcome (the
+                    // ids' order, the distance) is a coin toss
+                    let mut kept = 0;
+                    for &(a, b) in &rows {
+                        for m in &this.members[a..b] {
+                            let reach = reach_i + m.radius;
+                            let keep =
+                                (id_i < m.id) & ((pos_i - m.pos).norm_squared() < reach * reach);
+                            run[kept] = [i as u32, m.index];
+                            kept += usize::from(keep);
                         }
-                    });
+                    }
+                    let run = &mut run[..kept];
                     // a handful of pairs: insertion sort by partner
-                    let run = &mut pairs[first..];
                     for k in 1..run.len() {
                         let mut m = k;
                         while m > 0 && run[m - 1][1] > run[m][1] {
@@ -162,7 +181,8 @@ impl CellGrid {
                             m -= 1;
                         }
                     }
-                    run_len.push((pairs.len() - first) as u32);
+                    pairs.extend_from_slice(run);
+                    run_len.push(kept as u32);
                 }
                 (pairs, run_len)
             })
@@ -180,21 +200,24 @@ impl CellGrid {
         (pairs, run_start)
     }
 
-    /// Call `f(j)` for every particle j in cell `home` and its adjacent cells.
+    /// The ranges of `sorted` (and `members`) of the rows of three cells in
+    /// x around cell `home`, nine at most (empty ones where the grid ends):
+    /// the cells of one row are adjacent in the CSR, so a row is one range.
     #[inline]
-    fn for_each_near(&self, home: usize, mut f: impl FnMut(usize)) {
+    fn near_rows(&self, home: usize) -> [(usize, usize); 9] {
         let [nx, ny, nz] = self.dims;
         let (cx, cy, cz) = (home % nx, (home / nx) % ny, home / (nx * ny));
+        let (x0, x1) = (cx.saturating_sub(1), (cx + 2).min(nx));
+        let mut rows = [(0, 0); 9];
+        let mut k = 0;
         for z in cz.saturating_sub(1)..(cz + 2).min(nz) {
             for y in cy.saturating_sub(1)..(cy + 2).min(ny) {
-                // the cells of one row in x are adjacent in the CSR: one run
                 let row = self.cell_index([0, y, z]);
-                let (x0, x1) = (cx.saturating_sub(1), (cx + 2).min(nx));
-                for &j in &self.sorted[self.cell_start[row + x0]..self.cell_start[row + x1]] {
-                    f(j);
-                }
+                rows[k] = (self.cell_start[row + x0], self.cell_start[row + x1]);
+                k += 1;
             }
         }
+        rows
     }
 
     /// The candidate pairs whose first cell is in layer `cz` (every pair of
@@ -307,11 +330,12 @@ mod tests {
                 )
             })
             .collect();
-        let ids: Vec<u64> = (0..500).map(|_| rng.next_u64()).collect();
-        let cutoff = 0.07;
+        let radius: Vec<Real> = (0..500).map(|_| 0.02 + 0.03 * rng.next_unit()).collect();
+        let ids: Vec<i64> = (0..500).map(|_| (rng.next_u64() >> 1) as i64).collect();
+        let skin = 0.01;
         let mut grid = CellGrid::default();
-        grid.rebuild(&pos, cutoff);
-        let near = |i: usize, j: usize| (pos[i] - pos[j]).norm() < cutoff;
+        grid.rebuild(&pos, 2.0 * 0.05 + skin);
+        let near = |i: usize, j: usize| (pos[i] - pos[j]).norm() < radius[i] + radius[j] + skin;
         let mut expected = Vec::new();
         grid.for_each_candidate_pair(|i, j| {
             if near(i, j) {
@@ -322,7 +346,7 @@ mod tests {
         expected.sort_unstable();
         assert!(expected.len() > 500);
         for chunk in [1, 7, 64, 4096] {
-            let (pairs, start) = grid.collect_runs(chunk, |i, j| ids[i] < ids[j] && near(i, j));
+            let (pairs, start) = grid.pairs_within(chunk, &pos, &radius, &ids, skin);
             assert_eq!(pairs, expected);
             assert_eq!(start.len(), pos.len() + 1);
             for a in 0..pos.len() {

@@ -9,9 +9,16 @@
 
 use super::CellGrid;
 use crate::math::{Real, Vec3};
+use rayon::prelude::*;
 
 /// Particles per task of the list build.
 const BUILD_CHUNK: usize = 1024;
+
+/// The order of the list: by first index, then second.
+#[inline]
+fn pair_key(p: &[u32; 2]) -> u64 {
+    (u64::from(p[0]) << 32) | u64::from(p[1])
+}
 
 /// Pairs that may touch (sorted by index pair) and their history.
 #[derive(Clone, Debug, Default)]
@@ -94,7 +101,7 @@ impl PairList {
             .zip(&self.history)
             .map(|(&[a, b], xi)| ([new_index[a as usize], new_index[b as usize]], *xi))
             .collect();
-        renumbered.sort_unstable_by_key(|(p, _)| (u64::from(p[0]) << 32) | u64::from(p[1]));
+        renumbered.sort_unstable_by_key(|(p, _)| pair_key(p));
         self.pairs = renumbered.iter().map(|(p, _)| *p).collect();
         self.history = renumbered.iter().map(|(_, xi)| *xi).collect();
         self.index_runs(order.len());
@@ -139,40 +146,44 @@ impl PairList {
         let old_history = std::mem::take(&mut self.history);
         let r_max = radius.iter().copied().fold(0.0, Real::max);
         grid.rebuild(pos, 2.0 * r_max + self.skin);
-        let skin = self.skin;
         // each particle's pairs with the partners of higher id, in index
         // order: the list sorted by (a, b), so each particle's pairs are
         // contiguous in memory and the history is carried over by one merge
         // with the old sorted list
-        let (pairs, run_start) = grid.collect_runs(BUILD_CHUNK, |i, j| {
-            let reach = radius[i] + radius[j] + skin;
-            ids[i] < ids[j] && (pos[i] - pos[j]).norm_squared() < reach * reach
-        });
+        let (pairs, run_start) = grid.pairs_within(BUILD_CHUNK, pos, radius, ids, self.skin);
         self.pairs = pairs;
         self.run_start = run_start;
+        // in threads by fixed chunks of the new list: the same for any threads
+        let pairs = &self.pairs;
         self.history.clear();
+        self.history.resize(pairs.len(), Vec3::zeros());
+        let chunks = self
+            .history
+            .par_chunks_mut(BUILD_CHUNK)
+            .zip(pairs.par_chunks(BUILD_CHUNK));
         match detached {
-            Some(old) => {
-                self.history.extend(self.pairs.iter().map(|&[a, b]| {
+            Some(old) => chunks.for_each(|(history, new)| {
+                for (xi, &[a, b]) in history.iter_mut().zip(new) {
                     let key = (ids[a as usize], ids[b as usize]);
-                    old.binary_search_by(|x| x.0.cmp(&key))
-                        .map_or(Vec3::zeros(), |k| old[k].1)
-                }));
-            }
-            None => {
-                let mut k = 0;
-                for &pair in &self.pairs {
-                    while k < old_pairs.len() && old_pairs[k] < pair {
+                    if let Ok(k) = old.binary_search_by(|x| x.0.cmp(&key)) {
+                        *xi = old[k].1;
+                    }
+                }
+            }),
+            // one merge of the two sorted lists, each chunk from where its
+            // first pair would be in the old one
+            None => chunks.for_each(|(history, new)| {
+                let mut k = old_pairs.partition_point(|p| pair_key(p) < pair_key(&new[0]));
+                for (xi, pair) in history.iter_mut().zip(new) {
+                    let key = pair_key(pair);
+                    while k < old_pairs.len() && pair_key(&old_pairs[k]) < key {
                         k += 1;
                     }
-                    let xi = if k < old_pairs.len() && old_pairs[k] == pair {
-                        old_history[k]
-                    } else {
-                        Vec3::zeros()
-                    };
-                    self.history.push(xi);
+                    if k < old_pairs.len() && pair_key(&old_pairs[k]) == key {
+                        *xi = old_history[k];
+                    }
                 }
-            }
+            }),
         }
         self.ref_pos.clear();
         self.ref_pos.extend_from_slice(pos);

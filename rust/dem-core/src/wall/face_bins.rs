@@ -2,6 +2,9 @@
 //!
 //! Each face is listed in every bin its bounding box touches, so a sphere
 //! only looks at the faces listed in the bins its own bounding box touches.
+//! Bins built with a margin list each face in every bin its bounding box
+//! grown by the margin touches: then the one bin of a point holds every face
+//! within the margin of it, once ([`FaceBins::at`]).
 
 use super::wall_set::WallFace;
 use crate::math::{Real, Vec3};
@@ -19,19 +22,33 @@ pub struct FaceBins {
     start: Vec<usize>,
     /// Face indices, bin by bin.
     faces: Vec<u32>,
+    /// How far each face's bounding box was grown before binning [m].
+    margin: Real,
 }
 
 impl FaceBins {
     /// Build bins of edge about `bin_size` [m] (grown if the grid would be too large).
     pub fn build(faces: &[WallFace], bin_size: Real) -> Self {
+        Self::build_with_margin(faces, bin_size, 0.0)
+    }
+
+    /// Bins in which each face is listed wherever its bounding box grown by
+    /// `margin` [m] reaches, so that [`Self::at`] a point gives every face
+    /// within `margin` of it.
+    pub fn build_with_margin(faces: &[WallFace], bin_size: Real, margin: Real) -> Self {
         if faces.is_empty() {
             return Self::default();
         }
-        let mut lo = faces[0].bb_min;
-        let mut hi = faces[0].bb_max;
+        let grow = Vec3::repeat(margin);
+        let (bb_min, bb_max) = (
+            |f: &WallFace| f.bb_min - grow,
+            |f: &WallFace| f.bb_max + grow,
+        );
+        let mut lo = bb_min(&faces[0]);
+        let mut hi = bb_max(&faces[0]);
         for f in faces {
-            lo = lo.inf(&f.bb_min);
-            hi = hi.sup(&f.bb_max);
+            lo = lo.inf(&bb_min(f));
+            hi = hi.sup(&bb_max(f));
         }
         let span = hi - lo;
         let max_bins = (8 * faces.len() + 4096) as Real;
@@ -53,11 +70,12 @@ impl FaceBins {
             dims,
             start: vec![0; dims[0] * dims[1] * dims[2] + 1],
             faces: Vec::new(),
+            margin,
         };
         // two passes: count, then fill
         let mut count = vec![0usize; bins.start.len()];
         for f in faces {
-            bins.for_each_bin(&f.bb_min, &f.bb_max, |b| count[b + 1] += 1);
+            bins.for_each_bin(&bb_min(f), &bb_max(f), |b| count[b + 1] += 1);
         }
         bins.start = count;
         for b in 0..bins.start.len() - 1 {
@@ -66,7 +84,7 @@ impl FaceBins {
         let mut fill = bins.start.clone();
         let mut listed = vec![0u32; *bins.start.last().unwrap_or(&0)];
         for (i, f) in faces.iter().enumerate() {
-            bins.for_each_bin(&f.bb_min, &f.bb_max, |b| {
+            bins.for_each_bin(&bb_min(f), &bb_max(f), |b| {
                 listed[fill[b]] = i as u32;
                 fill[b] += 1;
             });
@@ -95,6 +113,27 @@ impl FaceBins {
         }
     }
 
+    /// The faces listed in the bin of point `p`, in increasing order, each
+    /// once: every face within the margin of `p` is there (none outside the
+    /// binned region).
+    pub fn at(&self, p: &Vec3) -> &[u32] {
+        if self.dims[0] == 0 {
+            return &[];
+        }
+        let top = self.origin + Vec3::from(self.dims.map(|d| d as Real)) * self.size;
+        if (0..3).any(|k| !(p[k] >= self.origin[k] && p[k] <= top[k])) {
+            return &[];
+        }
+        let [x, y, z] = self.coords(p);
+        let b = x + self.dims[0] * (y + self.dims[1] * z);
+        &self.faces[self.start[b]..self.start[b + 1]]
+    }
+
+    /// How far each face's bounding box was grown before binning [m].
+    pub fn margin(&self) -> Real {
+        self.margin
+    }
+
     /// Faces whose bins meet the box `[lo, hi]`, each once, into `out` (cleared first).
     pub fn candidates(&self, lo: &Vec3, hi: &Vec3, out: &mut Vec<u32>) {
         self.gather(lo, hi, out);
@@ -104,7 +143,7 @@ impl FaceBins {
 
     /// The same faces, in bin order and as often as they are binned: for a
     /// caller that filters them before removing the repeats.
-    pub fn gather(&self, lo: &Vec3, hi: &Vec3, out: &mut Vec<u32>) {
+    fn gather(&self, lo: &Vec3, hi: &Vec3, out: &mut Vec<u32>) {
         out.clear();
         if self.dims[0] == 0 {
             return;
@@ -156,5 +195,51 @@ mod tests {
         assert!(out.contains(&4) && out.contains(&5) && out.iter().all(|&f| (3..=6).contains(&f)));
         bins.candidates(&Vec3::repeat(50.0), &Vec3::repeat(51.0), &mut out);
         assert!(out.is_empty());
+    }
+
+    /// With a margin, the bin of a point lists every face within the margin
+    /// of it, in order, each once: the same as the box query, for points all
+    /// over and around the strip.
+    #[test]
+    fn the_bin_of_a_point_holds_every_face_within_the_margin() {
+        let faces: Vec<WallFace> = (0..10)
+            .map(|i| {
+                let x = 0.7 * i as Real;
+                let v = [
+                    [x, 0.0, 0.1 * x],
+                    [x, 1.0, 0.0],
+                    [x + 0.7, 1.0, 0.0],
+                    [x + 0.7, 0.0, 0.0],
+                ];
+                WallFace::new(0, v.iter().map(|p| Vec3::new(p[0], p[1], p[2])).collect())
+                    .expect("face")
+            })
+            .collect();
+        let margin = 0.3;
+        let bins = FaceBins::build_with_margin(&faces, 0.25, margin);
+        let mut rng = crate::math::SplitMix64::new(11);
+        let mut listed = 0;
+        for _ in 0..5000 {
+            let p = Vec3::new(
+                -1.0 + 9.0 * rng.next_unit(),
+                -1.0 + 3.0 * rng.next_unit(),
+                -1.0 + 2.0 * rng.next_unit(),
+            );
+            let at = bins.at(&p);
+            assert!(at.windows(2).all(|w| w[0] < w[1]), "{at:?}");
+            for (k, f) in faces.iter().enumerate() {
+                let near =
+                    (0..3).all(|a| p[a] >= f.bb_min[a] - margin && p[a] <= f.bb_max[a] + margin);
+                if near {
+                    assert!(
+                        at.contains(&(k as u32)),
+                        "face {k} within the margin of {p:?}"
+                    );
+                    listed += 1;
+                }
+            }
+        }
+        assert!(listed > 500);
+        assert!(bins.at(&Vec3::repeat(50.0)).is_empty());
     }
 }

@@ -42,11 +42,13 @@ pub fn find_face_interior_contacts(
     face_interior_contacts(walls, scratch, centre, radius, out);
 }
 
-/// Faces whose bins meet the sphere (`centre`, `reach`) and which the sphere
-/// may reach ([`crate::wall::WallFace::reached_by`]), into `out`: the wall candidates of a
-/// particle for as long as it moves less than `reach` minus its radius. On a
-/// finely meshed wall this keeps the few faces under the particle instead of
-/// every face in the bins of its bounding box.
+/// Faces which the sphere (`centre`, `reach`) may reach
+/// ([`crate::wall::WallFace::reached_by`]), in increasing order, into `out`:
+/// the wall candidates of a particle for as long as it moves less than
+/// `reach` minus its radius. `bins` are built with a margin of at least
+/// `reach` ([`FaceBins::build_with_margin`]), so the one bin of the centre
+/// holds them all. On a finely meshed wall this keeps the few faces under
+/// the particle instead of every face in the bins of its bounding box.
 pub fn near_faces(
     walls: &WallSet,
     bins: &FaceBins,
@@ -54,11 +56,19 @@ pub fn near_faces(
     reach: Real,
     out: &mut Vec<u32>,
 ) {
-    let r = Vec3::repeat(reach);
-    bins.gather(&(centre - r), &(centre + r), out);
-    out.retain(|&fi| walls.faces[fi as usize].reached_by(centre, reach));
-    out.sort_unstable();
-    out.dedup();
+    out.clear();
+    if reach <= bins.margin() {
+        out.extend(
+            bins.at(centre)
+                .iter()
+                .filter(|&&fi| walls.faces[fi as usize].reached_by(centre, reach)),
+        );
+    } else {
+        // (bins without the margin: every bin the sphere's box meets)
+        let r = Vec3::repeat(reach);
+        bins.candidates(&(centre - r), &(centre + r), out);
+        out.retain(|&fi| walls.faces[fi as usize].reached_by(centre, reach));
+    }
 }
 
 /// Contacts of the sphere (`centre`, `radius`) with the listed wall `faces`,
