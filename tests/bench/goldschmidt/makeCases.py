@@ -14,6 +14,8 @@ import shutil
 import sys
 
 work, interval = sys.argv[1], float(sys.argv[2])
+# DEM threads of our solver (DPMFoam has one): THREADS=2 for the 2-core runs
+threads = int(os.environ.get("THREADS", "1"))
 small = len(sys.argv) > 3 and sys.argv[3] == "small"
 dpm = os.path.join(work, "DPMFoam")
 ours = os.path.join(work, "rigidDemFoam")
@@ -154,6 +156,7 @@ solution
 {
     timeStepFraction 0.1;   // t_c/10, the stability bound; DPMFoam resolves a contact in 12 steps
     impactSpeed     1;
+    threads         %d;     // DEM threads (the gas solve and tracking have one)
 }
 
 particles
@@ -201,5 +204,5 @@ injection
         file        goldschmidtPositions;
     }
 }
-""")
+""" % threads)
 print("cases in %s" % work)
