@@ -8,7 +8,7 @@
 use crate::contact::{effective, rolling, ContactKinematics, ContactLaw};
 use crate::math::{Real, Vec3};
 use crate::neighbour::PairList;
-use crate::particles::store::{WallHistory, MAX_WALL_CONTACTS};
+use crate::particles::store::MAX_WALL_CONTACTS;
 use crate::particles::ParticleStore;
 use crate::wall::{WallContact, WallMotion};
 use rayon::prelude::*;
@@ -307,27 +307,38 @@ pub fn pair_forces<L: ContactLaw + ?Sized>(
     totals
 }
 
-/// One particle's wall contacts of the last step, for the per-patch loads.
+/// One wall contact of the last step, for the per-patch loads and the
+/// particle's wall history.
 #[derive(Clone, Copy, Debug, Default)]
-pub struct WallOutput {
-    /// Contacts in use.
-    pub len: u8,
-    /// Patch of each contact.
-    pub patch: [u32; MAX_WALL_CONTACTS],
+pub struct WallContactOutput {
+    /// Index of the particle.
+    pub particle: u32,
+    /// Patch of the wall.
+    pub patch: u32,
     /// Force on the particle [N].
-    pub force: [Vec3; MAX_WALL_CONTACTS],
+    pub force: Vec3,
     /// Contact point [m].
-    pub point: [Vec3; MAX_WALL_CONTACTS],
-    /// Largest overlap over the diameter [-].
+    pub point: Vec3,
+    /// Normal from the wall to the particle.
+    normal: Vec3,
+    /// Tangential spring after this step [m].
+    xi: Vec3,
+    /// Overlap over the diameter [-].
     pub overlap_fraction: Real,
-    /// Elastic energy in the contacts [J].
+    /// Elastic energy in the contact [J] (zero unless asked for).
     pub energy: Real,
-    /// Sum of the wall forces on the particle [N].
-    force_total: Vec3,
-    /// Sum of their torques [N m].
-    torque_total: Vec3,
-    /// The particle's wall-contact springs after this step.
-    history: WallHistory,
+}
+
+/// What the wall pass gives the particles near walls: for each of them the
+/// sum of its wall forces and torques (most have none: a particle is listed
+/// while within a skin of a wall), and every contact, in particle order.
+#[derive(Clone, Debug, Default)]
+pub struct WallOutput {
+    /// Sums of force [N] and torque [N m], and the count of contacts, for
+    /// each entry of [`WallCandidates::active`].
+    sums: Vec<(Vec3, Vec3, u8)>,
+    /// The contacts.
+    pub contacts: Vec<WallContactOutput>,
 }
 
 /// The particles near a wall and their wall faces, listed when the pair list
@@ -353,8 +364,7 @@ impl WallCandidates {
 /// the listed faces, into the vector (RIGID, or face interiors only).
 pub type WallDetector<'a> = &'a (dyn Fn(&[u32], &Vec3, Real, &mut Vec<WallContact>) + Sync);
 
-/// Wall forces added onto the particles near walls; records in `out` (one per
-/// entry of `candidates.active`).
+/// Wall forces added onto the particles near walls; the contacts in `out`.
 #[allow(clippy::too_many_arguments)]
 pub fn wall_forces<L: ContactLaw + ?Sized>(
     p: &mut ParticleStore,
@@ -365,18 +375,24 @@ pub fn wall_forces<L: ContactLaw + ?Sized>(
     dt: Real,
     with_energy: bool,
     rolling_friction: Real,
-    out: &mut Vec<WallOutput>,
+    out: &mut WallOutput,
 ) {
-    out.resize(candidates.active.len(), WallOutput::default());
-    {
-        let store = &*p;
-        candidates
-            .active
-            .par_iter()
-            .zip(out.par_iter_mut())
-            .enumerate()
-            .with_min_len(WALL_TASK)
-            .for_each_init(Vec::new, |contacts, (k, (&i, o))| {
+    out.sums.clear();
+    out.sums
+        .resize(candidates.active.len(), (Vec3::zeros(), Vec3::zeros(), 0));
+    // in tasks of fixed chunks of the active particles, each with its own
+    // list of contacts, joined in order: the same for any number of threads
+    let store = &*p;
+    let parts: Vec<Vec<WallContactOutput>> = candidates
+        .active
+        .par_chunks(WALL_TASK)
+        .zip(out.sums.par_chunks_mut(WALL_TASK))
+        .enumerate()
+        .map(|(chunk, (active, sums))| {
+            let mut found = Vec::new();
+            let mut contacts = Vec::new();
+            for (a, (&i, sum)) in active.iter().zip(sums).enumerate() {
+                let k = chunk * WALL_TASK + a;
                 let i = i as usize;
                 let (pos, vel, omega, radius, mass, inertia) = (
                     &store.pos,
@@ -386,14 +402,11 @@ pub fn wall_forces<L: ContactLaw + ?Sized>(
                     &store.mass,
                     &store.inertia,
                 );
-                detect(candidates.of(k), &pos[i], radius[i], contacts);
+                detect(candidates.of(k), &pos[i], radius[i], &mut contacts);
+                if contacts.is_empty() {
+                    continue;
+                }
                 let old = &store.wall_history[i];
-                o.len = 0;
-                o.overlap_fraction = 0.0;
-                o.energy = 0.0;
-                o.force_total = Vec3::zeros();
-                o.torque_total = Vec3::zeros();
-                o.history.len = 0;
                 let mut taken = [false; MAX_WALL_CONTACTS];
                 for c in contacts.iter().take(MAX_WALL_CONTACTS) {
                     // the spring of the old contact whose normal is closest (within ~35°)
@@ -428,10 +441,10 @@ pub fn wall_forces<L: ContactLaw + ?Sized>(
                         m_eff: mass[i],
                     };
                     let fw = law.force(&kin, &mut xi, dt);
-                    o.force_total += fw;
-                    o.torque_total += (-c.normal * radius[i]).cross(&fw);
+                    sum.0 += fw;
+                    sum.1 += (-c.normal * radius[i]).cross(&fw);
                     if rolling_friction > 0.0 {
-                        o.torque_total += rolling::torque(
+                        sum.1 += rolling::torque(
                             rolling_friction,
                             radius[i],
                             fw.dot(&c.normal),
@@ -441,31 +454,47 @@ pub fn wall_forces<L: ContactLaw + ?Sized>(
                             dt,
                         );
                     }
-                    let h = o.history.len as usize;
-                    o.history.normal[h] = c.normal;
-                    o.history.xi[h] = xi;
-                    o.history.len += 1;
-                    let m = o.len as usize;
-                    o.patch[m] = c.patch as u32;
-                    o.force[m] = fw;
-                    o.point[m] = c.point;
-                    o.len += 1;
-                    o.overlap_fraction = o.overlap_fraction.max(c.overlap / (2.0 * radius[i]));
-                    if with_energy {
-                        o.energy += law.elastic_energy(&kin, &xi);
-                    }
+                    sum.2 += 1;
+                    found.push(WallContactOutput {
+                        particle: i as u32,
+                        patch: c.patch as u32,
+                        force: fw,
+                        point: c.point,
+                        normal: c.normal,
+                        xi,
+                        overlap_fraction: c.overlap / (2.0 * radius[i]),
+                        energy: if with_energy {
+                            law.elastic_energy(&kin, &xi)
+                        } else {
+                            0.0
+                        },
+                    });
                 }
-            });
+            }
+            found
+        })
+        .collect();
+    out.contacts.clear();
+    for part in parts {
+        out.contacts.extend_from_slice(&part);
     }
-    for (&i, o) in candidates.active.iter().zip(out.iter()) {
+    // the springs of the particles that touch a wall now replace the old;
+    // the others near a wall have none left
+    for (&i, sum) in candidates.active.iter().zip(&out.sums) {
         let i = i as usize;
-        p.force[i] += o.force_total;
-        p.torque[i] += o.torque_total;
-        // only the springs in use: the arrays are mostly empty
-        let (new, h) = (&o.history, &mut p.wall_history[i]);
-        let len = new.len as usize;
-        h.len = new.len;
-        h.normal[..len].copy_from_slice(&new.normal[..len]);
-        h.xi[..len].copy_from_slice(&new.xi[..len]);
+        if sum.2 > 0 {
+            p.force[i] += sum.0;
+            p.torque[i] += sum.1;
+        }
+        if p.wall_history[i].len != 0 {
+            p.wall_history[i].len = 0;
+        }
+    }
+    for c in &out.contacts {
+        let h = &mut p.wall_history[c.particle as usize];
+        let m = h.len as usize;
+        h.normal[m] = c.normal;
+        h.xi[m] = c.xi;
+        h.len += 1;
     }
 }

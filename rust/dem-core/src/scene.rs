@@ -198,7 +198,7 @@ pub struct Scene {
     /// Pair forces owed across blocks, per block (scratch of the pair pass).
     pair_deferred: Vec<Vec<DeferredForce>>,
     /// Wall contacts of each particle in the current step.
-    wall_out: Vec<WallOutput>,
+    wall_out: WallOutput,
     /// Wall faces near each particle, listed with the pair list.
     wall_candidates: WallCandidates,
     /// Threads of the force and integration passes.
@@ -410,7 +410,7 @@ impl Scene {
             grid: CellGrid::default(),
             pairs: PairList::default(),
             pair_deferred: Vec::new(),
-            wall_out: Vec::new(),
+            wall_out: WallOutput::default(),
             wall_candidates: WallCandidates::default(),
             pool: Arc::new(pool),
             gravity: Vec3::zeros(),
@@ -807,21 +807,18 @@ impl Scene {
             stats.mean_pair_overlap_fraction = totals.overlap_sum / totals.contacts as Real;
         }
         self.patch_now.iter_mut().for_each(|x| *x = 0.0);
-        for o in &self.wall_out {
-            for m in 0..o.len as usize {
-                let load =
-                    &mut self.patch_now[6 * o.patch[m] as usize..6 * o.patch[m] as usize + 6];
-                let f_wall = -o.force[m];
-                let moment = o.point[m].cross(&f_wall);
-                for a in 0..3 {
-                    load[a] += f_wall[a];
-                    load[3 + a] += moment[a];
-                }
+        for c in &self.wall_out.contacts {
+            let load = &mut self.patch_now[6 * c.patch as usize..6 * c.patch as usize + 6];
+            let f_wall = -c.force;
+            let moment = c.point.cross(&f_wall);
+            for a in 0..3 {
+                load[a] += f_wall[a];
+                load[3 + a] += moment[a];
             }
-            stats.wall_contacts += o.len as usize;
-            stats.elastic_energy += o.energy;
-            stats.max_overlap_fraction = stats.max_overlap_fraction.max(o.overlap_fraction);
+            stats.elastic_energy += c.energy;
+            stats.max_overlap_fraction = stats.max_overlap_fraction.max(c.overlap_fraction);
         }
+        stats.wall_contacts = self.wall_out.contacts.len();
         self.stats = stats;
         self.times.integrate += wall_done.elapsed();
     }

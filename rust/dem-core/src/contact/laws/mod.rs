@@ -79,7 +79,7 @@ pub trait ContactLaw: Send + Sync + std::fmt::Debug {
         dt: Real,
         with_energy: bool,
         rolling_friction: Real,
-        out: &mut Vec<WallOutput>,
+        out: &mut WallOutput,
     ) {
         forces::wall_forces(
             p,
