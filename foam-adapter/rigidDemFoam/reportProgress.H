@@ -9,20 +9,27 @@
     const scalar dTime = runTime.value() - paceTime;
     if (dTime > 0)
     {
-        const scalar now = dClock/dTime;
-        pace = pace < 0 ? now : pace + (now - pace)*min(1.0, dClock/60.0);
+        // the first step carries the solvers' set-up: the pace starts after it
+        if (paceTime > startTime)
+        {
+            const scalar now = dClock/dTime;
+            pace = pace < 0 ? now : pace + (now - pace)*min(1.0, dClock/60.0);
+        }
         paceClock = clock;
         paceTime = runTime.value();
     }
     const scalar eta = pace > 0 ? pace*left : 0;
     const label etaS = label(eta + 0.5);
 
-    char etaText[32];
-    std::snprintf
-    (
-        etaText, sizeof(etaText), "%d:%02d:%02d",
-        int(etaS/3600), int((etaS/60) % 60), int(etaS % 60)
-    );
+    char etaText[32] = "-:--:--";
+    if (pace > 0)
+    {
+        std::snprintf
+        (
+            etaText, sizeof(etaText), "%d:%02d:%02d",
+            int(etaS/3600), int((etaS/60) % 60), int(etaS % 60)
+        );
+    }
 
     Info<< "Time = " << runTime.timeName()
         << "  particles " << engine.size()

@@ -187,6 +187,59 @@ mod tests {
         );
     }
 
+    /// The wall candidates from the one bin of the centre (bins with a
+    /// margin) and from every bin the sphere's box meets (bins without) both
+    /// hold every face within reach (exact distance to its triangles), and
+    /// only faces the reach test keeps. (They may differ in faces beyond
+    /// reach that the conservative test keeps: the box misses some.)
+    #[test]
+    fn near_faces_from_one_bin_or_from_the_box_hold_all_within_reach() {
+        let mut w = floor(6);
+        // a slanted wall across the floor, so that faces meet at an angle
+        let side = [0.0, 0.0, 0.0, 0.0, 6.0, 0.0, 1.0, 6.0, 2.0, 1.0, 0.0, 2.0];
+        w.add_patch("side", &side, &[0, 4], &[0, 1, 2, 3])
+            .expect("valid");
+        let margin = 0.8;
+        let with_margin = FaceBins::build_with_margin(&w.faces, 0.5, margin);
+        let plain = FaceBins::build(&w.faces, 0.5);
+        let mut rng = SplitMix64::new(23);
+        let (mut a, mut b, mut listed) = (Vec::new(), Vec::new(), 0);
+        for _ in 0..3000 {
+            let c = Vec3::new(
+                -1.0 + 8.0 * rng.next_unit(),
+                -1.0 + 8.0 * rng.next_unit(),
+                -1.0 + 3.0 * rng.next_unit(),
+            );
+            let reach = margin * rng.next_unit();
+            near_faces(&w, &with_margin, &c, reach, &mut a);
+            near_faces(&w, &plain, &c, reach, &mut b);
+            for found in [&a, &b] {
+                assert!(found.windows(2).all(|p| p[0] < p[1]), "{found:?}");
+                assert!(found
+                    .iter()
+                    .all(|&k| w.faces[k as usize].reached_by(&c, reach)));
+            }
+            for (k, f) in w.faces.iter().enumerate() {
+                let d = f
+                    .triangles()
+                    .map(|[p, q, r]| (c - closest_point_on_triangle(&c, &p, &q, &r).0).norm())
+                    .fold(Real::INFINITY, Real::min);
+                if d < reach {
+                    assert!(
+                        a.contains(&(k as u32)),
+                        "face {k} at {d} < {reach} from {c:?}"
+                    );
+                    assert!(
+                        b.contains(&(k as u32)),
+                        "face {k} at {d} < {reach} from {c:?}"
+                    );
+                    listed += 1;
+                }
+            }
+        }
+        assert!(listed > 300, "{listed}");
+    }
+
     /// A floor z = 0 of `n` x `n` unit quads (domain above, so normals point -z).
     fn floor(n: usize) -> WallSet {
         let mut pts = Vec::new();
