@@ -329,14 +329,24 @@ pub struct WallContactOutput {
     pub energy: Real,
 }
 
+/// The wall forces on one particle near a wall, summed.
+#[derive(Clone, Copy, Debug, Default)]
+struct WallSum {
+    /// Force [N].
+    force: Vec3,
+    /// Torque [N m].
+    torque: Vec3,
+    /// Whether the particle touches a wall at all.
+    touching: bool,
+}
+
 /// What the wall pass gives the particles near walls: for each of them the
 /// sum of its wall forces and torques (most have none: a particle is listed
 /// while within a skin of a wall), and every contact, in particle order.
 #[derive(Clone, Debug, Default)]
 pub struct WallOutput {
-    /// Sums of force [N] and torque [N m], and the count of contacts, for
-    /// each entry of [`WallCandidates::active`].
-    sums: Vec<(Vec3, Vec3, u8)>,
+    /// One for each entry of [`WallCandidates::active`].
+    sums: Vec<WallSum>,
     /// The contacts.
     pub contacts: Vec<WallContactOutput>,
 }
@@ -378,8 +388,7 @@ pub fn wall_forces<L: ContactLaw + ?Sized>(
     out: &mut WallOutput,
 ) {
     out.sums.clear();
-    out.sums
-        .resize(candidates.active.len(), (Vec3::zeros(), Vec3::zeros(), 0));
+    out.sums.resize(candidates.active.len(), WallSum::default());
     // in tasks of fixed chunks of the active particles, each with its own
     // list of contacts, joined in order: the same for any number of threads
     let store = &*p;
@@ -391,17 +400,17 @@ pub fn wall_forces<L: ContactLaw + ?Sized>(
         .map(|(chunk, (active, sums))| {
             let mut found = Vec::new();
             let mut contacts = Vec::new();
+            let (pos, vel, omega, radius, mass, inertia) = (
+                &store.pos,
+                &store.vel,
+                &store.omega,
+                &store.radius,
+                &store.mass,
+                &store.inertia,
+            );
             for (a, (&i, sum)) in active.iter().zip(sums).enumerate() {
                 let k = chunk * WALL_TASK + a;
                 let i = i as usize;
-                let (pos, vel, omega, radius, mass, inertia) = (
-                    &store.pos,
-                    &store.vel,
-                    &store.omega,
-                    &store.radius,
-                    &store.mass,
-                    &store.inertia,
-                );
                 detect(candidates.of(k), &pos[i], radius[i], &mut contacts);
                 if contacts.is_empty() {
                     continue;
@@ -441,10 +450,10 @@ pub fn wall_forces<L: ContactLaw + ?Sized>(
                         m_eff: mass[i],
                     };
                     let fw = law.force(&kin, &mut xi, dt);
-                    sum.0 += fw;
-                    sum.1 += (-c.normal * radius[i]).cross(&fw);
+                    sum.force += fw;
+                    sum.torque += (-c.normal * radius[i]).cross(&fw);
                     if rolling_friction > 0.0 {
-                        sum.1 += rolling::torque(
+                        sum.torque += rolling::torque(
                             rolling_friction,
                             radius[i],
                             fw.dot(&c.normal),
@@ -454,7 +463,7 @@ pub fn wall_forces<L: ContactLaw + ?Sized>(
                             dt,
                         );
                     }
-                    sum.2 += 1;
+                    sum.touching = true;
                     found.push(WallContactOutput {
                         particle: i as u32,
                         patch: c.patch as u32,
@@ -482,9 +491,9 @@ pub fn wall_forces<L: ContactLaw + ?Sized>(
     // the others near a wall have none left
     for (&i, sum) in candidates.active.iter().zip(&out.sums) {
         let i = i as usize;
-        if sum.2 > 0 {
-            p.force[i] += sum.0;
-            p.torque[i] += sum.1;
+        if sum.touching {
+            p.force[i] += sum.force;
+            p.torque[i] += sum.torque;
         }
         if p.wall_history[i].len != 0 {
             p.wall_history[i].len = 0;

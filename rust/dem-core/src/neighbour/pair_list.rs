@@ -68,7 +68,7 @@ impl PairList {
         self.detached.is_some() || self.ref_pos.len() != n || moved > 0.25 * self.skin * self.skin
     }
 
-    /// The positions at the last build [m] (empty when there is none valid).
+    /// The positions at the last build [m] (`None` before a valid build).
     pub fn reference(&self) -> Option<&[Vec3]> {
         (!self.ref_pos.is_empty()).then_some(self.ref_pos.as_slice())
     }

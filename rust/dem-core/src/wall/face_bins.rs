@@ -120,7 +120,7 @@ impl FaceBins {
         if self.dims[0] == 0 {
             return &[];
         }
-        let top = self.origin + Vec3::from(self.dims.map(|d| d as Real)) * self.size;
+        let top = self.top();
         if (0..3).any(|k| !(p[k] >= self.origin[k] && p[k] <= top[k])) {
             return &[];
         }
@@ -136,26 +136,25 @@ impl FaceBins {
 
     /// Faces whose bins meet the box `[lo, hi]`, each once, into `out` (cleared first).
     pub fn candidates(&self, lo: &Vec3, hi: &Vec3, out: &mut Vec<u32>) {
-        self.gather(lo, hi, out);
-        out.sort_unstable();
-        out.dedup();
-    }
-
-    /// The same faces, in bin order and as often as they are binned: for a
-    /// caller that filters them before removing the repeats.
-    fn gather(&self, lo: &Vec3, hi: &Vec3, out: &mut Vec<u32>) {
         out.clear();
         if self.dims[0] == 0 {
             return;
         }
         // a box entirely outside the binned region touches no face
-        let top = self.origin + Vec3::from(self.dims.map(|d| d as Real)) * self.size;
+        let top = self.top();
         if (0..3).any(|k| hi[k] < self.origin[k] || lo[k] > top[k]) {
             return;
         }
         self.for_each_bin(lo, hi, |b| {
             out.extend_from_slice(&self.faces[self.start[b]..self.start[b + 1]])
         });
+        out.sort_unstable();
+        out.dedup();
+    }
+
+    /// Upper corner of the binned region [m].
+    fn top(&self) -> Vec3 {
+        self.origin + Vec3::from(self.dims.map(|d| d as Real)) * self.size
     }
 }
 
