@@ -362,17 +362,32 @@ pub struct WallCandidates {
     pub start: Vec<u32>,
     /// Face indices.
     pub faces: Vec<u32>,
+    /// Per active particle: whether it can touch only the interior of its
+    /// one face until the next build ([`crate::wall::RigidSurface::interior_only`]).
+    pub interior_only: Vec<bool>,
+}
+
+/// The faces near one particle, as listed at the last build.
+#[derive(Clone, Copy, Debug)]
+pub struct NearFaces<'a> {
+    /// Face indices.
+    pub faces: &'a [u32],
+    /// Only the interior of the one face can be touched.
+    pub interior_only: bool,
 }
 
 impl WallCandidates {
-    fn of(&self, k: usize) -> &[u32] {
-        &self.faces[self.start[k] as usize..self.start[k + 1] as usize]
+    fn of(&self, k: usize) -> NearFaces<'_> {
+        NearFaces {
+            faces: &self.faces[self.start[k] as usize..self.start[k + 1] as usize],
+            interior_only: self.interior_only[k],
+        }
     }
 }
 
 /// A wall contact detector: the contacts of a sphere (centre, radius) with
-/// the listed faces, into the vector (RIGID, or face interiors only).
-pub type WallDetector<'a> = &'a (dyn Fn(&[u32], &Vec3, Real, &mut Vec<WallContact>) + Sync);
+/// the faces near it, into the vector (RIGID, or face interiors only).
+pub type WallDetector<'a> = &'a (dyn Fn(NearFaces<'_>, &Vec3, Real, &mut Vec<WallContact>) + Sync);
 
 /// Wall forces added onto the particles near walls; the contacts in `out`.
 #[allow(clippy::too_many_arguments)]

@@ -9,7 +9,7 @@
 use crate::config::{ConfigError, ConfigErrorKind, DemProperties, DictSource, Injector};
 use crate::contact::{effective, rolling, select_contact_law, ContactLaw, ContactSide};
 use crate::coupling::{self, GasCoupling, GasMomentum, GasProperties};
-use crate::forces::{DeferredForce, WallCandidates, WallOutput};
+use crate::forces::{DeferredForce, NearFaces, WallCandidates, WallOutput};
 use crate::integrate;
 use crate::math::{Real, Vec3};
 use crate::neighbour::{CellGrid, PairList};
@@ -84,21 +84,24 @@ const WALL_METHODS: &[(&str, WallMethod)] = &[
     ("rigid", WallMethod::Rigid),
 ];
 
-/// Contacts of a sphere with the listed wall faces: RIGID when its surface
+/// Contacts of a sphere with the wall faces near it: RIGID when its surface
 /// is given, glued spheres when they are, face interiors otherwise.
 fn detect_wall_contacts(
     walls: &WallSet,
     rigid: Option<&RigidSurface>,
     glued: Option<&GluedSpheres>,
-    faces: &[u32],
+    near: NearFaces<'_>,
     centre: &Vec3,
     radius: Real,
     out: &mut Vec<WallContact>,
 ) {
     match (rigid, glued) {
-        (Some(surface), _) => surface.contacts(walls, faces, centre, radius, out),
+        (Some(surface), _) if near.interior_only => {
+            surface.interior_contact(walls, near.faces[0], centre, radius, out)
+        }
+        (Some(surface), _) => surface.contacts(walls, near.faces, centre, radius, out),
         (None, Some(g)) => g.contacts(centre, radius, out),
-        (None, None) => face_interior_contacts(walls, faces, centre, radius, out),
+        (None, None) => face_interior_contacts(walls, near.faces, centre, radius, out),
     }
 }
 
@@ -609,7 +612,10 @@ impl Scene {
                 &self.walls,
                 self.rigid.as_ref(),
                 self.glued.as_ref(),
-                &scratch,
+                NearFaces {
+                    faces: &scratch,
+                    interior_only: false,
+                },
                 &p.pos[i],
                 p.radius[i],
                 &mut contacts,
@@ -777,8 +783,8 @@ impl Scene {
         let pair_done = Instant::now();
         self.times.pair += pair_done - start;
         let (walls, rigid, glued) = (&self.walls, self.rigid.as_ref(), self.glued.as_ref());
-        let detect = |faces: &[u32], c: &Vec3, r: Real, out: &mut Vec<WallContact>| {
-            detect_wall_contacts(walls, rigid, glued, faces, c, r, out)
+        let detect = |near: NearFaces<'_>, c: &Vec3, r: Real, out: &mut Vec<WallContact>| {
+            detect_wall_contacts(walls, rigid, glued, near, c, r, out)
         };
         self.wall_law.wall_pass(
             p,
@@ -840,7 +846,9 @@ impl Scene {
         // glued spheres stand out of the faces by their radius
         let skin = self.pairs.skin() + self.glued.as_ref().map_or(0.0, |g| g.radius());
         // in threads by fixed chunks of particles, joined in chunk order
-        let (walls, bins, rigid) = (&self.walls, &self.bins, self.rigid.is_some());
+        let (walls, bins, rigid) = (&self.walls, &self.bins, self.rigid.as_ref());
+        // how far a centre moves before the next build
+        let travel = 0.5 * self.pairs.skin();
         let (pos, radius) = (&p.pos, &p.radius);
         let chunks: Vec<WallCandidates> = (0..p.len().div_ceil(CANDIDATE_CHUNK))
             .into_par_iter()
@@ -853,10 +861,12 @@ impl Scene {
                     if near.is_empty() {
                         continue;
                     }
-                    if rigid {
+                    let interior_only = rigid.is_some_and(|surface| {
                         nearest_face_first(walls, &pos[i], &mut near);
-                    }
+                        surface.interior_only(walls, &near, &pos[i], travel)
+                    });
                     part.active.push(i as u32);
+                    part.interior_only.push(interior_only);
                     part.faces.extend_from_slice(&near);
                     part.start.push(part.faces.len() as u32);
                 }
@@ -867,12 +877,14 @@ impl Scene {
         c.active.clear();
         c.start.clear();
         c.faces.clear();
+        c.interior_only.clear();
         c.start.push(0);
         for part in chunks {
             let offset = c.faces.len() as u32;
             c.active.extend_from_slice(&part.active);
             c.start.extend(part.start.iter().map(|s| s + offset));
             c.faces.extend_from_slice(&part.faces);
+            c.interior_only.extend_from_slice(&part.interior_only);
         }
         // no wall within reach: no wall contact to remember
         let mut active = c.active.iter().peekable();

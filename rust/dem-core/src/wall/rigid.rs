@@ -281,6 +281,16 @@ impl RigidSurface {
         let Some(&first) = faces.first() else {
             return;
         };
+        if faces.len() == 1 {
+            // no other face to clear, and one face's contacts are in order:
+            // most particles near a coarsely meshed wall
+            if self.flat_convex[first as usize] {
+                self.polygon_contact(walls, first, centre, radius, out);
+            } else {
+                self.fan_contacts(walls, first, centre, radius, out);
+            }
+            return;
+        }
         let cleared = if self.plane_clears_others(walls, first, centre, radius) {
             self.plane[first as usize]
         } else {
@@ -520,20 +530,91 @@ impl RigidSurface {
             };
             (q, minimum)
         };
+        if minimum {
+            Self::push_point_contact(face, fi, centre, &point, radius, out);
+        }
+    }
+
+    /// The contact of the sphere with face `fi` at its nearest point `point`
+    /// (a minimum of the distance), when the sphere reaches it.
+    fn push_point_contact(
+        face: &WallFace,
+        fi: u32,
+        centre: &Vec3,
+        point: &Vec3,
+        radius: Real,
+        out: &mut Vec<WallContact>,
+    ) {
         let gap = centre - point;
         let dist2 = gap.norm_squared();
-        if !minimum || dist2 >= radius * radius || dist2 == 0.0 {
+        if dist2 >= radius * radius || dist2 == 0.0 {
             return;
         }
         let dist = dist2.sqrt();
         let contact = WallContact {
             face: fi,
             patch: face.patch,
-            point,
+            point: *point,
             normal: gap / dist,
             overlap: radius - dist,
         };
         Self::push_unique(out, contact, radius);
+    }
+
+    /// Whether the sphere centred near `centre` can touch the listed `faces`
+    /// only in the interior of the one face listed, for as long as the centre
+    /// moves less than `travel`: one flat convex face, and the centre's foot
+    /// point on its plane more than `travel` inside every edge (the foot
+    /// point moves no more than the centre). [`Self::interior_contact`] then
+    /// gives its contacts. Checked once per list build; most particles near
+    /// a coarsely meshed wall qualify.
+    pub fn interior_only(
+        &self,
+        walls: &WallSet,
+        faces: &[u32],
+        centre: &Vec3,
+        travel: Real,
+    ) -> bool {
+        let &[fi] = faces else {
+            return false;
+        };
+        if !self.flat_convex[fi as usize] {
+            return false;
+        }
+        let face = &walls.faces[fi as usize];
+        let n_out = face.normal;
+        let foot = centre - n_out * (centre - face.centre).dot(&n_out);
+        let v = &face.vertices;
+        let m = v.len();
+        let margin = travel * (1.0 + 1e-9) + 1e-12 * face.circumradius;
+        (0..m).all(|k| {
+            let e = v[if k + 1 == m { 0 } else { k + 1 }] - v[k];
+            // e × (q − v_k) · n = |e| times the distance of q inside edge k
+            let inside = e.cross(&(foot - v[k])).dot(&n_out);
+            inside > 0.0 && inside * inside > margin * margin * e.norm_squared()
+        })
+    }
+
+    /// The contacts of a sphere with face `fi` when
+    /// [`Self::interior_only`] holds: the same as [`Self::contacts`] gives,
+    /// without the edge tests.
+    pub fn interior_contact(
+        &self,
+        walls: &WallSet,
+        fi: u32,
+        centre: &Vec3,
+        radius: Real,
+        out: &mut Vec<WallContact>,
+    ) {
+        out.clear();
+        let face = &walls.faces[fi as usize];
+        let n_out = face.normal;
+        let signed = (centre - face.centre).dot(&n_out);
+        if signed > 0.0 || -signed >= radius {
+            return;
+        }
+        let on_plane = centre - n_out * signed;
+        Self::push_point_contact(face, fi, centre, &on_plane, radius, out);
     }
 
     /// Contacts with the triangle fan of polygon `fi`.
@@ -706,6 +787,73 @@ mod tests {
             compared += a.len();
         }
         assert!(compared > 1000);
+    }
+
+    /// A sphere whose one listed face passes `interior_only` at the list
+    /// build gets, wherever its centre moves within `travel`, exactly the
+    /// contacts of the full detection (bitwise) and of the triangle fans of
+    /// every face (the reference path); near edges, corners, the groove and
+    /// the drop the test refuses, and the full detection is used.
+    #[test]
+    fn interior_only_contacts_hold_while_the_centre_moves_less_than_travel() {
+        let w = mixed_plane_wall_and_drop();
+        let s = RigidSurface::build(&w);
+        let all = all_faces(&w);
+        let (radius, skin) = (0.05, 0.04);
+        let travel = 0.5 * skin;
+        let (mut fast, mut full, mut reference) = (Vec::new(), Vec::new(), Vec::new());
+        let mut rng = crate::math::SplitMix64::new(23);
+        let (mut qualified, mut refused, mut touching) = (0, 0, 0);
+        for _ in 0..40_000 {
+            let c = Vec3::new(
+                2.2 * rng.next_unit() - 0.1,
+                2.2 * rng.next_unit() - 0.1,
+                0.12 * rng.next_unit() - 0.02,
+            );
+            // the faces listed at a build: those within radius + skin
+            let near: Vec<u32> = all
+                .iter()
+                .copied()
+                .filter(|&f| w.faces[f as usize].reached_by(&c, radius + skin))
+                .collect();
+            if near.is_empty() {
+                continue;
+            }
+            if !s.interior_only(&w, &near, &c, travel) {
+                refused += 1;
+                continue;
+            }
+            qualified += 1;
+            for _ in 0..4 {
+                // a displacement shorter than travel, in any direction
+                let d = Vec3::new(
+                    rng.next_unit() - 0.5,
+                    rng.next_unit() - 0.5,
+                    rng.next_unit() - 0.5,
+                );
+                let moved = c + d * (travel * rng.next_unit() / d.norm());
+                s.interior_contact(&w, near[0], &moved, radius, &mut fast);
+                s.contacts(&w, &near, &moved, radius, &mut full);
+                s.contacts_by_triangles(&w, &all, &moved, radius, &mut reference);
+                assert_eq!(fast.len(), full.len(), "at {moved:?}");
+                assert_eq!(fast.len(), reference.len(), "at {moved:?}");
+                for (a, b) in fast.iter().zip(&full) {
+                    assert_eq!(
+                        (a.face, a.point, a.normal, a.overlap),
+                        (b.face, b.point, b.normal, b.overlap)
+                    );
+                }
+                for a in &fast {
+                    assert!(reference.iter().any(|b| (a.point - b.point).norm() < 1e-12
+                        && (a.overlap - b.overlap).abs() < 1e-12));
+                }
+                touching += fast.len();
+            }
+        }
+        assert!(
+            qualified > 2000 && refused > 2000 && touching > 2000,
+            "{qualified} {refused} {touching}"
+        );
     }
 
     /// Skipping the rest of a plane once its first face clears it loses no
