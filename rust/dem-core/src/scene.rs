@@ -863,7 +863,7 @@ impl Scene {
                     }
                     let interior_only = rigid.is_some_and(|surface| {
                         nearest_face_first(walls, &pos[i], &mut near);
-                        surface.interior_only(walls, &near, &pos[i], travel)
+                        surface.interior_only(walls, &near, &pos[i], radius[i], travel)
                     });
                     part.active.push(i as u32);
                     part.interior_only.push(interior_only);

@@ -561,37 +561,62 @@ impl RigidSurface {
         Self::push_unique(out, contact, radius);
     }
 
-    /// Whether the sphere centred near `centre` can touch the listed `faces`
-    /// only in the interior of the one face listed, for as long as the centre
-    /// moves less than `travel`: one flat convex face, and the centre's foot
-    /// point on its plane more than `travel` inside every edge (the foot
-    /// point moves no more than the centre). [`Self::interior_contact`] then
-    /// gives its contacts. Checked once per list build; most particles near
-    /// a coarsely meshed wall qualify.
+    /// Whether a sphere of `radius` centred near `centre` can touch the listed
+    /// `faces` only in the interior of the first, for as long as the centre
+    /// moves less than `travel`. [`Self::interior_contact`] then gives its
+    /// contacts, bitwise those of [`Self::contacts`]. Checked once per list
+    /// build; most particles near a wall of faces larger than themselves
+    /// qualify. It holds when
+    /// - the first face is flat and convex, and the centre's foot point on
+    ///   its plane is more than `travel` inside every edge (the foot point
+    ///   moves no more than the centre), so it stays a contact point;
+    /// - every other face of its plane is connected to it within the plane
+    ///   with no rim nearer than the radius (`rim_clearance`): their nearest
+    ///   points then lead on towards the foot point, no local minimum;
+    /// - every other face is at least radius + travel from the centre.
     pub fn interior_only(
         &self,
         walls: &WallSet,
         faces: &[u32],
         centre: &Vec3,
+        radius: Real,
         travel: Real,
     ) -> bool {
-        let &[fi] = faces else {
+        let Some((&fi, others)) = faces.split_first() else {
             return false;
         };
-        if !self.flat_convex[fi as usize] {
+        let f = fi as usize;
+        if !self.flat_convex[f] {
             return false;
         }
-        let face = &walls.faces[fi as usize];
+        let face = &walls.faces[f];
         let n_out = face.normal;
         let foot = centre - n_out * (centre - face.centre).dot(&n_out);
         let v = &face.vertices;
         let m = v.len();
         let margin = travel * (1.0 + 1e-9) + 1e-12 * face.circumradius;
-        (0..m).all(|k| {
+        let inside = (0..m).all(|k| {
             let e = v[if k + 1 == m { 0 } else { k + 1 }] - v[k];
             // e × (q − v_k) · n = |e| times the distance of q inside edge k
             let inside = e.cross(&(foot - v[k])).dot(&n_out);
             inside > 0.0 && inside * inside > margin * margin * e.norm_squared()
+        });
+        if !inside {
+            return false;
+        }
+        let plane = self.plane[f];
+        let rim_clear = self.rim_clearance[f] > radius * (1.0 + 1e-9);
+        let far2 = (radius + travel).powi(2) * (1.0 + 1e-9);
+        others.iter().all(|&g| {
+            if plane != NO_PLANE && self.plane[g as usize] == plane {
+                return rim_clear;
+            }
+            (self.face_start[g as usize]..self.face_start[g as usize + 1]).all(|t| {
+                let t = t as usize;
+                let (a, b, c) = (self.corner(t, 0), self.corner(t, 1), self.corner(t, 2));
+                let (p, _) = closest_point_on_triangle(centre, &a, &b, &c);
+                (centre - p).norm_squared() >= far2
+            })
         })
     }
 
@@ -789,6 +814,35 @@ mod tests {
         assert!(compared > 1000);
     }
 
+    /// [`mixed_plane_wall_and_drop`] and, beside it in the same plane, two
+    /// floors of 8 x 8 squares of 0.125, [3, 4] and [4.05, 5.05] by [0, 1], a
+    /// slot of 0.05 between them and a hole in the first (its square (3, 2)):
+    /// a sphere over a face near the slot or the hole also touches their far
+    /// rim, a real contact in the same plane; faces away from the rims have a
+    /// clearance to skip by.
+    fn with_slot_and_hole() -> WallSet {
+        let mut w = mixed_plane_wall_and_drop();
+        for (name, x0, hole) in [("left", 3.0, Some((3, 2))), ("right", 4.05, None)] {
+            let mut pts = Vec::new();
+            for j in 0..9 {
+                for i in 0..9 {
+                    pts.push([x0 + 0.125 * i as Real, 0.125 * j as Real, 0.0]);
+                }
+            }
+            let quads: Vec<Vec<i32>> = (0..8)
+                .flat_map(|j| (0..8).map(move |i| (i, j)))
+                .filter(|&ij| Some(ij) != hole)
+                .map(|(i, j)| {
+                    let id = |a: i32, b: i32| a + 9 * b;
+                    vec![id(i, j), id(i, j + 1), id(i + 1, j + 1), id(i + 1, j)]
+                })
+                .collect();
+            let quad_refs: Vec<&[i32]> = quads.iter().map(|q| &q[..]).collect();
+            patch(&mut w, name, &pts, &quad_refs);
+        }
+        w
+    }
+
     /// A sphere whose one listed face passes `interior_only` at the list
     /// build gets, wherever its centre moves within `travel`, exactly the
     /// contacts of the full detection (bitwise) and of the triangle fans of
@@ -796,22 +850,25 @@ mod tests {
     /// the drop the test refuses, and the full detection is used.
     #[test]
     fn interior_only_contacts_hold_while_the_centre_moves_less_than_travel() {
-        let w = mixed_plane_wall_and_drop();
+        let w = with_slot_and_hole();
         let s = RigidSurface::build(&w);
         let all = all_faces(&w);
-        let (radius, skin) = (0.05, 0.04);
+        let skin = 0.04;
         let travel = 0.5 * skin;
         let (mut fast, mut full, mut reference) = (Vec::new(), Vec::new(), Vec::new());
         let mut rng = crate::math::SplitMix64::new(23);
         let (mut qualified, mut refused, mut touching) = (0, 0, 0);
         for _ in 0..40_000 {
             let c = Vec3::new(
-                2.2 * rng.next_unit() - 0.1,
+                5.3 * rng.next_unit() - 0.1,
                 2.2 * rng.next_unit() - 0.1,
                 0.12 * rng.next_unit() - 0.02,
             );
-            // the faces listed at a build: those within radius + skin
-            let near: Vec<u32> = all
+            // from smaller than the floors' squares to wider than the slot
+            let radius = 0.05 + 0.15 * rng.next_unit();
+            // the faces listed at a build: those within radius + skin, the
+            // nearest first
+            let mut near: Vec<u32> = all
                 .iter()
                 .copied()
                 .filter(|&f| w.faces[f as usize].reached_by(&c, radius + skin))
@@ -819,7 +876,8 @@ mod tests {
             if near.is_empty() {
                 continue;
             }
-            if !s.interior_only(&w, &near, &c, travel) {
+            crate::scene::nearest_face_first(&w, &c, &mut near);
+            if !s.interior_only(&w, &near, &c, radius, travel) {
                 refused += 1;
                 continue;
             }
@@ -851,7 +909,7 @@ mod tests {
             }
         }
         assert!(
-            qualified > 2000 && refused > 2000 && touching > 2000,
+            qualified > 1000 && refused > 2000 && touching > 2000,
             "{qualified} {refused} {touching}"
         );
     }
@@ -865,30 +923,7 @@ mod tests {
     /// and with a random face first.
     #[test]
     fn skipping_a_cleared_plane_loses_no_contact() {
-        let mut w = mixed_plane_wall_and_drop();
-        // beside it, in the same plane: two floors of 8 x 8 squares of 0.125,
-        // [3, 4] and [4.05, 5.05] by [0, 1], a slot of 0.05 between them and a
-        // hole in the first (its square (3, 2)): a sphere over a face near the
-        // slot or the hole also touches their far rim, a real contact in the
-        // same plane; faces away from the rims have a clearance to skip by
-        for (name, x0, hole) in [("left", 3.0, Some((3, 2))), ("right", 4.05, None)] {
-            let mut pts = Vec::new();
-            for j in 0..9 {
-                for i in 0..9 {
-                    pts.push([x0 + 0.125 * i as Real, 0.125 * j as Real, 0.0]);
-                }
-            }
-            let quads: Vec<Vec<i32>> = (0..8)
-                .flat_map(|j| (0..8).map(move |i| (i, j)))
-                .filter(|&ij| Some(ij) != hole)
-                .map(|(i, j)| {
-                    let id = |a: i32, b: i32| a + 9 * b;
-                    vec![id(i, j), id(i, j + 1), id(i + 1, j + 1), id(i + 1, j)]
-                })
-                .collect();
-            let quad_refs: Vec<&[i32]> = quads.iter().map(|q| &q[..]).collect();
-            patch(&mut w, name, &pts, &quad_refs);
-        }
+        let w = with_slot_and_hole();
         let s = RigidSurface::build(&w);
         let faces = all_faces(&w);
         let (mut a, mut b) = (Vec::new(), Vec::new());
