@@ -363,7 +363,8 @@ pub struct WallCandidates {
     /// Face indices.
     pub faces: Vec<u32>,
     /// Per active particle: whether it can touch only the interior of its
-    /// one face until the next build ([`crate::wall::RigidSurface::interior_only`]).
+    /// first (nearest) face until the next build
+    /// ([`crate::wall::RigidSurface::interior_only`]).
     pub interior_only: Vec<bool>,
 }
 
@@ -372,7 +373,7 @@ pub struct WallCandidates {
 pub struct NearFaces<'a> {
     /// Face indices.
     pub faces: &'a [u32],
-    /// Only the interior of the one face can be touched.
+    /// Only the interior of the first face can be touched.
     pub interior_only: bool,
 }
 

@@ -843,8 +843,8 @@ mod tests {
         w
     }
 
-    /// A sphere whose one listed face passes `interior_only` at the list
-    /// build gets, wherever its centre moves within `travel`, exactly the
+    /// A sphere whose listed faces pass `interior_only` at the list build
+    /// gets, wherever its centre moves within `travel`, exactly the
     /// contacts of the full detection (bitwise) and of the triangle fans of
     /// every face (the reference path); near edges, corners, the groove and
     /// the drop the test refuses, and the full detection is used.
