@@ -96,8 +96,8 @@ fn detect_wall_contacts(
     out: &mut Vec<WallContact>,
 ) {
     match (rigid, glued) {
-        (Some(surface), _) if near.interior_only => {
-            surface.interior_contact(walls, near.faces[0], centre, radius, out)
+        (Some(_), _) if near.interior_only => {
+            RigidSurface::interior_contact(walls, near.faces[0], centre, radius, out)
         }
         (Some(surface), _) => surface.contacts(walls, near.faces, centre, radius, out),
         (None, Some(g)) => g.contacts(centre, radius, out),

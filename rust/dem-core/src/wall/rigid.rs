@@ -115,6 +115,17 @@ pub struct RigidSurface {
     rim_clearance: Vec<Real>,
 }
 
+/// The signed distance s of `centre` from the plane of `face` (negative in
+/// front of it) and its foot point there, when the sphere reaches the plane
+/// from the front (−R < s ≤ 0); `None` behind the face or out of reach.
+fn plane_foot(face: &WallFace, centre: &Vec3, radius: Real) -> Option<(Real, Vec3)> {
+    let signed = (centre - face.centre).dot(&face.normal);
+    if signed > 0.0 || -signed >= radius {
+        return None;
+    }
+    Some((signed, centre - face.normal * signed))
+}
+
 /// The plane number of a face that is not flat and convex.
 const NO_PLANE: u32 = u32::MAX;
 
@@ -475,17 +486,14 @@ impl RigidSurface {
         out: &mut Vec<WallContact>,
     ) {
         let face = &walls.faces[fi as usize];
-        let n_out = face.normal;
-        let signed = (centre - face.centre).dot(&n_out);
-        // behind the face, or out of reach of its plane
-        if signed > 0.0 || -signed >= radius {
+        let Some((signed, on_plane)) = plane_foot(face, centre, radius) else {
             return;
-        }
+        };
+        let n_out = face.normal;
         let ids = &self.corners
             [self.corner_start[fi as usize] as usize..self.corner_start[fi as usize + 1] as usize];
         let v = &face.vertices;
         let m = v.len();
-        let on_plane = centre - n_out * signed;
         // the sphere meets the plane in a disk of radius √(R² − s²): skip a face
         // whose circumscribed circle that disk cannot reach
         let reach = face.circumradius + (radius * radius - signed * signed).sqrt();
@@ -624,7 +632,6 @@ impl RigidSurface {
     /// [`Self::interior_only`] holds: the same as [`Self::contacts`] gives,
     /// without the edge tests.
     pub fn interior_contact(
-        &self,
         walls: &WallSet,
         fi: u32,
         centre: &Vec3,
@@ -633,13 +640,9 @@ impl RigidSurface {
     ) {
         out.clear();
         let face = &walls.faces[fi as usize];
-        let n_out = face.normal;
-        let signed = (centre - face.centre).dot(&n_out);
-        if signed > 0.0 || -signed >= radius {
-            return;
+        if let Some((_, on_plane)) = plane_foot(face, centre, radius) {
+            Self::push_point_contact(face, fi, centre, &on_plane, radius, out);
         }
-        let on_plane = centre - n_out * signed;
-        Self::push_point_contact(face, fi, centre, &on_plane, radius, out);
     }
 
     /// Contacts with the triangle fan of polygon `fi`.
@@ -890,7 +893,7 @@ mod tests {
                     rng.next_unit() - 0.5,
                 );
                 let moved = c + d * (travel * rng.next_unit() / d.norm());
-                s.interior_contact(&w, near[0], &moved, radius, &mut fast);
+                RigidSurface::interior_contact(&w, near[0], &moved, radius, &mut fast);
                 s.contacts(&w, &near, &moved, radius, &mut full);
                 s.contacts_by_triangles(&w, &all, &moved, radius, &mut reference);
                 assert_eq!(fast.len(), full.len(), "at {moved:?}");
