@@ -578,9 +578,11 @@ impl RigidSurface {
     /// - the first face is flat and convex, and the centre's foot point on
     ///   its plane is more than `travel` inside every edge (the foot point
     ///   moves no more than the centre), so it stays a contact point;
-    /// - every other face of its plane is connected to it within the plane
-    ///   with no rim nearer than the radius (`rim_clearance`): their nearest
-    ///   points then lead on towards the foot point, no local minimum;
+    /// - if other listed faces lie in its plane, the first face is farther
+    ///   than the radius from its plane's rim (`rim_clearance`, a bound for
+    ///   every point of the face): no rim edge is then in reach, and the
+    ///   nearest points of those faces lead on towards the foot point, no
+    ///   local minimum;
     /// - every other face is at least radius + travel from the centre.
     pub fn interior_only(
         &self,
