@@ -126,6 +126,18 @@ fn plane_foot(face: &WallFace, centre: &Vec3, radius: Real) -> Option<(Real, Vec
     Some((signed, centre - face.normal * signed))
 }
 
+/// For each edge k of `face`, from corner k to the next: e_k × (q − v_k) · n̂,
+/// which is |e_k| times how far the in-plane point `q` lies inside that edge
+/// (negative outside), and e_k.
+fn edge_insides<'a>(face: &'a WallFace, q: &'a Vec3) -> impl Iterator<Item = (Real, Vec3)> + 'a {
+    let v = &face.vertices;
+    let m = v.len();
+    (0..m).map(move |k| {
+        let e = v[if k + 1 == m { 0 } else { k + 1 }] - v[k];
+        (e.cross(&(q - v[k])).dot(&face.normal), e)
+    })
+}
+
 /// The plane number of a face that is not flat and convex.
 const NO_PLANE: u32 = u32::MAX;
 
@@ -335,21 +347,14 @@ impl RigidSurface {
             return false;
         }
         let face = &walls.faces[fi as usize];
-        let n_out = face.normal;
-        let signed = (centre - face.centre).dot(&n_out);
-        if signed > 0.0 || -signed >= radius {
+        // behind the face or out of reach: the whole plane is
+        let Some((signed, on_plane)) = plane_foot(face, centre, radius) else {
             return true;
-        }
+        };
         let disk2 = (radius * radius - signed * signed) * (1.0 + 2e-9);
-        let on_plane = centre - n_out * signed;
-        let v = &face.vertices;
-        let m = v.len();
         // the foot point inside the face, and how far inside
         let mut disk_inside = true;
-        for k in 0..m {
-            let e = v[if k + 1 == m { 0 } else { k + 1 }] - v[k];
-            // e × (q − v_k) · n = |e| times the distance of q inside edge k
-            let inside = e.cross(&(on_plane - v[k])).dot(&n_out);
+        for (inside, e) in edge_insides(face, &on_plane) {
             if inside < 0.0 {
                 return false;
             }
@@ -489,7 +494,6 @@ impl RigidSurface {
         let Some((signed, on_plane)) = plane_foot(face, centre, radius) else {
             return;
         };
-        let n_out = face.normal;
         let ids = &self.corners
             [self.corner_start[fi as usize] as usize..self.corner_start[fi as usize + 1] as usize];
         let v = &face.vertices;
@@ -502,10 +506,8 @@ impl RigidSurface {
         }
         // the next corner after k (no integer division in these hot loops)
         let next = |k: usize| if k + 1 == m { 0 } else { k + 1 };
-        let inside = (0..m).all(|k| {
-            let e = v[next(k)] - v[k];
-            e.cross(&(on_plane - v[k])).dot(&n_out) >= -1e-12 * e.norm_squared()
-        });
+        let inside =
+            edge_insides(face, &on_plane).all(|(inside, e)| inside >= -1e-12 * e.norm_squared());
         let tol = 1e-9 * radius;
         let (point, minimum) = if inside {
             (on_plane, true)
@@ -602,13 +604,8 @@ impl RigidSurface {
         let face = &walls.faces[f];
         let n_out = face.normal;
         let foot = centre - n_out * (centre - face.centre).dot(&n_out);
-        let v = &face.vertices;
-        let m = v.len();
         let margin = travel * (1.0 + 1e-9) + 1e-12 * face.circumradius;
-        let inside = (0..m).all(|k| {
-            let e = v[if k + 1 == m { 0 } else { k + 1 }] - v[k];
-            // e × (q − v_k) · n = |e| times the distance of q inside edge k
-            let inside = e.cross(&(foot - v[k])).dot(&n_out);
+        let inside = edge_insides(face, &foot).all(|(inside, e)| {
             inside > 0.0 && inside * inside > margin * margin * e.norm_squared()
         });
         if !inside {
