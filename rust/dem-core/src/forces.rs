@@ -10,7 +10,7 @@ use crate::math::{Real, Vec3};
 use crate::neighbour::PairList;
 use crate::particles::store::MAX_WALL_CONTACTS;
 use crate::particles::ParticleStore;
-use crate::wall::{WallContact, WallMotion};
+use crate::wall::{ContactPlane, WallContact, WallMotion};
 use rayon::prelude::*;
 
 /// Smallest number of items a rayon task takes (keeps tiny scenes serial).
@@ -362,33 +362,21 @@ pub struct WallCandidates {
     pub start: Vec<u32>,
     /// Face indices.
     pub faces: Vec<u32>,
-    /// Per active particle: whether it can touch only the interior of its
-    /// first (nearest) face until the next build
-    /// ([`crate::wall::RigidSurface::interior_only`]).
-    pub interior_only: Vec<bool>,
-}
-
-/// The faces near one particle, as listed at the last build.
-#[derive(Clone, Copy, Debug)]
-pub struct NearFaces<'a> {
-    /// Face indices.
-    pub faces: &'a [u32],
-    /// Only the interior of the first face can be touched.
-    pub interior_only: bool,
+    /// Per active particle: the plane of its first (nearest) face when its
+    /// contact can only be at the foot point of its centre on that plane
+    /// until the next build ([`crate::wall::RigidSurface::interior_only`]).
+    pub plane: Vec<Option<ContactPlane>>,
 }
 
 impl WallCandidates {
-    fn of(&self, k: usize) -> NearFaces<'_> {
-        NearFaces {
-            faces: &self.faces[self.start[k] as usize..self.start[k + 1] as usize],
-            interior_only: self.interior_only[k],
-        }
+    fn faces_of(&self, k: usize) -> &[u32] {
+        &self.faces[self.start[k] as usize..self.start[k + 1] as usize]
     }
 }
 
 /// A wall contact detector: the contacts of a sphere (centre, radius) with
-/// the faces near it, into the vector (RIGID, or face interiors only).
-pub type WallDetector<'a> = &'a (dyn Fn(NearFaces<'_>, &Vec3, Real, &mut Vec<WallContact>) + Sync);
+/// the listed faces near it, into the vector (RIGID, or face interiors only).
+pub type WallDetector<'a> = &'a (dyn Fn(&[u32], &Vec3, Real, &mut Vec<WallContact>) + Sync);
 
 /// Wall forces added onto the particles near walls; the contacts in `out`.
 #[allow(clippy::too_many_arguments)]
@@ -427,7 +415,13 @@ pub fn wall_forces<L: ContactLaw + ?Sized>(
             for (a, (&i, sum)) in active.iter().zip(sums).enumerate() {
                 let k = chunk * WALL_TASK + a;
                 let i = i as usize;
-                detect(candidates.of(k), &pos[i], radius[i], &mut contacts);
+                match candidates.plane[k] {
+                    Some(plane) => {
+                        contacts.clear();
+                        contacts.extend(plane.contact(&pos[i], radius[i]));
+                    }
+                    None => detect(candidates.faces_of(k), &pos[i], radius[i], &mut contacts),
+                }
                 if contacts.is_empty() {
                     continue;
                 }

@@ -9,15 +9,15 @@
 use crate::config::{ConfigError, ConfigErrorKind, DemProperties, DictSource, Injector};
 use crate::contact::{effective, rolling, select_contact_law, ContactLaw, ContactSide};
 use crate::coupling::{self, GasCoupling, GasMomentum, GasProperties};
-use crate::forces::{DeferredForce, NearFaces, WallCandidates, WallOutput};
+use crate::forces::{DeferredForce, WallCandidates, WallOutput};
 use crate::integrate;
 use crate::math::{Real, Vec3};
 use crate::neighbour::{CellGrid, PairList};
 use crate::particles::injection::{fill_box, read_positions_file};
 use crate::particles::{InitialParticle, Origin, ParticleStore};
 use crate::wall::{
-    face_interior_contacts, near_faces, FaceBins, GluedSpheres, GluedSpheresSettings, RigidSurface,
-    WallContact, WallMotion, WallSet,
+    face_interior_contacts, near_faces, ContactPlane, FaceBins, GluedSpheres, GluedSpheresSettings,
+    RigidSurface, WallContact, WallMotion, WallSet,
 };
 use rayon::prelude::*;
 use serde_json::Value;
@@ -90,18 +90,15 @@ fn detect_wall_contacts(
     walls: &WallSet,
     rigid: Option<&RigidSurface>,
     glued: Option<&GluedSpheres>,
-    near: NearFaces<'_>,
+    faces: &[u32],
     centre: &Vec3,
     radius: Real,
     out: &mut Vec<WallContact>,
 ) {
     match (rigid, glued) {
-        (Some(_), _) if near.interior_only => {
-            RigidSurface::interior_contact(walls, near.faces[0], centre, radius, out)
-        }
-        (Some(surface), _) => surface.contacts(walls, near.faces, centre, radius, out),
+        (Some(surface), _) => surface.contacts(walls, faces, centre, radius, out),
         (None, Some(g)) => g.contacts(centre, radius, out),
-        (None, None) => face_interior_contacts(walls, near.faces, centre, radius, out),
+        (None, None) => face_interior_contacts(walls, faces, centre, radius, out),
     }
 }
 
@@ -540,7 +537,12 @@ impl Scene {
             ));
         }
         if self.wall_method == WallMethod::Rigid {
-            self.rigid = Some(RigidSurface::build(&self.walls));
+            // a sphere looks at most its radius plus the skin from its centre
+            let skin = self.props.solution.skin * 2.0 * self.particles.max_radius();
+            self.rigid = Some(RigidSurface::build_with_reach(
+                &self.walls,
+                self.particles.max_radius() + skin,
+            ));
         }
         self.motions =
             crate::wall::motion::check_motions(&self.walls, &self.motion_settings, &self.src)?;
@@ -612,10 +614,7 @@ impl Scene {
                 &self.walls,
                 self.rigid.as_ref(),
                 self.glued.as_ref(),
-                NearFaces {
-                    faces: &scratch,
-                    interior_only: false,
-                },
+                &scratch,
                 &p.pos[i],
                 p.radius[i],
                 &mut contacts,
@@ -783,8 +782,8 @@ impl Scene {
         let pair_done = Instant::now();
         self.times.pair += pair_done - start;
         let (walls, rigid, glued) = (&self.walls, self.rigid.as_ref(), self.glued.as_ref());
-        let detect = |near: NearFaces<'_>, c: &Vec3, r: Real, out: &mut Vec<WallContact>| {
-            detect_wall_contacts(walls, rigid, glued, near, c, r, out)
+        let detect = |faces: &[u32], c: &Vec3, r: Real, out: &mut Vec<WallContact>| {
+            detect_wall_contacts(walls, rigid, glued, faces, c, r, out)
         };
         self.wall_law.wall_pass(
             p,
@@ -858,15 +857,21 @@ impl Scene {
                 let first = chunk * CANDIDATE_CHUNK;
                 for i in first..(first + CANDIDATE_CHUNK).min(pos.len()) {
                     near_faces(walls, bins, &pos[i], radius[i] + skin, &mut near);
+                    if let Some(surface) = rigid {
+                        surface.drop_idle_plane_faces(walls, &pos[i], travel, &mut near);
+                    }
                     if near.is_empty() {
                         continue;
                     }
-                    let interior_only = rigid.is_some_and(|surface| {
+                    let plane = rigid.and_then(|surface| {
                         nearest_face_first(walls, &pos[i], &mut near);
-                        surface.interior_only(walls, &near, &pos[i], radius[i], travel)
+                        surface.foot_face_first(walls, &pos[i], &mut near);
+                        surface
+                            .interior_only(walls, &near, &pos[i], radius[i], travel)
+                            .then(|| ContactPlane::of_face(walls, near[0]))
                     });
                     part.active.push(i as u32);
-                    part.interior_only.push(interior_only);
+                    part.plane.push(plane);
                     part.faces.extend_from_slice(&near);
                     part.start.push(part.faces.len() as u32);
                 }
@@ -877,14 +882,14 @@ impl Scene {
         c.active.clear();
         c.start.clear();
         c.faces.clear();
-        c.interior_only.clear();
+        c.plane.clear();
         c.start.push(0);
         for part in chunks {
             let offset = c.faces.len() as u32;
             c.active.extend_from_slice(&part.active);
             c.start.extend(part.start.iter().map(|s| s + offset));
             c.faces.extend_from_slice(&part.faces);
-            c.interior_only.extend_from_slice(&part.interior_only);
+            c.plane.extend_from_slice(&part.plane);
         }
         // no wall within reach: no wall contact to remember
         let mut active = c.active.iter().peekable();

@@ -3,6 +3,7 @@
 pub mod face_bins;
 pub mod glued_spheres;
 pub mod motion;
+pub mod plane_rim;
 pub mod rigid;
 pub mod wall_contact;
 pub mod wall_set;
@@ -12,6 +13,6 @@ pub use glued_spheres::{GluedSpheres, GluedSpheresSettings};
 pub use motion::WallMotion;
 pub use rigid::RigidSurface;
 pub use wall_contact::{
-    face_interior_contacts, find_face_interior_contacts, near_faces, WallContact,
+    face_interior_contacts, find_face_interior_contacts, near_faces, ContactPlane, WallContact,
 };
 pub use wall_set::{WallFace, WallSet};

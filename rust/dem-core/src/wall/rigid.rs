@@ -19,6 +19,7 @@
 //!
 //! Overlap δ = R − |c − p|, normal (c − p)/|c − p|.
 
+use super::plane_rim::{planes, rim_clearances, Corners, NO_PLANE};
 use super::wall_contact::WallContact;
 use super::wall_set::{WallFace, WallSet};
 use crate::math::{Real, Vec3};
@@ -105,13 +106,15 @@ pub struct RigidSurface {
     /// aligned with `corners`), so the polygon path needs no hashing.
     corner_edge_start: Vec<u32>,
     corner_edge_triangles: Vec<u32>,
-    /// Plane of each flat convex face: faces in one plane (same outward
-    /// normal and offset, to 1e-12) share a number; [`NO_PLANE`] for the
-    /// others. See [`Self::contacts`] for what it saves.
+    /// Plane of each flat convex face: faces of one patch in one plane
+    /// share a number; [`NO_PLANE`] for the others (see `plane_rim`).
+    /// See [`Self::contacts`] for what it saves.
     plane: Vec<u32>,
-    /// For each face of a plane: a lower bound of its distance to the rim of
-    /// its plane (the edges no other face of the plane shares), 0 where one
-    /// of its corners is on the rim. See [`Self::plane_clears_others`].
+    /// For each face of a plane: its distance to the rim of its plane (the
+    /// edges no other face of the plane shares), exact up to the reach the
+    /// surface was built for, a hair less for round-off; 0 where the face
+    /// touches the rim. See [`Self::plane_clears_others`] and
+    /// [`Self::interior_only`].
     rim_clearance: Vec<Real>,
 }
 
@@ -129,7 +132,7 @@ fn plane_foot(face: &WallFace, centre: &Vec3, radius: Real) -> Option<(Real, Vec
 /// For each edge k of `face`, from corner k to the next: e_k × (q − v_k) · n̂,
 /// which is |e_k| times how far the in-plane point `q` lies inside that edge
 /// (negative outside), and e_k.
-fn edge_insides<'a>(face: &'a WallFace, q: &'a Vec3) -> impl Iterator<Item = (Real, Vec3)> + 'a {
+fn edge_insides(face: &WallFace, q: Vec3) -> impl Iterator<Item = (Real, Vec3)> + '_ {
     let v = &face.vertices;
     let m = v.len();
     (0..m).map(move |k| {
@@ -138,14 +141,19 @@ fn edge_insides<'a>(face: &'a WallFace, q: &'a Vec3) -> impl Iterator<Item = (Re
     })
 }
 
-/// The plane number of a face that is not flat and convex.
-const NO_PLANE: u32 = u32::MAX;
-
 impl RigidSurface {
     /// Build from the wall faces. Coincident points of different faces are
     /// merged (to 1e-9 of the surface's extent) so that faces of different
     /// patches share their edges.
     pub fn build(walls: &WallSet) -> Self {
+        Self::build_with_reach(walls, Real::INFINITY)
+    }
+
+    /// [`Self::build`] for spheres that look no farther than `reach` from
+    /// their centre (their largest radius plus the neighbour skin): the rim
+    /// clearances are then exact up to `reach` only, which is all that is
+    /// asked of them, and found in bins of that size.
+    pub fn build_with_reach(walls: &WallSet, reach: Real) -> Self {
         let mut s = Self::default();
         let (lo, hi) = walls.faces.iter().fold(
             (
@@ -209,7 +217,12 @@ impl RigidSurface {
             s.neighbour_start[v + 1] += s.neighbour_start[v];
         }
         s.neighbours = links.iter().map(|&(_, w)| w).collect();
-        s.rim_clearance = s.rim_clearances();
+        let corners = Corners {
+            vertices: &s.vertices,
+            start: &s.corner_start,
+            ids: &s.corners,
+        };
+        s.rim_clearance = rim_clearances(walls, &s.plane, &corners, reach);
         s.corner_edge_start.push(0);
         for fi in 0..walls.faces.len() {
             let ids = &s.corners[s.corner_start[fi] as usize..s.corner_start[fi + 1] as usize];
@@ -354,7 +367,7 @@ impl RigidSurface {
         let disk2 = (radius * radius - signed * signed) * (1.0 + 2e-9);
         // the foot point inside the face, and how far inside
         let mut disk_inside = true;
-        for (inside, e) in edge_insides(face, &on_plane) {
+        for (inside, e) in edge_insides(face, on_plane) {
             if inside < 0.0 {
                 return false;
             }
@@ -363,91 +376,6 @@ impl RigidSurface {
         // the disk inside the face, or clear of the plane's rim
         let clear = self.rim_clearance[fi as usize];
         disk_inside || disk2 <= clear * clear
-    }
-
-    /// [`Self::rim_clearance`] of every face. A face with no corner on its
-    /// plane's rim is surrounded by the faces of its plane that share a corner
-    /// with it (every edge at its corners is shared within the plane); the rim
-    /// is then no nearer than the far edges of those faces, the edges touching
-    /// none of its corners, and the bound is its distance to the nearest of
-    /// those (the distance of two convex polygons in a plane lies between a
-    /// corner of one and an edge of the other).
-    fn rim_clearances(&self) -> Vec<Real> {
-        let n_faces = self.plane.len();
-        let corners = |f: usize| {
-            &self.corners[self.corner_start[f] as usize..self.corner_start[f + 1] as usize]
-        };
-        let edge = |ids: &[u32], k: usize| {
-            let (u, w) = (ids[k], ids[(k + 1) % ids.len()]);
-            (u.min(w), u.max(w))
-        };
-        // faces of one plane at each edge, and the faces at each vertex
-        let mut at_edge: HashMap<(u32, u32, u32), u32> = HashMap::new();
-        let mut at_vertex: Vec<Vec<u32>> = vec![Vec::new(); self.vertices.len()];
-        for f in 0..n_faces {
-            if self.plane[f] == NO_PLANE {
-                continue;
-            }
-            let ids = corners(f);
-            for k in 0..ids.len() {
-                let (u, w) = edge(ids, k);
-                *at_edge.entry((u, w, self.plane[f])).or_insert(0) += 1;
-                at_vertex[ids[k] as usize].push(f as u32);
-            }
-        }
-        let mut on_rim = vec![false; self.vertices.len()];
-        for (&(u, w, _), &n) in &at_edge {
-            if n < 2 {
-                on_rim[u as usize] = true;
-                on_rim[w as usize] = true;
-            }
-        }
-        let segment_distance = |x: &Vec3, a: &Vec3, b: &Vec3| {
-            let e = b - a;
-            let t = ((x - a).dot(&e) / e.norm_squared()).clamp(0.0, 1.0);
-            (x - (a + e * t)).norm()
-        };
-        (0..n_faces)
-            .map(|f| {
-                let ids = corners(f);
-                if self.plane[f] == NO_PLANE || ids.iter().any(|&v| on_rim[v as usize]) {
-                    return 0.0;
-                }
-                let mut ring: Vec<u32> = ids
-                    .iter()
-                    .flat_map(|&v| at_vertex[v as usize].iter().copied())
-                    .collect();
-                ring.sort_unstable();
-                ring.dedup();
-                let mut clear = Real::INFINITY;
-                for &h in &ring {
-                    let hs = corners(h as usize);
-                    for k in 0..hs.len() {
-                        let (a, b) = (hs[k], hs[(k + 1) % hs.len()]);
-                        if ids.contains(&a) || ids.contains(&b) {
-                            continue;
-                        }
-                        let (pa, pb) = (self.vertices[a as usize], self.vertices[b as usize]);
-                        for j in 0..ids.len() {
-                            let (c, d) = (
-                                self.vertices[ids[j] as usize],
-                                self.vertices[ids[(j + 1) % ids.len()] as usize],
-                            );
-                            clear = clear
-                                .min(segment_distance(&c, &pa, &pb))
-                                .min(segment_distance(&pa, &c, &d))
-                                .min(segment_distance(&pb, &c, &d));
-                        }
-                    }
-                }
-                // (a face with no far edge at all: the whole plane is its ring)
-                if clear.is_finite() {
-                    clear * (1.0 - 1e-9)
-                } else {
-                    0.0
-                }
-            })
-            .collect()
     }
 
     /// The same contacts found through every face's triangle fan (any face,
@@ -507,7 +435,7 @@ impl RigidSurface {
         // the next corner after k (no integer division in these hot loops)
         let next = |k: usize| if k + 1 == m { 0 } else { k + 1 };
         let inside =
-            edge_insides(face, &on_plane).all(|(inside, e)| inside >= -1e-12 * e.norm_squared());
+            edge_insides(face, on_plane).all(|(inside, e)| inside >= -1e-12 * e.norm_squared());
         let tol = 1e-9 * radius;
         let (point, minimum) = if inside {
             (on_plane, true)
@@ -572,20 +500,26 @@ impl RigidSurface {
     }
 
     /// Whether a sphere of `radius` centred near `centre` can touch the listed
-    /// `faces` only in the interior of the first, for as long as the centre
-    /// moves less than `travel`. [`Self::interior_contact`] then gives its
-    /// contacts, bitwise those of [`Self::contacts`]. Checked once per list
-    /// build; most particles near a wall of faces larger than themselves
-    /// qualify. It holds when
-    /// - the first face is flat and convex, and the centre's foot point on
-    ///   its plane is more than `travel` inside every edge (the foot point
-    ///   moves no more than the centre), so it stays a contact point;
-    /// - if other listed faces lie in its plane, the first face is farther
-    ///   than the radius from its plane's rim (`rim_clearance`, a bound for
-    ///   every point of the face): no rim edge is then in reach, and the
-    ///   nearest points of those faces lead on towards the foot point, no
-    ///   local minimum;
-    /// - every other face is at least radius + travel from the centre.
+    /// `faces` only at the foot point of its centre on the plane of the
+    /// first, for as long as the centre moves less than `travel`.
+    /// [`crate::wall::ContactPlane::contact`] of the first face then gives its contact
+    /// (to round-off, and with the first face named, where the foot point
+    /// has crossed onto another face of the plane). Checked once per
+    /// list build; most particles near a wall qualify, whether its faces are
+    /// larger or smaller than they are. It holds when the first face is flat
+    /// and convex, the foot point is on it, and
+    /// - either the foot point is more than `travel` inside every edge (it
+    ///   moves no more than the centre, so it stays on the face: the answer
+    ///   is bitwise that of [`Self::contacts`]), and if other listed faces lie
+    ///   in its plane, the face is farther than the radius from its plane's
+    ///   rim (see `plane_rim`: no rim point is then in reach, and the nearest
+    ///   points of those faces lead on towards the foot point, no local
+    ///   minimum);
+    /// - or the face is farther than radius + travel from its plane's rim:
+    ///   the foot point may cross onto other faces of the plane, which lie in
+    ///   the same plane (to round-off), and no rim point comes in reach;
+    /// - and every face in another plane is at least radius + travel from the
+    ///   centre.
     pub fn interior_only(
         &self,
         walls: &WallSet,
@@ -605,14 +539,18 @@ impl RigidSurface {
         let n_out = face.normal;
         let foot = centre - n_out * (centre - face.centre).dot(&n_out);
         let margin = travel * (1.0 + 1e-9) + 1e-12 * face.circumradius;
-        let inside = edge_insides(face, &foot).all(|(inside, e)| {
-            inside > 0.0 && inside * inside > margin * margin * e.norm_squared()
-        });
-        if !inside {
-            return false;
+        let (mut on_face, mut deep) = (true, true);
+        for (inside, e) in edge_insides(face, foot) {
+            on_face &= inside >= 0.0;
+            deep &= inside > 0.0 && inside * inside > margin * margin * e.norm_squared();
         }
         let plane = self.plane[f];
-        let rim_clear = self.rim_clearance[f] > radius * (1.0 + 1e-9);
+        let clearance = self.rim_clearance[f];
+        let plane_interior = on_face && clearance > (radius + travel) * (1.0 + 1e-9);
+        if !(deep || plane_interior) {
+            return false;
+        }
+        let rim_clear = clearance > radius * (1.0 + 1e-9);
         let far2 = (radius + travel).powi(2) * (1.0 + 1e-9);
         others.iter().all(|&g| {
             if plane != NO_PLANE && self.plane[g as usize] == plane {
@@ -627,20 +565,63 @@ impl RigidSurface {
         })
     }
 
-    /// The contacts of a sphere with face `fi` when
-    /// [`Self::interior_only`] holds: the same as [`Self::contacts`] gives,
-    /// without the edge tests.
-    pub fn interior_contact(
+    /// Drop from `faces` the faces that cannot touch the sphere centred near
+    /// `centre` while it moves less than `travel`: a face of a plane gives a
+    /// contact only at the centre's foot point on it or at a point of its
+    /// plane's rim (anywhere else the surface of the plane leads on towards
+    /// the foot point), so a face that does not touch the rim and lies
+    /// farther than `travel` from the foot point never does. The others keep
+    /// their order. On a finely meshed wall this leaves a sphere near the
+    /// wall's rim a few faces of each plane instead of every face in reach.
+    pub fn drop_idle_plane_faces(
+        &self,
         walls: &WallSet,
-        fi: u32,
         centre: &Vec3,
-        radius: Real,
-        out: &mut Vec<WallContact>,
+        travel: Real,
+        faces: &mut Vec<u32>,
     ) {
-        out.clear();
-        let face = &walls.faces[fi as usize];
-        if let Some((_, on_plane)) = plane_foot(face, centre, radius) {
-            Self::push_point_contact(face, fi, centre, &on_plane, radius, out);
+        faces.retain(|&g| {
+            let g = g as usize;
+            let face = &walls.faces[g];
+            if self.plane[g] == NO_PLANE || self.rim_clearance[g] <= 1e-9 * face.circumradius {
+                return true;
+            }
+            // the foot point within travel of the face (each edge moved out by
+            // travel: the face widened by a disk of that radius, and more)
+            let foot = centre - face.normal * (centre - face.centre).dot(&face.normal);
+            let margin = travel * (1.0 + 1e-9) + 1e-12 * face.circumradius;
+            edge_insides(face, foot).all(|(inside, e)| {
+                inside >= 0.0 || inside * inside <= margin * margin * e.norm_squared()
+            })
+        });
+    }
+
+    /// Move to the front of `faces` a face of the first face's plane that
+    /// holds the foot point of `centre`, when the first does not (on a wall
+    /// of faces smaller than the sphere, the face whose centre is nearest
+    /// may not be the one under the sphere): [`Self::interior_only`] asks
+    /// for it there.
+    pub fn foot_face_first(&self, walls: &WallSet, centre: &Vec3, faces: &mut [u32]) {
+        let Some(&first) = faces.first() else {
+            return;
+        };
+        let plane = self.plane[first as usize];
+        if plane == NO_PLANE {
+            return;
+        }
+        let holds_foot = |f: u32| {
+            let face = &walls.faces[f as usize];
+            let foot = centre - face.normal * (centre - face.centre).dot(&face.normal);
+            edge_insides(face, foot).all(|(inside, _)| inside >= 0.0)
+        };
+        if holds_foot(first) {
+            return;
+        }
+        if let Some(k) = faces
+            .iter()
+            .position(|&g| self.plane[g as usize] == plane && holds_foot(g))
+        {
+            faces[..=k].rotate_right(1);
         }
     }
 
@@ -698,33 +679,6 @@ impl RigidSurface {
     }
 }
 
-/// The plane number of each face (see [`RigidSurface::plane`]): flat convex
-/// faces with the same outward normal and offset, both rounded to 1e-12 (the
-/// offset of the surface's extent `size`), share one.
-fn planes(walls: &WallSet, flat_convex: &[bool], size: Real) -> Vec<u32> {
-    let mut index: HashMap<[i64; 4], u32> = HashMap::new();
-    let q = |x: Real| (x * 1e12).round() as i64;
-    walls
-        .faces
-        .iter()
-        .zip(flat_convex)
-        .map(|(face, &flat)| {
-            if !flat {
-                return NO_PLANE;
-            }
-            let n = face.normal;
-            let key = [
-                q(n.x),
-                q(n.y),
-                q(n.z),
-                q(n.dot(&face.centre) / size.max(Real::MIN_POSITIVE)),
-            ];
-            let next = index.len() as u32;
-            *index.entry(key).or_insert(next)
-        })
-        .collect()
-}
-
 /// Whether a face is planar (to 1e-12 of its size) and convex.
 fn is_flat_convex(face: &WallFace) -> bool {
     let v = &face.vertices;
@@ -742,7 +696,7 @@ fn is_flat_convex(face: &WallFace) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::wall::{face_interior_contacts, wall_contact::WallContact};
+    use crate::wall::{face_interior_contacts, wall_contact::WallContact, ContactPlane};
 
     fn patch(w: &mut WallSet, name: &str, pts: &[[Real; 3]], faces: &[&[i32]]) {
         let flat: Vec<Real> = pts.iter().flatten().copied().collect();
@@ -845,11 +799,55 @@ mod tests {
         w
     }
 
+    /// The faces of a sphere as the neighbour-list build lists them: those
+    /// within radius + skin, the idle faces of planes dropped, the nearest
+    /// first and then the one under the centre.
+    fn listed_faces(s: &RigidSurface, w: &WallSet, c: &Vec3, radius: Real, skin: Real) -> Vec<u32> {
+        let mut near: Vec<u32> = all_faces(w)
+            .into_iter()
+            .filter(|&f| w.faces[f as usize].reached_by(c, radius + skin))
+            .collect();
+        s.drop_idle_plane_faces(w, c, 0.5 * skin, &mut near);
+        if !near.is_empty() {
+            crate::scene::nearest_face_first(w, c, &mut near);
+            s.foot_face_first(w, c, &mut near);
+        }
+        near
+    }
+
+    /// A displacement of `centre` shorter than `travel`, in any direction.
+    fn moved(rng: &mut crate::math::SplitMix64, centre: &Vec3, travel: Real) -> Vec3 {
+        let d = Vec3::new(
+            rng.next_unit() - 0.5,
+            rng.next_unit() - 0.5,
+            rng.next_unit() - 0.5,
+        );
+        centre + d * (travel * rng.next_unit() / d.norm())
+    }
+
+    /// Two lists of contacts are the same to round-off (and of the same
+    /// patches); the normal to 1e-9, as the reference's point carries
+    /// round-off that a centre 1e-4 from the wall turns into 1e-12 of normal.
+    fn assert_same_contacts(a: &[WallContact], b: &[WallContact], at: &Vec3) {
+        assert_eq!(a.len(), b.len(), "at {at:?}: {a:?} vs {b:?}");
+        for x in a {
+            assert!(
+                b.iter().any(|y| x.patch == y.patch
+                    && (x.point - y.point).norm() < 1e-12
+                    && (x.normal - y.normal).norm() < 1e-9
+                    && (x.overlap - y.overlap).abs() < 1e-12),
+                "at {at:?}: {a:?} vs {b:?}"
+            );
+        }
+    }
+
     /// A sphere whose listed faces pass `interior_only` at the list build
-    /// gets, wherever its centre moves within `travel`, exactly the
-    /// contacts of the full detection (bitwise) and of the triangle fans of
-    /// every face (the reference path); near edges, corners, the groove and
-    /// the drop the test refuses, and the full detection is used.
+    /// gets, wherever its centre moves within `travel`, the contacts of the
+    /// full detection and of the triangle fans of every face (the reference
+    /// path): bitwise while the foot point stays on the first face, to
+    /// round-off where it has crossed onto another face of the plane. Near
+    /// edges, corners, the slot, the hole, the groove and the drop the test
+    /// refuses, and the full detection is used.
     #[test]
     fn interior_only_contacts_hold_while_the_centre_moves_less_than_travel() {
         let w = with_slot_and_hole();
@@ -857,9 +855,9 @@ mod tests {
         let all = all_faces(&w);
         let skin = 0.04;
         let travel = 0.5 * skin;
-        let (mut fast, mut full, mut reference) = (Vec::new(), Vec::new(), Vec::new());
+        let (mut full, mut reference) = (Vec::new(), Vec::new());
         let mut rng = crate::math::SplitMix64::new(23);
-        let (mut qualified, mut refused, mut touching) = (0, 0, 0);
+        let (mut qualified, mut refused, mut touching, mut crossed) = (0, 0, 0, 0);
         for _ in 0..40_000 {
             let c = Vec3::new(
                 5.3 * rng.next_unit() - 0.1,
@@ -868,52 +866,156 @@ mod tests {
             );
             // from smaller than the floors' squares to wider than the slot
             let radius = 0.05 + 0.15 * rng.next_unit();
-            // the faces listed at a build: those within radius + skin, the
-            // nearest first
-            let mut near: Vec<u32> = all
-                .iter()
-                .copied()
-                .filter(|&f| w.faces[f as usize].reached_by(&c, radius + skin))
-                .collect();
+            let near = listed_faces(&s, &w, &c, radius, skin);
             if near.is_empty() {
                 continue;
             }
-            crate::scene::nearest_face_first(&w, &c, &mut near);
             if !s.interior_only(&w, &near, &c, radius, travel) {
                 refused += 1;
                 continue;
             }
             qualified += 1;
+            let plane = ContactPlane::of_face(&w, near[0]);
             for _ in 0..4 {
-                // a displacement shorter than travel, in any direction
-                let d = Vec3::new(
-                    rng.next_unit() - 0.5,
-                    rng.next_unit() - 0.5,
-                    rng.next_unit() - 0.5,
-                );
-                let moved = c + d * (travel * rng.next_unit() / d.norm());
-                RigidSurface::interior_contact(&w, near[0], &moved, radius, &mut fast);
-                s.contacts(&w, &near, &moved, radius, &mut full);
-                s.contacts_by_triangles(&w, &all, &moved, radius, &mut reference);
-                assert_eq!(fast.len(), full.len(), "at {moved:?}");
-                assert_eq!(fast.len(), reference.len(), "at {moved:?}");
-                for (a, b) in fast.iter().zip(&full) {
-                    assert_eq!(
-                        (a.face, a.point, a.normal, a.overlap),
-                        (b.face, b.point, b.normal, b.overlap)
-                    );
-                }
-                for a in &fast {
-                    assert!(reference.iter().any(|b| (a.point - b.point).norm() < 1e-12
-                        && (a.overlap - b.overlap).abs() < 1e-12));
+                let x = moved(&mut rng, &c, travel);
+                let fast: Vec<WallContact> = plane.contact(&x, radius).into_iter().collect();
+                s.contacts(&w, &near, &x, radius, &mut full);
+                s.contacts_by_triangles(&w, &all, &x, radius, &mut reference);
+                assert_same_contacts(&fast, &full, &x);
+                assert_same_contacts(&fast, &reference, &x);
+                match (fast.first(), full.first()) {
+                    (Some(a), Some(b)) if a.face == b.face => assert_eq!(a, b),
+                    (Some(_), Some(_)) => crossed += 1,
+                    _ => {}
                 }
                 touching += fast.len();
             }
         }
         assert!(
-            qualified > 1000 && refused > 2000 && touching > 2000,
-            "{qualified} {refused} {touching}"
+            qualified > 1000 && refused > 2000 && touching > 2000 && crossed > 100,
+            "{qualified} {refused} {touching} {crossed}"
         );
+    }
+
+    /// The faces a build drops never touch the sphere while it moves less
+    /// than travel: the full detection over the listed faces gives the
+    /// contacts of the triangle fans of every face, for spheres over mixed
+    /// polygons, a concave valley, a convex drop, a slot and a hole. Most
+    /// spheres over the fine floors keep a few of their faces.
+    #[test]
+    fn dropped_plane_faces_never_touch() {
+        let w = with_slot_and_hole();
+        let s = RigidSurface::build(&w);
+        let all = all_faces(&w);
+        let skin = 0.04;
+        let (mut full, mut reference) = (Vec::new(), Vec::new());
+        let mut rng = crate::math::SplitMix64::new(31);
+        let (mut listed, mut kept, mut touching) = (0, 0, 0);
+        for _ in 0..20_000 {
+            let c = Vec3::new(
+                5.3 * rng.next_unit() - 0.1,
+                2.2 * rng.next_unit() - 0.1,
+                0.3 * rng.next_unit() - 0.1,
+            );
+            let radius = 0.05 + 0.2 * rng.next_unit();
+            let near = listed_faces(&s, &w, &c, radius, skin);
+            if c.x > 3.0 {
+                // over the fine floors
+                kept += near.len();
+                listed += all
+                    .iter()
+                    .filter(|&&f| w.faces[f as usize].reached_by(&c, radius + skin))
+                    .count();
+            }
+            for _ in 0..3 {
+                let x = moved(&mut rng, &c, 0.5 * skin);
+                s.contacts(&w, &near, &x, radius, &mut full);
+                s.contacts_by_triangles(&w, &all, &x, radius, &mut reference);
+                assert_same_contacts(&full, &reference, &x);
+                touching += full.len();
+            }
+        }
+        assert!(
+            touching > 5000 && 10 * kept < 6 * listed,
+            "{touching} {kept} of {listed}"
+        );
+    }
+
+    /// The rim clearance of every face against the distance from its fan
+    /// triangles to points sampled along the rim edges (edges that one face
+    /// of the plane has, other than concave valleys with another plane), and
+    /// capped at the reach when the surface is built for one.
+    #[test]
+    fn rim_clearances_are_exact_up_to_the_reach() {
+        let w = with_slot_and_hole();
+        let exact = RigidSurface::build(&w);
+        let reach = 0.3;
+        let capped = RigidSurface::build_with_reach(&w, reach);
+        let key = |p: &Vec3| [p.x, p.y, p.z].map(|x| (x * 1e9).round() as i64);
+        let edges_of = |f: &WallFace| -> Vec<(Vec3, Vec3)> {
+            let v = &f.vertices;
+            (0..v.len()).map(|k| (v[k], v[(k + 1) % v.len()])).collect()
+        };
+        let same_edge = |a: (Vec3, Vec3), b: (Vec3, Vec3)| {
+            (key(&a.0) == key(&b.0) && key(&a.1) == key(&b.1))
+                || (key(&a.0) == key(&b.1) && key(&a.1) == key(&b.0))
+        };
+        let mut checked = 0;
+        for (f, face) in w.faces.iter().enumerate() {
+            let p = exact.plane[f];
+            if p == NO_PLANE {
+                continue;
+            }
+            let mut rim = Vec::new();
+            for (g, other) in w
+                .faces
+                .iter()
+                .enumerate()
+                .filter(|&(g, _)| exact.plane[g] == p)
+            {
+                for e in edges_of(other) {
+                    let sharing: Vec<usize> = (0..w.faces.len())
+                        .filter(|&h| {
+                            h != g && edges_of(&w.faces[h]).into_iter().any(|x| same_edge(x, e))
+                        })
+                        .collect();
+                    let in_plane = sharing.iter().any(|&h| exact.plane[h] == p);
+                    let valley = sharing.len() == 1 && {
+                        let h = &w.faces[sharing[0]];
+                        exact.plane[sharing[0]] != NO_PLANE
+                            && (h.centre - other.centre).dot(&other.normal) < 0.0
+                            && (other.centre - h.centre).dot(&h.normal) < 0.0
+                    };
+                    if !in_plane && !valley {
+                        rim.push(e);
+                    }
+                }
+            }
+            let mut sampled = Real::INFINITY;
+            for (a, b) in &rim {
+                for k in 0..=200 {
+                    let x = a + (b - a) * (k as Real / 200.0);
+                    for [t0, t1, t2] in face.triangles() {
+                        let (q, _) = closest_point_on_triangle(&x, &t0, &t1, &t2);
+                        sampled = sampled.min((x - q).norm());
+                    }
+                }
+            }
+            let c = exact.rim_clearance[f];
+            // the samples along an edge are at most 1/400 of its length from its nearest point
+            assert!(
+                c <= sampled + 1e-12 && sampled - c <= 1e-2 + 1e-9 * sampled,
+                "face {f}: {c} vs sampled {sampled}"
+            );
+            let expected = c.min(reach * (1.0 - 1e-9));
+            assert!(
+                (capped.rim_clearance[f] - expected).abs() <= 1e-12,
+                "face {f}: {} vs {expected}",
+                capped.rim_clearance[f]
+            );
+            checked += (c > 0.0) as usize;
+        }
+        assert!(checked > 50, "{checked}");
     }
 
     /// Skipping the rest of a plane once its first face clears it loses no

@@ -27,6 +27,59 @@ pub struct WallContact {
     pub overlap: Real,
 }
 
+/// The plane of one wall face, all a particle needs of the wall while its
+/// contact can only be at the foot point of its centre on that plane
+/// ([`crate::wall::RigidSurface::interior_only`]): kept with the particle's
+/// wall candidates, so that its contact is found without reading the face.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ContactPlane {
+    /// The face's centre [m].
+    pub point: Vec3,
+    /// Its outward unit normal (away from the particles).
+    pub normal: Vec3,
+    /// The face.
+    pub face: u32,
+    /// Its patch.
+    pub patch: u32,
+}
+
+impl ContactPlane {
+    /// The plane of face `fi`.
+    pub fn of_face(walls: &WallSet, fi: u32) -> Self {
+        let face = &walls.faces[fi as usize];
+        Self {
+            point: face.centre,
+            normal: face.normal,
+            face: fi,
+            patch: face.patch as u32,
+        }
+    }
+
+    /// The contact of the sphere (`centre`, `radius`) at the foot point of its
+    /// centre, when the sphere reaches the plane from the front.
+    #[inline]
+    pub fn contact(&self, centre: &Vec3, radius: Real) -> Option<WallContact> {
+        let signed = (centre - self.point).dot(&self.normal);
+        if signed > 0.0 || -signed >= radius {
+            return None;
+        }
+        let point = centre - self.normal * signed;
+        let gap = centre - point;
+        let dist2 = gap.norm_squared();
+        if dist2 >= radius * radius || dist2 == 0.0 {
+            return None;
+        }
+        let dist = dist2.sqrt();
+        Some(WallContact {
+            face: self.face,
+            patch: self.patch as usize,
+            point,
+            normal: gap / dist,
+            overlap: radius - dist,
+        })
+    }
+}
+
 /// Contacts of the sphere (`centre`, `radius`) with the walls, into `out`
 /// (cleared first); `scratch` is reused between calls to avoid allocation.
 pub fn find_face_interior_contacts(

@@ -1,0 +1,320 @@
+//! Planes of the wall surface, and how far each face lies from its plane's rim.
+//!
+//! Flat convex faces of one patch with the same outward normal and offset
+//! form a plane (a wall meshed finely is one plane of many faces). The rim of
+//! a plane is made of the edges that are not shared by two of its faces: the
+//! plane's outline, and the edges of slots, holes and of faces of other kinds
+//! beside it, except where the outline is a concave valley with a flat face of
+//! another plane: a point of a concave valley is never a local minimum of the
+//! distance from a centre in front of both faces (going into either face leads
+//! closer), and a centre behind a flat face has no contact with it. Away from
+//! the rim the distance from a sphere centre to the
+//! plane's faces has no local minimum but the centre's foot point: from any
+//! other point, an edge shared within the plane or a corner surrounded by the
+//! plane's faces, the surface leads on towards the foot point. So a sphere
+//! whose foot point lies farther than its radius from the rim has one contact
+//! with the whole plane, whichever face the foot point is on
+//! ([`crate::wall::RigidSurface::interior_only`]).
+//!
+//! [`rim_clearances`] gives, for each face, its distance to the rim of its
+//! plane, exact up to a reach set by the largest sphere (nothing farther is
+//! ever asked), found through cubic bins of the rim edges.
+
+use super::wall_set::WallSet;
+use crate::math::{Real, Vec3};
+use std::collections::HashMap;
+
+/// The plane number of a face that is not flat and convex.
+pub const NO_PLANE: u32 = u32::MAX;
+
+/// The plane number of each face: flat convex faces of one patch with the same
+/// outward normal and offset, both rounded to 1e-12 (the offset of the
+/// surface's extent `size`), share one; [`NO_PLANE`] for the others.
+pub fn planes(walls: &WallSet, flat_convex: &[bool], size: Real) -> Vec<u32> {
+    let mut index: HashMap<[i64; 5], u32> = HashMap::new();
+    let q = |x: Real| (x * 1e12).round() as i64;
+    walls
+        .faces
+        .iter()
+        .zip(flat_convex)
+        .map(|(face, &flat)| {
+            if !flat {
+                return NO_PLANE;
+            }
+            let n = face.normal;
+            let key = [
+                q(n.x),
+                q(n.y),
+                q(n.z),
+                q(n.dot(&face.centre) / size.max(Real::MIN_POSITIVE)),
+                face.patch as i64,
+            ];
+            let next = index.len() as u32;
+            *index.entry(key).or_insert(next)
+        })
+        .collect()
+}
+
+/// The corners of the surface's polygon faces, as indices into its merged
+/// vertices (so that faces sharing an edge share its two indices).
+pub struct Corners<'a> {
+    /// Vertex positions [m].
+    pub vertices: &'a [Vec3],
+    /// Start of each face's corners (length faces + 1).
+    pub start: &'a [u32],
+    /// Vertex index of each corner.
+    pub ids: &'a [u32],
+}
+
+impl Corners<'_> {
+    fn of(&self, f: usize) -> &[u32] {
+        &self.ids[self.start[f] as usize..self.start[f + 1] as usize]
+    }
+}
+
+/// Most bins one face's query may visit before its plane's rim edges are
+/// all tested instead (a face far larger than the reach).
+const MAX_QUERY_BINS: usize = 1 << 14;
+
+/// For each face of a plane, its distance to the rim of its plane, exact up
+/// to `reach` and `reach` where farther (less a 1e-9 share for round-off: a
+/// lower bound); zero for faces of no plane and for faces touching the rim.
+pub fn rim_clearances(
+    walls: &WallSet,
+    plane: &[u32],
+    corners: &Corners<'_>,
+    reach: Real,
+) -> Vec<Real> {
+    let n_faces = plane.len();
+    let edge = |ids: &[u32], k: usize| {
+        let (u, w) = (ids[k], ids[if k + 1 == ids.len() { 0 } else { k + 1 }]);
+        (u.min(w), u.max(w))
+    };
+    // how many faces of its plane share each edge
+    let mut at_edge: HashMap<(u32, u32, u32), u32> = HashMap::new();
+    for f in (0..n_faces).filter(|&f| plane[f] != NO_PLANE) {
+        let ids = corners.of(f);
+        for k in 0..ids.len() {
+            let (u, w) = edge(ids, k);
+            *at_edge.entry((plane[f], u, w)).or_insert(0) += 1;
+        }
+    }
+    // the faces at each edge, of any plane
+    let mut faces_at: HashMap<(u32, u32), Vec<u32>> = HashMap::new();
+    for f in 0..n_faces {
+        let ids = corners.of(f);
+        for k in 0..ids.len() {
+            faces_at.entry(edge(ids, k)).or_default().push(f as u32);
+        }
+    }
+    let size = |f: u32| walls.faces[f as usize].circumradius;
+    // whether the edge joins a face of the plane to a flat face of another
+    // plane across a concave valley: each face's centre in front of the other
+    let concave = |p: u32, u: u32, w: u32| {
+        let [g, h] = faces_at[&(u, w)][..] else {
+            return false;
+        };
+        let (g, h) = if plane[g as usize] == p {
+            (g, h)
+        } else {
+            (h, g)
+        };
+        let (fg, fh) = (&walls.faces[g as usize], &walls.faces[h as usize]);
+        let tol = 1e-9 * size(g).max(size(h));
+        plane[g as usize] == p
+            && plane[h as usize] != p
+            && plane[h as usize] != NO_PLANE
+            && (fh.centre - fg.centre).dot(&fg.normal) < -tol
+            && (fg.centre - fh.centre).dot(&fh.normal) < -tol
+    };
+    let mut rim: Vec<(u32, u32, u32)> = at_edge
+        .iter()
+        .filter(|&(&(p, u, w), &n)| n != 2 && !concave(p, u, w))
+        .map(|(&key, _)| key)
+        .collect();
+    rim.sort_unstable();
+    let n_planes = plane
+        .iter()
+        .filter(|&&p| p != NO_PLANE)
+        .map(|&p| p as usize + 1)
+        .max()
+        .unwrap_or(0);
+    let mut rim_of_plane: Vec<Vec<u32>> = vec![Vec::new(); n_planes];
+    for (e, &(p, _, _)) in rim.iter().enumerate() {
+        rim_of_plane[p as usize].push(e as u32);
+    }
+    // bins of side `cell`: each rim edge, cut in pieces no longer than a
+    // side, in the bins its pieces' boxes meet
+    let (lo, hi) = corners.vertices.iter().fold(
+        (
+            Vec3::repeat(Real::INFINITY),
+            Vec3::repeat(Real::NEG_INFINITY),
+        ),
+        |(lo, hi), v| (lo.inf(v), hi.sup(v)),
+    );
+    let extent = (hi - lo).norm().max(Real::MIN_POSITIVE);
+    let cell = if reach.is_finite() && reach > 0.0 {
+        reach.min(extent).max(1e-9 * extent)
+    } else {
+        extent
+    };
+    let bin = |x: &Vec3| {
+        let b = (x - lo) / cell;
+        [b.x.floor() as i64, b.y.floor() as i64, b.z.floor() as i64]
+    };
+    let mut bins: HashMap<(u32, [i64; 3]), Vec<u32>> = HashMap::new();
+    for (e, &(p, u, w)) in rim.iter().enumerate() {
+        let (a, b) = (corners.vertices[u as usize], corners.vertices[w as usize]);
+        let pieces = ((b - a).norm() / cell).ceil().max(1.0) as usize;
+        for k in 0..pieces {
+            let s = a + (b - a) * (k as Real / pieces as Real);
+            let t = a + (b - a) * ((k + 1) as Real / pieces as Real);
+            let (bl, bh) = (bin(&s.inf(&t)), bin(&s.sup(&t)));
+            for i in bl[0]..=bh[0] {
+                for j in bl[1]..=bh[1] {
+                    for l in bl[2]..=bh[2] {
+                        let list = bins.entry((p, [i, j, l])).or_default();
+                        if list.last() != Some(&(e as u32)) {
+                            list.push(e as u32);
+                        }
+                    }
+                }
+            }
+        }
+    }
+    let cap = if reach.is_finite() {
+        reach
+    } else {
+        Real::INFINITY
+    };
+    let mut seen = vec![u32::MAX; rim.len()];
+    let mut near = Vec::new();
+    (0..n_faces)
+        .map(|f| {
+            let p = plane[f];
+            if p == NO_PLANE {
+                return 0.0;
+            }
+            let ids = corners.of(f);
+            let poly: Vec<Vec3> = ids.iter().map(|&v| corners.vertices[v as usize]).collect();
+            // the rim edges that may lie within reach of the face
+            near.clear();
+            let (mut fl, mut fh) = (poly[0], poly[0]);
+            for v in &poly {
+                fl = fl.inf(v);
+                fh = fh.sup(v);
+            }
+            let margin = Vec3::repeat(cap.min(extent));
+            let (bl, bh) = (bin(&(fl - margin)), bin(&(fh + margin)));
+            let n_bins = (0..3)
+                .map(|a| (bh[a] - bl[a] + 1) as usize)
+                .fold(1usize, |n, k| n.saturating_mul(k));
+            if n_bins > MAX_QUERY_BINS {
+                near.extend_from_slice(&rim_of_plane[p as usize]);
+            } else {
+                for i in bl[0]..=bh[0] {
+                    for j in bl[1]..=bh[1] {
+                        for l in bl[2]..=bh[2] {
+                            for &e in bins.get(&(p, [i, j, l])).map_or(&[][..], |v| &v[..]) {
+                                if seen[e as usize] != f as u32 {
+                                    seen[e as usize] = f as u32;
+                                    near.push(e);
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+            let normal = walls.faces[f].normal;
+            let clear = near
+                .iter()
+                .map(|&e| {
+                    let (_, u, w) = rim[e as usize];
+                    let (a, b) = (corners.vertices[u as usize], corners.vertices[w as usize]);
+                    polygon_segment_distance(&poly, &normal, &a, &b)
+                })
+                .fold(cap, Real::min);
+            clear * (1.0 - 1e-9)
+        })
+        .collect()
+}
+
+/// Distance from `x` to the segment ab.
+fn point_segment_distance(x: &Vec3, a: &Vec3, b: &Vec3) -> Real {
+    let e = b - a;
+    let t = ((x - a).dot(&e) / e.norm_squared()).clamp(0.0, 1.0);
+    (x - (a + e * t)).norm()
+}
+
+/// Distance between a convex polygon and a segment ab in its plane (unit
+/// normal `n`): zero when the segment crosses an edge or starts inside;
+/// otherwise it is between an end of one and an edge of the other.
+fn polygon_segment_distance(poly: &[Vec3], n: &Vec3, a: &Vec3, b: &Vec3) -> Real {
+    let side = |p: &Vec3, q: &Vec3, x: &Vec3| (q - p).cross(&(x - p)).dot(n);
+    let m = poly.len();
+    let mut d = Real::INFINITY;
+    let mut a_inside = true;
+    for k in 0..m {
+        let (c, e) = (&poly[k], &poly[if k + 1 == m { 0 } else { k + 1 }]);
+        let (sa, sb) = (side(c, e, a), side(c, e, b));
+        if sa * sb < 0.0 && side(a, b, c) * side(a, b, e) < 0.0 {
+            return 0.0;
+        }
+        a_inside &= sa >= 0.0;
+        d = d
+            .min(point_segment_distance(a, c, e))
+            .min(point_segment_distance(b, c, e))
+            .min(point_segment_distance(c, a, b));
+    }
+    if a_inside {
+        0.0
+    } else {
+        d
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::math::SplitMix64;
+
+    /// The distance of a polygon and a segment against sampling both.
+    #[test]
+    fn polygon_segment_distance_against_sampling() {
+        let mut rng = SplitMix64::new(5);
+        let mut u = |lo: Real, hi: Real| lo + (hi - lo) * rng.next_unit();
+        let n = Vec3::z();
+        for _ in 0..300 {
+            let m = 3 + (u(0.0, 4.0) as usize).min(3);
+            let (cx, cy) = (u(-1.0, 1.0), u(-1.0, 1.0));
+            // a convex polygon: corners on a circle, counter-clockwise about +z
+            let poly: Vec<Vec3> = (0..m)
+                .map(|k| {
+                    let t = std::f64::consts::TAU * (k as Real + u(0.0, 0.8)) / m as Real;
+                    Vec3::new(cx + t.cos(), cy + t.sin(), 0.0)
+                })
+                .collect();
+            let a = Vec3::new(u(-3.0, 3.0), u(-3.0, 3.0), 0.0);
+            let b = Vec3::new(u(-3.0, 3.0), u(-3.0, 3.0), 0.0);
+            let d = polygon_segment_distance(&poly, &n, &a, &b);
+            // sample the segment; each sample's distance to the polygon
+            let inside = |x: &Vec3| {
+                (0..m).all(|k| (poly[(k + 1) % m] - poly[k]).cross(&(x - poly[k])).z >= 0.0)
+            };
+            let mut sampled = Real::INFINITY;
+            for s in 0..=2000 {
+                let x = a + (b - a) * (s as Real / 2000.0);
+                let dx = if inside(&x) {
+                    0.0
+                } else {
+                    (0..m)
+                        .map(|k| point_segment_distance(&x, &poly[k], &poly[(k + 1) % m]))
+                        .fold(Real::INFINITY, Real::min)
+                };
+                sampled = sampled.min(dx);
+            }
+            assert!(d <= sampled + 1e-12, "{d} > sampled {sampled}");
+            assert!(sampled - d < 4e-3, "{d} vs sampled {sampled}");
+        }
+    }
+}
