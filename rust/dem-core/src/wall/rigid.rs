@@ -796,7 +796,44 @@ mod tests {
             let quad_refs: Vec<&[i32]> = quads.iter().map(|q| &q[..]).collect();
             patch(&mut w, name, &pts, &quad_refs);
         }
+        // the left floor's edge x = 3 rises into a wall and its edge y = 0
+        // drops, both meshed in squares that share the floor's edges: a concave
+        // valley and a convex ridge edge for edge with the floor
+        let step = 0.125;
+        grid_patch(
+            &mut w,
+            "rise",
+            [3.0, 0.0, 0.0],
+            [0.0, step, 0.0],
+            [0.0, 0.0, step],
+        );
+        grid_patch(
+            &mut w,
+            "ridge",
+            [3.0, 0.0, 0.0],
+            [0.0, 0.0, -step],
+            [step, 0.0, 0.0],
+        );
         w
+    }
+
+    /// A patch of 8 x 8 squares with corners origin + i u + j v, its normal
+    /// along v × u (out of the domain).
+    fn grid_patch(w: &mut WallSet, name: &str, origin: [Real; 3], u: [Real; 3], v: [Real; 3]) {
+        let mut pts = Vec::new();
+        for j in 0..9 {
+            for i in 0..9 {
+                pts.push([0, 1, 2].map(|a| origin[a] + u[a] * i as Real + v[a] * j as Real));
+            }
+        }
+        let id = |a: i32, b: i32| a + 9 * b;
+        let quads: Vec<Vec<i32>> = (0..8)
+            .flat_map(|j| {
+                (0..8).map(move |i| vec![id(i, j), id(i, j + 1), id(i + 1, j + 1), id(i + 1, j)])
+            })
+            .collect();
+        let quad_refs: Vec<&[i32]> = quads.iter().map(|q| &q[..]).collect();
+        patch(w, name, &pts, &quad_refs);
     }
 
     /// The faces of a sphere as the neighbour-list build lists them: those
@@ -857,15 +894,35 @@ mod tests {
         let travel = 0.5 * skin;
         let (mut full, mut reference) = (Vec::new(), Vec::new());
         let mut rng = crate::math::SplitMix64::new(23);
+        // the fine floors' squares whose rim clearance a sphere may just exceed
+        let floor =
+            |f: &usize| ["left", "right"].contains(&w.patch_names[w.faces[*f].patch].as_str());
+        let ladder: Vec<usize> = (0..w.faces.len())
+            .filter(|f| floor(f) && s.rim_clearance[*f] > 0.07)
+            .collect();
         let (mut qualified, mut refused, mut touching, mut crossed) = (0, 0, 0, 0);
-        for _ in 0..40_000 {
-            let c = Vec3::new(
-                5.3 * rng.next_unit() - 0.1,
-                2.2 * rng.next_unit() - 0.1,
-                0.12 * rng.next_unit() - 0.02,
-            );
-            // from smaller than the floors' squares to wider than the slot
-            let radius = 0.05 + 0.15 * rng.next_unit();
+        for n in 0..60_000 {
+            let (c, radius) = if n % 3 != 0 {
+                let c = Vec3::new(
+                    5.3 * rng.next_unit() - 0.1,
+                    2.2 * rng.next_unit() - 0.1,
+                    0.12 * rng.next_unit() - 0.02,
+                );
+                // from smaller than the floors' squares to wider than the slot
+                (c, 0.05 + 0.15 * rng.next_unit())
+            } else {
+                // over a fine square, a radius within travel below its rim
+                // clearance, the centre low: where the rim comes closest
+                let f = ladder[(rng.next_unit() * ladder.len() as Real) as usize % ladder.len()];
+                let radius = s.rim_clearance[f] - travel * rng.next_unit();
+                let o = w.faces[f].centre;
+                let c = Vec3::new(
+                    o.x + 0.125 * (rng.next_unit() - 0.5),
+                    o.y + 0.125 * (rng.next_unit() - 0.5),
+                    0.2 * radius * rng.next_unit(),
+                );
+                (c, radius)
+            };
             let near = listed_faces(&s, &w, &c, radius, skin);
             if near.is_empty() {
                 continue;
@@ -877,7 +934,13 @@ mod tests {
             qualified += 1;
             let plane = ContactPlane::of_face(&w, near[0]);
             for _ in 0..4 {
-                let x = moved(&mut rng, &c, travel);
+                let x = if n % 3 != 0 {
+                    moved(&mut rng, &c, travel)
+                } else {
+                    // the full travel, along the floor and into it
+                    let t = std::f64::consts::TAU * rng.next_unit();
+                    c + Vec3::new(t.cos(), t.sin(), -0.3).normalize() * (travel * 0.999)
+                };
                 let fast: Vec<WallContact> = plane.contact(&x, radius).into_iter().collect();
                 s.contacts(&w, &near, &x, radius, &mut full);
                 s.contacts_by_triangles(&w, &all, &x, radius, &mut reference);
@@ -1016,6 +1079,16 @@ mod tests {
             checked += (c > 0.0) as usize;
         }
         assert!(checked > 50, "{checked}");
+        // the left floor's squares along the valley x = 3 keep a clearance
+        // (the hole is nearest), those along the ridge y = 0 touch the rim
+        let at = |x: Real, y: Real| {
+            (0..w.faces.len())
+                .find(|&f| (w.faces[f].centre - Vec3::new(x, y, 0.0)).norm() < 1e-9)
+                .expect("a square")
+        };
+        let to_hole = (0.25 as Real).hypot(0.125);
+        assert!((exact.rim_clearance[at(3.0625, 0.5625)] - to_hole).abs() < 1e-9);
+        assert_eq!(exact.rim_clearance[at(3.5625, 0.0625)], 0.0);
     }
 
     /// Skipping the rest of a plane once its first face clears it loses no
