@@ -8,7 +8,6 @@
 use crate::contact::{effective, rolling, ContactKinematics, ContactLaw};
 use crate::math::{Real, Vec3};
 use crate::neighbour::PairList;
-use crate::particles::store::MAX_WALL_CONTACTS;
 use crate::particles::ParticleStore;
 use crate::wall::{ContactPlane, WallContact, WallMotion};
 use rayon::prelude::*;
@@ -347,8 +346,30 @@ struct WallSum {
 pub struct WallOutput {
     /// One for each entry of [`WallCandidates::active`].
     sums: Vec<WallSum>,
-    /// The contacts.
-    pub contacts: Vec<WallContactOutput>,
+    /// What each task found for its chunk of the active particles, kept from
+    /// step to step so that no step allocates.
+    parts: Vec<WallPart>,
+}
+
+/// The contacts of one chunk of the particles near walls.
+#[derive(Clone, Debug, Default)]
+struct WallPart {
+    /// Its contacts with their forces, in particle order.
+    contacts: Vec<WallContactOutput>,
+    /// The detected contacts of its particle at hand.
+    detected: Vec<WallContact>,
+}
+
+impl WallOutput {
+    /// Every contact, in particle order.
+    pub fn contacts(&self) -> impl Iterator<Item = &WallContactOutput> + '_ {
+        self.parts.iter().flat_map(|part| &part.contacts)
+    }
+
+    /// How many contacts there are.
+    pub fn n_contacts(&self) -> usize {
+        self.parts.iter().map(|part| part.contacts.len()).sum()
+    }
 }
 
 /// The particles near a wall and their wall faces, listed when the pair list
@@ -362,15 +383,23 @@ pub struct WallCandidates {
     pub start: Vec<u32>,
     /// Face indices.
     pub faces: Vec<u32>,
-    /// Per active particle: the plane of its first (nearest) face when its
-    /// contact can only be at the foot point of its centre on that plane
-    /// until the next build ([`crate::wall::RigidSurface::interior_only`]).
-    pub plane: Vec<Option<ContactPlane>>,
+    /// Start of each active particle's run of planes (length active + 1):
+    /// the planes of the faces under its centre when its contacts can only be
+    /// at its foot points on them until the next build
+    /// ([`crate::wall::RigidSurface::foot_faces`]); none when the full
+    /// detection over its faces is needed.
+    pub plane_start: Vec<u32>,
+    /// The planes.
+    pub planes: Vec<ContactPlane>,
 }
 
 impl WallCandidates {
     fn faces_of(&self, k: usize) -> &[u32] {
         &self.faces[self.start[k] as usize..self.start[k + 1] as usize]
+    }
+
+    fn planes_of(&self, k: usize) -> &[ContactPlane] {
+        &self.planes[self.plane_start[k] as usize..self.plane_start[k + 1] as usize]
     }
 }
 
@@ -393,17 +422,26 @@ pub fn wall_forces<L: ContactLaw + ?Sized>(
 ) {
     out.sums.clear();
     out.sums.resize(candidates.active.len(), WallSum::default());
+    out.parts.resize_with(
+        candidates.active.len().div_ceil(WALL_TASK),
+        WallPart::default,
+    );
     // in tasks of fixed chunks of the active particles, each with its own
-    // list of contacts, joined in order: the same for any number of threads
+    // list of contacts, read in order: the same for any number of threads
     let store = &*p;
-    let parts: Vec<Vec<WallContactOutput>> = candidates
+    let springs = &store.wall_springs;
+    candidates
         .active
         .par_chunks(WALL_TASK)
         .zip(out.sums.par_chunks_mut(WALL_TASK))
+        .zip(out.parts.par_iter_mut())
         .enumerate()
-        .map(|(chunk, (active, sums))| {
-            let mut found = Vec::new();
-            let mut contacts = Vec::new();
+        .for_each(|(chunk, ((active, sums), part))| {
+            let WallPart {
+                contacts: found,
+                detected: contacts,
+            } = part;
+            found.clear();
             let (pos, vel, omega, radius, mass, inertia) = (
                 &store.pos,
                 &store.vel,
@@ -412,42 +450,47 @@ pub fn wall_forces<L: ContactLaw + ?Sized>(
                 &store.mass,
                 &store.inertia,
             );
+            // the springs of the last step, walked in step with the particles
+            let mut s = active.first().map_or(0, |&i| springs.first_at(i));
             for (a, (&i, sum)) in active.iter().zip(sums).enumerate() {
                 let k = chunk * WALL_TASK + a;
+                while s < springs.len() && springs.particle[s] < i {
+                    s += 1;
+                }
+                let old_start = s;
+                while s < springs.len() && springs.particle[s] == i {
+                    s += 1;
+                }
+                // (a contact takes at most one old spring: at most 64 looked at)
+                let old = old_start..s.min(old_start + 64);
                 let i = i as usize;
-                match candidates.plane[k] {
-                    Some(plane) => {
-                        contacts.clear();
-                        contacts.extend(plane.contact(&pos[i], radius[i]));
-                    }
-                    None => detect(candidates.faces_of(k), &pos[i], radius[i], &mut contacts),
+                let planes = candidates.planes_of(k);
+                if planes.is_empty() {
+                    detect(candidates.faces_of(k), &pos[i], radius[i], contacts);
+                } else {
+                    contacts.clear();
+                    contacts.extend(
+                        planes
+                            .iter()
+                            .filter_map(|pl| pl.contact(&pos[i], radius[i])),
+                    );
                 }
-                if contacts.is_empty() {
-                    continue;
-                }
-                let old = &store.wall_history[i];
-                let mut taken = [false; MAX_WALL_CONTACTS];
-                for c in contacts.iter().take(MAX_WALL_CONTACTS) {
+                let mut taken = 0u64;
+                for c in contacts.iter() {
                     // the spring of the old contact whose normal is closest (within ~35°)
                     let mut xi = Vec3::zeros();
                     let mut best = 0.8;
                     let mut pick = None;
-                    for (m, (n_old, used)) in old
-                        .normal
-                        .iter()
-                        .zip(&taken)
-                        .take(old.len as usize)
-                        .enumerate()
-                    {
-                        let cos = n_old.dot(&c.normal);
-                        if !used && cos > best {
+                    for m in old.clone() {
+                        let cos = springs.normal[m].dot(&c.normal);
+                        if taken & (1 << (m - old.start)) == 0 && cos > best {
                             best = cos;
                             pick = Some(m);
                         }
                     }
                     if let Some(m) = pick {
-                        taken[m] = true;
-                        xi = old.xi[m];
+                        taken |= 1 << (m - old.start);
+                        xi = springs.xi[m];
                     }
                     let kin = ContactKinematics {
                         overlap: c.overlap,
@@ -490,30 +533,17 @@ pub fn wall_forces<L: ContactLaw + ?Sized>(
                     });
                 }
             }
-            found
-        })
-        .collect();
-    out.contacts.clear();
-    for part in parts {
-        out.contacts.extend_from_slice(&part);
-    }
-    // the springs of the particles that touch a wall now replace the old;
-    // the others near a wall have none left
+        });
+    // the springs of this step's contacts replace the old
     for (&i, sum) in candidates.active.iter().zip(&out.sums) {
-        let i = i as usize;
         if sum.touching {
-            p.force[i] += sum.force;
-            p.torque[i] += sum.torque;
-        }
-        if p.wall_history[i].len != 0 {
-            p.wall_history[i].len = 0;
+            p.force[i as usize] += sum.force;
+            p.torque[i as usize] += sum.torque;
         }
     }
-    for c in &out.contacts {
-        let h = &mut p.wall_history[c.particle as usize];
-        let m = h.len as usize;
-        h.normal[m] = c.normal;
-        h.xi[m] = c.xi;
-        h.len += 1;
+    let springs = &mut p.wall_springs;
+    springs.clear();
+    for c in out.contacts() {
+        springs.push(c.particle, c.normal, c.xi);
     }
 }

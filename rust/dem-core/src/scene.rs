@@ -812,7 +812,7 @@ impl Scene {
             stats.mean_pair_overlap_fraction = totals.overlap_sum / totals.contacts as Real;
         }
         self.patch_now.iter_mut().for_each(|x| *x = 0.0);
-        for c in &self.wall_out.contacts {
+        for c in self.wall_out.contacts() {
             let load = &mut self.patch_now[6 * c.patch as usize..6 * c.patch as usize + 6];
             let f_wall = -c.force;
             let moment = c.point.cross(&f_wall);
@@ -823,7 +823,7 @@ impl Scene {
             stats.elastic_energy += c.energy;
             stats.max_overlap_fraction = stats.max_overlap_fraction.max(c.overlap_fraction);
         }
-        stats.wall_contacts = self.wall_out.contacts.len();
+        stats.wall_contacts = self.wall_out.n_contacts();
         self.stats = stats;
         self.times.integrate += wall_done.elapsed();
     }
@@ -853,27 +853,32 @@ impl Scene {
             .into_par_iter()
             .map(|chunk| {
                 let mut part = WallCandidates::default();
-                let mut near = Vec::new();
+                part.start.push(0);
+                part.plane_start.push(0);
+                let (mut near, mut feet) = (Vec::new(), Vec::new());
                 let first = chunk * CANDIDATE_CHUNK;
                 for i in first..(first + CANDIDATE_CHUNK).min(pos.len()) {
                     near_faces(walls, bins, &pos[i], radius[i] + skin, &mut near);
                     if let Some(surface) = rigid {
-                        surface.drop_idle_plane_faces(walls, &pos[i], travel, &mut near);
+                        surface.drop_idle_plane_faces(walls, &pos[i], radius[i], travel, &mut near);
                     }
                     if near.is_empty() {
                         continue;
                     }
-                    let plane = rigid.and_then(|surface| {
+                    let fast = rigid.is_some_and(|surface| {
                         nearest_face_first(walls, &pos[i], &mut near);
-                        surface.foot_face_first(walls, &pos[i], &mut near);
-                        surface
-                            .interior_only(walls, &near, &pos[i], radius[i], travel)
-                            .then(|| ContactPlane::of_face(walls, near[0]))
+                        surface.foot_faces(walls, &near, &pos[i], radius[i], travel, &mut feet)
                     });
                     part.active.push(i as u32);
-                    part.plane.push(plane);
-                    part.faces.extend_from_slice(&near);
+                    if fast {
+                        // the planes are all it needs
+                        part.planes
+                            .extend(feet.iter().map(|&f| ContactPlane::of_face(walls, f)));
+                    } else {
+                        part.faces.extend_from_slice(&near);
+                    }
                     part.start.push(part.faces.len() as u32);
+                    part.plane_start.push(part.planes.len() as u32);
                 }
                 part
             })
@@ -882,21 +887,33 @@ impl Scene {
         c.active.clear();
         c.start.clear();
         c.faces.clear();
-        c.plane.clear();
+        c.plane_start.clear();
+        c.planes.clear();
         c.start.push(0);
+        c.plane_start.push(0);
         for part in chunks {
-            let offset = c.faces.len() as u32;
+            let (faces, planes) = (c.faces.len() as u32, c.planes.len() as u32);
             c.active.extend_from_slice(&part.active);
-            c.start.extend(part.start.iter().map(|s| s + offset));
+            c.start.extend(part.start[1..].iter().map(|s| s + faces));
             c.faces.extend_from_slice(&part.faces);
-            c.plane.extend_from_slice(&part.plane);
+            c.plane_start
+                .extend(part.plane_start[1..].iter().map(|s| s + planes));
+            c.planes.extend_from_slice(&part.planes);
         }
-        // no wall within reach: no wall contact to remember
-        let mut active = c.active.iter().peekable();
-        for (i, h) in p.wall_history.iter_mut().enumerate() {
-            if active.next_if(|&&a| a as usize == i).is_none() {
-                h.len = 0;
+            let mut h = [0usize; 40];
+            for k in 0..c.active.len() {
+                if c.plane_start[k + 1] == c.plane_start[k] {
+                    let n = (c.start[k + 1] - c.start[k]) as usize;
+                    h[n.min(39)] += 1;
+                }
             }
+            eprintln!(
+                "DBG active {} planes {} faces {} hist {:?}",
+                c.active.len(),
+                c.planes.len(),
+                c.faces.len(),
+                &h[..20]
+            );
         }
     }
 
@@ -1079,12 +1096,10 @@ impl Scene {
     pub fn contact_history(&self) -> (Vec<PairSpring>, Vec<WallSpring>) {
         let p = &self.particles;
         let pairs = self.pairs.history_by_ids(&p.id);
-        let mut walls = Vec::new();
-        for (i, h) in p.wall_history.iter().enumerate() {
-            for k in 0..h.len as usize {
-                walls.push((p.id[i], h.normal[k], h.xi[k]));
-            }
-        }
+        let w = &p.wall_springs;
+        let walls = (0..w.len())
+            .map(|k| (p.id[w.particle[k] as usize], w.normal[k], w.xi[k]))
+            .collect();
         (pairs, walls)
     }
 
@@ -1101,18 +1116,21 @@ impl Scene {
             .enumerate()
             .map(|(i, &id)| (id, i))
             .collect();
+        let mut restored = Vec::with_capacity(walls.len());
         for &(id, normal, xi) in walls {
             let i = *index.get(&id).ok_or_else(|| {
                 StepError::Setup(format!(
                     "contact history: wall contact of particle {id}, which is not in the cloud"
                 ))
             })?;
-            let h = &mut self.particles.wall_history[i];
-            if (h.len as usize) < crate::particles::store::MAX_WALL_CONTACTS {
-                h.normal[h.len as usize] = normal;
-                h.xi[h.len as usize] = xi;
-                h.len += 1;
-            }
+            restored.push((i as u32, normal, xi));
+        }
+        // (stable: a particle's springs keep the order they were written in)
+        restored.sort_by_key(|s| s.0);
+        let springs = &mut self.particles.wall_springs;
+        springs.clear();
+        for (i, normal, xi) in restored {
+            springs.push(i, normal, xi);
         }
         self.pairs.set_history_by_ids(pairs);
         Ok(())

@@ -2,6 +2,8 @@
 
 pub mod injection;
 pub mod store;
+pub mod wall_springs;
 
 pub use injection::{InitialParticle, Origin};
 pub use store::ParticleStore;
+pub use wall_springs::WallSprings;

@@ -4,25 +4,10 @@
 //! in parallel runs); the array index `idx` changes when particles are
 //! removed or reordered for memory locality.
 
+use super::WallSprings;
 use crate::coupling::GasState;
 use crate::math::{Real, Vec3};
 use std::f64::consts::PI;
-
-/// Most wall contacts whose tangential history a particle keeps.
-pub const MAX_WALL_CONTACTS: usize = 6;
-
-/// Tangential springs of one particle's wall contacts, each tagged with its
-/// contact normal: the history belongs to the contact, not to a wall face,
-/// so it survives the contact point moving onto a neighbouring face.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct WallHistory {
-    /// Contacts in use.
-    pub len: u8,
-    /// Normal of each contact at the last step.
-    pub normal: [Vec3; MAX_WALL_CONTACTS],
-    /// Tangential spring of each contact [m].
-    pub xi: [Vec3; MAX_WALL_CONTACTS],
-}
 
 /// State of all particles on this engine.
 #[derive(Clone, Debug, Default)]
@@ -45,8 +30,8 @@ pub struct ParticleStore {
     pub force: Vec<Vec3>,
     /// Torque accumulated in the current step [N m].
     pub torque: Vec<Vec3>,
-    /// Tangential history of the wall contacts.
-    pub wall_history: Vec<WallHistory>,
+    /// Tangential springs of the wall contacts.
+    pub wall_springs: WallSprings,
     /// What the gas does to each particle; empty unless the scene is coupled
     /// to a gas phase (see [`ParticleStore::enable_gas`]).
     pub gas: Vec<GasState>,
@@ -85,7 +70,6 @@ impl ParticleStore {
         self.inertia.push(0.4 * mass * radius * radius);
         self.force.push(Vec3::zeros());
         self.torque.push(Vec3::zeros());
-        self.wall_history.push(WallHistory::default());
         if self.gas_enabled {
             self.gas.push(GasState::default());
         }
@@ -125,7 +109,13 @@ impl ParticleStore {
         retain(&mut self.inertia, &keep);
         retain(&mut self.force, &keep);
         retain(&mut self.torque, &keep);
-        retain(&mut self.wall_history, &keep);
+        let mut new_index = Vec::with_capacity(keep.len());
+        let mut kept = 0u32;
+        for &k in &keep {
+            new_index.push(k.then_some(kept));
+            kept += k as u32;
+        }
+        self.wall_springs.renumber(|i| new_index[i as usize]);
         if self.gas_enabled {
             retain(&mut self.gas, &keep);
         }
@@ -144,7 +134,11 @@ impl ParticleStore {
         permute(&mut self.inertia, order);
         permute(&mut self.force, order);
         permute(&mut self.torque, order);
-        permute(&mut self.wall_history, order);
+        let mut new_index = vec![0u32; order.len()];
+        for (k, &i) in order.iter().enumerate() {
+            new_index[i] = k as u32;
+        }
+        self.wall_springs.renumber(|i| Some(new_index[i as usize]));
         if self.gas_enabled {
             permute(&mut self.gas, order);
         }

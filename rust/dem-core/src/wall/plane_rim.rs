@@ -16,9 +16,10 @@
 //! with the whole plane, whichever face the foot point is on
 //! ([`crate::wall::RigidSurface::interior_only`]).
 //!
-//! [`rim_clearances`] gives, for each face, its distance to the rim of its
-//! plane, exact up to a reach set by the largest sphere (nothing farther is
-//! ever asked), found through cubic bins of the rim edges.
+//! [`clearances`] gives, for each face, its distances to the rim and to the
+//! outline of its plane, exact up to a reach set by the largest sphere
+//! (nothing farther is ever asked), found through cubic bins of the outline's
+//! edges.
 
 use super::wall_set::WallSet;
 use crate::math::{Real, Vec3};
@@ -76,15 +77,26 @@ impl Corners<'_> {
 /// all tested instead (a face far larger than the reach).
 const MAX_QUERY_BINS: usize = 1 << 14;
 
-/// For each face of a plane, its distance to the rim of its plane, exact up
-/// to `reach` and `reach` where farther (less a 1e-9 share for round-off: a
-/// lower bound); zero for faces of no plane and for faces touching the rim.
-pub fn rim_clearances(
+/// How far each face lies from the edges of its plane.
+#[derive(Clone, Debug, Default)]
+pub struct Clearances {
+    /// From the rim (the outline less its concave valleys).
+    pub rim: Vec<Real>,
+    /// From the outline (every edge not shared within the plane): how far the
+    /// foot point of a centre over the face may move and stay in the plane.
+    pub outline: Vec<Real>,
+}
+
+/// For each face of a plane, its distances to the rim and to the outline of
+/// its plane, exact up to `reach` and `reach` where farther (less a 1e-9 share
+/// for round-off: lower bounds); zero for faces of no plane and for faces
+/// touching them.
+pub fn clearances(
     walls: &WallSet,
     plane: &[u32],
     corners: &Corners<'_>,
     reach: Real,
-) -> Vec<Real> {
+) -> Clearances {
     let n_faces = plane.len();
     let edge = |ids: &[u32], k: usize| {
         let (u, w) = (ids[k], ids[if k + 1 == ids.len() { 0 } else { k + 1 }]);
@@ -127,12 +139,14 @@ pub fn rim_clearances(
             && (fh.centre - fg.centre).dot(&fg.normal) < -tol
             && (fg.centre - fh.centre).dot(&fh.normal) < -tol
     };
+    // the outline's edges, and whether each is on the rim
     let mut rim: Vec<(u32, u32, u32)> = at_edge
         .iter()
-        .filter(|&(&(p, u, w), &n)| n != 2 && !concave(p, u, w))
+        .filter(|&(_, &n)| n != 2)
         .map(|(&key, _)| key)
         .collect();
     rim.sort_unstable();
+    let on_rim: Vec<bool> = rim.iter().map(|&(p, u, w)| !concave(p, u, w)).collect();
     let n_planes = plane
         .iter()
         .filter(|&&p| p != NO_PLANE)
@@ -189,11 +203,13 @@ pub fn rim_clearances(
     };
     let mut seen = vec![u32::MAX; rim.len()];
     let mut near = Vec::new();
-    (0..n_faces)
-        .map(|f| {
-            let p = plane[f];
+    let mut out = Clearances::default();
+    for (f, &p) in plane.iter().enumerate() {
+        let (rim_clear, outline_clear) = {
             if p == NO_PLANE {
-                return 0.0;
+                out.rim.push(0.0);
+                out.outline.push(0.0);
+                continue;
             }
             let ids = corners.of(f);
             let poly: Vec<Vec3> = ids.iter().map(|&v| corners.vertices[v as usize]).collect();
@@ -226,17 +242,22 @@ pub fn rim_clearances(
                 }
             }
             let normal = walls.faces[f].normal;
-            let clear = near
-                .iter()
-                .map(|&e| {
-                    let (_, u, w) = rim[e as usize];
-                    let (a, b) = (corners.vertices[u as usize], corners.vertices[w as usize]);
-                    polygon_segment_distance(&poly, &normal, &a, &b)
-                })
-                .fold(cap, Real::min);
-            clear * (1.0 - 1e-9)
-        })
-        .collect()
+            let (mut rim_clear, mut outline_clear) = (cap, cap);
+            for &e in &near {
+                let (_, u, w) = rim[e as usize];
+                let (a, b) = (corners.vertices[u as usize], corners.vertices[w as usize]);
+                let d = polygon_segment_distance(&poly, &normal, &a, &b);
+                outline_clear = outline_clear.min(d);
+                if on_rim[e as usize] {
+                    rim_clear = rim_clear.min(d);
+                }
+            }
+            (rim_clear, outline_clear)
+        };
+        out.rim.push(rim_clear * (1.0 - 1e-9));
+        out.outline.push(outline_clear * (1.0 - 1e-9));
+    }
+    out
 }
 
 /// Distance from `x` to the segment ab.

@@ -19,7 +19,7 @@
 //!
 //! Overlap δ = R − |c − p|, normal (c − p)/|c − p|.
 
-use super::plane_rim::{planes, rim_clearances, Corners, NO_PLANE};
+use super::plane_rim::{clearances, planes, Corners, NO_PLANE};
 use super::wall_contact::WallContact;
 use super::wall_set::{WallFace, WallSet};
 use crate::math::{Real, Vec3};
@@ -114,8 +114,11 @@ pub struct RigidSurface {
     /// edges no other face of the plane shares), exact up to the reach the
     /// surface was built for, a hair less for round-off; 0 where the face
     /// touches the rim. See [`Self::plane_clears_others`] and
-    /// [`Self::interior_only`].
+    /// [`Self::foot_faces`].
     rim_clearance: Vec<Real>,
+    /// For each face of a plane: its distance to the outline of its plane
+    /// (the rim and the concave valleys), as `rim_clearance`.
+    outline_clearance: Vec<Real>,
 }
 
 /// The signed distance s of `centre` from the plane of `face` (negative in
@@ -222,7 +225,9 @@ impl RigidSurface {
             start: &s.corner_start,
             ids: &s.corners,
         };
-        s.rim_clearance = rim_clearances(walls, &s.plane, &corners, reach);
+        let clear = clearances(walls, &s.plane, &corners, reach);
+        s.rim_clearance = clear.rim;
+        s.outline_clearance = clear.outline;
         s.corner_edge_start.push(0);
         for fi in 0..walls.faces.len() {
             let ids = &s.corners[s.corner_start[fi] as usize..s.corner_start[fi + 1] as usize];
@@ -499,130 +504,140 @@ impl RigidSurface {
         Self::push_unique(out, contact, radius);
     }
 
-    /// Whether a sphere of `radius` centred near `centre` can touch the listed
-    /// `faces` only at the foot point of its centre on the plane of the
-    /// first, for as long as the centre moves less than `travel`.
-    /// [`crate::wall::ContactPlane::contact`] of the first face then gives its contact
-    /// (to round-off, and with the first face named, where the foot point
-    /// has crossed onto another face of the plane). Checked once per
-    /// list build; most particles near a wall qualify, whether its faces are
-    /// larger or smaller than they are. It holds when the first face is flat
-    /// and convex, the foot point is on it, and
+    /// Drop from `faces` the faces that cannot touch the sphere (`centre`,
+    /// `radius`) while its centre moves less than `travel`: those out of
+    /// reach by more than `travel` (or behind by more), and the idle faces of
+    /// planes. A face of a plane gives a contact only at the centre's foot
+    /// point on it or at a point of its plane's rim (anywhere else the surface
+    /// of the plane leads on towards the foot point), so a face that does not
+    /// touch the rim and lies farther than `travel` from the foot point never
+    /// does. The others keep their order. On a finely meshed wall this leaves
+    /// a sphere a few faces of each plane instead of every face in reach.
+    pub fn drop_idle_plane_faces(
+        &self,
+        walls: &WallSet,
+        centre: &Vec3,
+        radius: Real,
+        travel: Real,
+        faces: &mut Vec<u32>,
+    ) {
+        let reach2 = (radius + travel).powi(2) * (1.0 + 1e-9);
+        faces.retain(|&g| {
+            let g = g as usize;
+            if !self.flat_convex[g] {
+                return true;
+            }
+            let face = &walls.faces[g];
+            let signed = (centre - face.centre).dot(&face.normal);
+            let foot = centre - face.normal * signed;
+            // how far the foot point lies outside the face: at least as far as
+            // beyond its farthest edge line
+            let outside = edge_insides(face, foot)
+                .map(|(inside, e)| -inside / e.norm())
+                .fold(0.0, Real::max);
+            let margin = travel * (1.0 + 1e-9) + 1e-12 * face.circumradius;
+            if signed > margin || signed * signed + outside * outside >= reach2 {
+                return false;
+            }
+            outside <= margin
+                || (self.plane[g] != NO_PLANE && self.rim_clearance[g] <= 1e-9 * face.circumradius)
+        });
+    }
+
+    /// The faces at whose planes' foot points alone the sphere (`centre`,
+    /// `radius`) can touch the listed `faces` while its centre moves less
+    /// than `travel`, one face per plane (the one under the centre), in
+    /// ascending order, into `out`; `false` (and `out` empty) when that does
+    /// not hold and the full detection is needed. [`ContactPlane::contact`]
+    /// of each then gives the sphere's contacts: the same as
+    /// [`Self::contacts`] gives, bitwise while the foot point stays on the
+    /// face, to round-off (and with the face named) where it has crossed
+    /// onto another face of the plane. Checked once per list build, on the
+    /// faces left by [`Self::drop_idle_plane_faces`]; most particles near a
+    /// wall, in its corners too, qualify, whether its faces are larger or
+    /// smaller than they are. It holds when every listed face lies in a
+    /// plane, and for each of those planes the foot point is on a listed face
+    /// of it, and
     /// - either the foot point is more than `travel` inside every edge (it
-    ///   moves no more than the centre, so it stays on the face: the answer
-    ///   is bitwise that of [`Self::contacts`]), and if other listed faces lie
-    ///   in its plane, the face is farther than the radius from its plane's
-    ///   rim (see `plane_rim`: no rim point is then in reach, and the nearest
-    ///   points of those faces lead on towards the foot point, no local
-    ///   minimum);
-    /// - or the face is farther than radius + travel from its plane's rim:
-    ///   the foot point may cross onto other faces of the plane, which lie in
-    ///   the same plane (to round-off), and no rim point comes in reach;
-    /// - and every face in another plane is at least radius + travel from the
-    ///   centre.
-    pub fn interior_only(
+    ///   moves no more than the centre, so it stays on the face), and if other
+    ///   listed faces lie in the plane, the face is farther than the radius
+    ///   from the plane's rim (see `plane_rim`: no rim point is then in reach,
+    ///   and the nearest points of those faces lead on towards the foot
+    ///   point, no local minimum);
+    /// - or the face is farther than radius + travel from the plane's rim and
+    ///   farther than travel from its outline: the foot point may cross onto
+    ///   other faces of the plane (the same plane, to round-off), never out of
+    ///   it, and no rim point comes in reach.
+    ///
+    /// [`ContactPlane::contact`]: crate::wall::ContactPlane::contact
+    pub fn foot_faces(
         &self,
         walls: &WallSet,
         faces: &[u32],
         centre: &Vec3,
         radius: Real,
         travel: Real,
+        out: &mut Vec<u32>,
     ) -> bool {
-        let Some((&fi, others)) = faces.split_first() else {
-            return false;
-        };
-        let f = fi as usize;
-        if !self.flat_convex[f] {
-            return false;
-        }
-        let face = &walls.faces[f];
-        let n_out = face.normal;
-        let foot = centre - n_out * (centre - face.centre).dot(&n_out);
-        let margin = travel * (1.0 + 1e-9) + 1e-12 * face.circumradius;
-        let (mut on_face, mut deep) = (true, true);
-        for (inside, e) in edge_insides(face, foot) {
-            on_face &= inside >= 0.0;
-            deep &= inside > 0.0 && inside * inside > margin * margin * e.norm_squared();
-        }
-        let plane = self.plane[f];
-        let clearance = self.rim_clearance[f];
-        let plane_interior = on_face && clearance > (radius + travel) * (1.0 + 1e-9);
-        if !(deep || plane_interior) {
-            return false;
-        }
-        let rim_clear = clearance > radius * (1.0 + 1e-9);
-        let far2 = (radius + travel).powi(2) * (1.0 + 1e-9);
-        others.iter().all(|&g| {
-            if plane != NO_PLANE && self.plane[g as usize] == plane {
-                return rim_clear;
+        out.clear();
+        for (k, &g) in faces.iter().enumerate() {
+            let plane = self.plane[g as usize];
+            if plane == NO_PLANE {
+                out.clear();
+                return false;
             }
-            (self.face_start[g as usize]..self.face_start[g as usize + 1]).all(|t| {
-                let t = t as usize;
-                let (a, b, c) = (self.corner(t, 0), self.corner(t, 1), self.corner(t, 2));
-                let (p, _) = closest_point_on_triangle(centre, &a, &b, &c);
-                (centre - p).norm_squared() >= far2
-            })
-        })
+            if faces[..k].iter().any(|&h| self.plane[h as usize] == plane) {
+                continue;
+            }
+            if !self.holds_foot_point(walls, faces, k, centre, radius, travel, out) {
+                out.clear();
+                return false;
+            }
+        }
+        out.sort_unstable();
+        !out.is_empty()
     }
 
-    /// Drop from `faces` the faces that cannot touch the sphere centred near
-    /// `centre` while it moves less than `travel`: a face of a plane gives a
-    /// contact only at the centre's foot point on it or at a point of its
-    /// plane's rim (anywhere else the surface of the plane leads on towards
-    /// the foot point), so a face that does not touch the rim and lies
-    /// farther than `travel` from the foot point never does. The others keep
-    /// their order. On a finely meshed wall this leaves a sphere near the
-    /// wall's rim a few faces of each plane instead of every face in reach.
-    pub fn drop_idle_plane_faces(
+    /// [`Self::foot_faces`] for the plane of `faces[k]`, its first listed
+    /// face: push its face under the centre, when the conditions hold.
+    #[allow(clippy::too_many_arguments)]
+    fn holds_foot_point(
         &self,
         walls: &WallSet,
+        faces: &[u32],
+        k: usize,
         centre: &Vec3,
+        radius: Real,
         travel: Real,
-        faces: &mut Vec<u32>,
-    ) {
-        faces.retain(|&g| {
-            let g = g as usize;
-            let face = &walls.faces[g];
-            if self.plane[g] == NO_PLANE || self.rim_clearance[g] <= 1e-9 * face.circumradius {
-                return true;
-            }
-            // the foot point within travel of the face (each edge moved out by
-            // travel: the face widened by a disk of that radius, and more)
-            let foot = centre - face.normal * (centre - face.centre).dot(&face.normal);
-            let margin = travel * (1.0 + 1e-9) + 1e-12 * face.circumradius;
-            edge_insides(face, foot).all(|(inside, e)| {
-                inside >= 0.0 || inside * inside <= margin * margin * e.norm_squared()
-            })
-        });
-    }
-
-    /// Move to the front of `faces` a face of the first face's plane that
-    /// holds the foot point of `centre`, when the first does not (on a wall
-    /// of faces smaller than the sphere, the face whose centre is nearest
-    /// may not be the one under the sphere): [`Self::interior_only`] asks
-    /// for it there.
-    pub fn foot_face_first(&self, walls: &WallSet, centre: &Vec3, faces: &mut [u32]) {
-        let Some(&first) = faces.first() else {
-            return;
-        };
-        let plane = self.plane[first as usize];
-        if plane == NO_PLANE {
-            return;
-        }
-        let holds_foot = |f: u32| {
-            let face = &walls.faces[f as usize];
+        out: &mut Vec<u32>,
+    ) -> bool {
+        let plane = self.plane[faces[k] as usize];
+        let mut members = faces[k..]
+            .iter()
+            .copied()
+            .filter(|&g| self.plane[g as usize] == plane);
+        let alone = members.clone().count() == 1;
+        let Some(f) = members.find(|&g| {
+            let face = &walls.faces[g as usize];
             let foot = centre - face.normal * (centre - face.centre).dot(&face.normal);
             edge_insides(face, foot).all(|(inside, _)| inside >= 0.0)
+        }) else {
+            return false;
         };
-        if holds_foot(first) {
-            return;
+        let face = &walls.faces[f as usize];
+        let foot = centre - face.normal * (centre - face.centre).dot(&face.normal);
+        let margin = travel * (1.0 + 1e-9) + 1e-12 * face.circumradius;
+        let deep = edge_insides(face, foot).all(|(inside, e)| {
+            inside > 0.0 && inside * inside > margin * margin * e.norm_squared()
+        });
+        let rim = self.rim_clearance[f as usize];
+        let on_face = deep && (alone || rim > radius * (1.0 + 1e-9));
+        let in_plane =
+            rim > (radius + travel) * (1.0 + 1e-9) && self.outline_clearance[f as usize] > margin;
+        if on_face || in_plane {
+            out.push(f);
         }
-        if let Some(k) = faces
-            .iter()
-            .position(|&g| self.plane[g as usize] == plane && holds_foot(g))
-        {
-            faces[..=k].rotate_right(1);
-        }
+        on_face || in_plane
     }
 
     /// Contacts with the triangle fan of polygon `fi`.
@@ -837,17 +852,16 @@ mod tests {
     }
 
     /// The faces of a sphere as the neighbour-list build lists them: those
-    /// within radius + skin, the idle faces of planes dropped, the nearest
-    /// first and then the one under the centre.
+    /// within radius + skin, less those that cannot touch it, the nearest
+    /// first.
     fn listed_faces(s: &RigidSurface, w: &WallSet, c: &Vec3, radius: Real, skin: Real) -> Vec<u32> {
         let mut near: Vec<u32> = all_faces(w)
             .into_iter()
             .filter(|&f| w.faces[f as usize].reached_by(c, radius + skin))
             .collect();
-        s.drop_idle_plane_faces(w, c, 0.5 * skin, &mut near);
+        s.drop_idle_plane_faces(w, c, radius, 0.5 * skin, &mut near);
         if !near.is_empty() {
             crate::scene::nearest_face_first(w, c, &mut near);
-            s.foot_face_first(w, c, &mut near);
         }
         near
     }
@@ -862,31 +876,35 @@ mod tests {
         centre + d * (travel * rng.next_unit() / d.norm())
     }
 
-    /// Two lists of contacts are the same to round-off (and of the same
-    /// patches); the normal to 1e-9, as the reference's point carries
-    /// round-off that a centre 1e-4 from the wall turns into 1e-12 of normal.
+    /// Two lists of contacts of the sphere centred at `at` are the same to
+    /// round-off (and of the same patches); the normal to round-off over the
+    /// distance of the centre from the wall, which a centre 1e-7 from it
+    /// makes 1e-9.
     fn assert_same_contacts(a: &[WallContact], b: &[WallContact], at: &Vec3) {
         assert_eq!(a.len(), b.len(), "at {at:?}: {a:?} vs {b:?}");
         for x in a {
+            let normal_tol = 1e-12 + 1e-13 / (at - x.point).norm();
             assert!(
                 b.iter().any(|y| x.patch == y.patch
                     && (x.point - y.point).norm() < 1e-12
-                    && (x.normal - y.normal).norm() < 1e-9
+                    && (x.normal - y.normal).norm() < normal_tol
                     && (x.overlap - y.overlap).abs() < 1e-12),
                 "at {at:?}: {a:?} vs {b:?}"
             );
         }
     }
 
-    /// A sphere whose listed faces pass `interior_only` at the list build
-    /// gets, wherever its centre moves within `travel`, the contacts of the
-    /// full detection and of the triangle fans of every face (the reference
-    /// path): bitwise while the foot point stays on the first face, to
-    /// round-off where it has crossed onto another face of the plane. Near
-    /// edges, corners, the slot, the hole, the groove and the drop the test
-    /// refuses, and the full detection is used.
+    /// A sphere whose listed faces pass `foot_faces` at the list build gets
+    /// from its planes, wherever its centre moves within `travel`, the
+    /// contacts of the full detection and of the triangle fans of every face
+    /// (the reference path): bitwise while each foot point stays on its face,
+    /// to round-off where it has crossed onto another face of the plane. Near
+    /// convex edges and corners, the slot, the hole, the groove and the drop
+    /// the test refuses, and the full detection is used; in the concave
+    /// valley (obtuse, so that a foot point may leave its plane) it holds
+    /// with one plane on each side.
     #[test]
-    fn interior_only_contacts_hold_while_the_centre_moves_less_than_travel() {
+    fn foot_point_contacts_hold_while_the_centre_moves_less_than_travel() {
         let w = with_slot_and_hole();
         let s = RigidSurface::build(&w);
         let all = all_faces(&w);
@@ -900,9 +918,18 @@ mod tests {
         let ladder: Vec<usize> = (0..w.faces.len())
             .filter(|f| floor(f) && s.rim_clearance[*f] > 0.07)
             .collect();
-        let (mut qualified, mut refused, mut touching, mut crossed) = (0, 0, 0, 0);
-        for n in 0..60_000 {
-            let (c, radius) = if n % 3 != 0 {
+        let (mut qualified, mut refused, mut touching, mut crossed, mut valley) = (0, 0, 0, 0, 0);
+        let mut feet = Vec::new();
+        for n in 0..80_000 {
+            let (c, radius) = if n % 4 == 3 {
+                // in the valley between the left floor and the rise
+                let c = Vec3::new(
+                    2.95 + 0.3 * rng.next_unit(),
+                    rng.next_unit(),
+                    0.25 * rng.next_unit(),
+                );
+                (c, 0.05 + 0.15 * rng.next_unit())
+            } else if n % 4 != 0 {
                 let c = Vec3::new(
                     5.3 * rng.next_unit() - 0.1,
                     2.2 * rng.next_unit() - 0.1,
@@ -919,7 +946,7 @@ mod tests {
                 let c = Vec3::new(
                     o.x + 0.125 * (rng.next_unit() - 0.5),
                     o.y + 0.125 * (rng.next_unit() - 0.5),
-                    0.2 * radius * rng.next_unit(),
+                    0.1 * radius * rng.next_unit(),
                 );
                 (c, radius)
             };
@@ -927,36 +954,43 @@ mod tests {
             if near.is_empty() {
                 continue;
             }
-            if !s.interior_only(&w, &near, &c, radius, travel) {
+            if !s.foot_faces(&w, &near, &c, radius, travel, &mut feet) {
                 refused += 1;
                 continue;
             }
             qualified += 1;
-            let plane = ContactPlane::of_face(&w, near[0]);
-            for _ in 0..4 {
-                let x = if n % 3 != 0 {
+            valley += (feet.len() > 1) as usize;
+            let planes: Vec<ContactPlane> =
+                feet.iter().map(|&f| ContactPlane::of_face(&w, f)).collect();
+            let moves = if n % 4 == 0 { 8 } else { 4 };
+            for j in 0..moves {
+                let x = if n % 4 != 0 {
                     moved(&mut rng, &c, travel)
                 } else {
-                    // the full travel, along the floor and into it
-                    let t = std::f64::consts::TAU * rng.next_unit();
+                    // the full travel, along the floor and into it, all round
+                    let t = std::f64::consts::TAU * (j as Real + rng.next_unit()) / 8.0;
                     c + Vec3::new(t.cos(), t.sin(), -0.3).normalize() * (travel * 0.999)
                 };
-                let fast: Vec<WallContact> = plane.contact(&x, radius).into_iter().collect();
+                let fast: Vec<WallContact> = planes
+                    .iter()
+                    .filter_map(|p| p.contact(&x, radius))
+                    .collect();
                 s.contacts(&w, &near, &x, radius, &mut full);
                 s.contacts_by_triangles(&w, &all, &x, radius, &mut reference);
                 assert_same_contacts(&fast, &full, &x);
                 assert_same_contacts(&fast, &reference, &x);
-                match (fast.first(), full.first()) {
-                    (Some(a), Some(b)) if a.face == b.face => assert_eq!(a, b),
-                    (Some(_), Some(_)) => crossed += 1,
-                    _ => {}
+                for a in &fast {
+                    match full.iter().find(|b| b.face == a.face) {
+                        Some(b) => assert_eq!(a, b),
+                        None => crossed += 1,
+                    }
                 }
                 touching += fast.len();
             }
         }
         assert!(
-            qualified > 1000 && refused > 2000 && touching > 2000 && crossed > 100,
-            "{qualified} {refused} {touching} {crossed}"
+            qualified > 1000 && refused > 2000 && touching > 2000 && crossed > 100 && valley > 100,
+            "{qualified} {refused} {touching} {crossed} {valley}"
         );
     }
 
