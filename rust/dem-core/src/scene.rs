@@ -900,21 +900,6 @@ impl Scene {
                 .extend(part.plane_start[1..].iter().map(|s| s + planes));
             c.planes.extend_from_slice(&part.planes);
         }
-            let mut h = [0usize; 40];
-            for k in 0..c.active.len() {
-                if c.plane_start[k + 1] == c.plane_start[k] {
-                    let n = (c.start[k + 1] - c.start[k]) as usize;
-                    h[n.min(39)] += 1;
-                }
-            }
-            eprintln!(
-                "DBG active {} planes {} faces {} hist {:?}",
-                c.active.len(),
-                c.planes.len(),
-                c.faces.len(),
-                &h[..20]
-            );
-        }
     }
 
     /// Remove particles by global id (those that left the domain). Returns how many.
