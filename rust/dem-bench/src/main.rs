@@ -293,11 +293,12 @@ fn run() -> Result<(), String> {
     println!("state_hash {hash:016x}");
     let t = scene.pass_times();
     println!(
-        "pass_seconds neighbour {:.4} pairs {:.4} walls {:.4} integration {:.4}",
+        "pass_seconds neighbour {:.4} pairs {:.4} walls {:.4} integration {:.4} wall_listing {:.4}",
         t.neighbour.as_secs_f64(),
         t.pair.as_secs_f64(),
         t.wall.as_secs_f64(),
-        t.integrate.as_secs_f64()
+        t.integrate.as_secs_f64(),
+        t.wall_listing.as_secs_f64()
     );
     Ok(())
 }

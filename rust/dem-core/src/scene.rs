@@ -150,6 +150,8 @@ pub struct StepStats {
 pub struct PassTimes {
     /// Neighbour-list rebuilds (with the reordering and the wall candidates).
     pub neighbour: Duration,
+    /// The part of `neighbour` that lists the wall faces near each particle.
+    pub wall_listing: Duration,
     /// Pair contacts.
     pub pair: Duration,
     /// Wall contacts.
@@ -841,6 +843,7 @@ impl Scene {
             p.permute(&order);
         }
         self.pairs.rebuild(&mut self.grid, &p.pos, &p.radius, &p.id);
+        let listing = Instant::now();
         // faces a particle can reach before the next rebuild (it moves < skin/2)
         // glued spheres stand out of the faces by their radius
         let skin = self.pairs.skin() + self.glued.as_ref().map_or(0.0, |g| g.radius());
@@ -900,6 +903,7 @@ impl Scene {
                 .extend(part.plane_start[1..].iter().map(|s| s + planes));
             c.planes.extend_from_slice(&part.planes);
         }
+        self.times.wall_listing += listing.elapsed();
     }
 
     /// Remove particles by global id (those that left the domain). Returns how many.

@@ -529,18 +529,27 @@ impl RigidSurface {
             }
             let face = &walls.faces[g];
             let signed = (centre - face.centre).dot(&face.normal);
-            let foot = centre - face.normal * signed;
-            // how far the foot point lies outside the face: at least as far as
-            // beyond its farthest edge line
-            let outside = edge_insides(face, foot)
-                .map(|(inside, e)| -inside / e.norm())
-                .fold(0.0, Real::max);
             let margin = travel * (1.0 + 1e-9) + 1e-12 * face.circumradius;
-            if signed > margin || signed * signed + outside * outside >= reach2 {
+            if signed > margin {
                 return false;
             }
-            outside <= margin
-                || (self.plane[g] != NO_PLANE && self.rim_clearance[g] <= 1e-9 * face.circumradius)
+            let foot = centre - face.normal * signed;
+            // the foot point at least as far outside the face as beyond each
+            // edge line: (inside / |e|)² against the squares of the distances
+            let in_plane2 = reach2 - signed * signed;
+            let (mut near_foot, mut in_reach) = (true, true);
+            for (inside, e) in edge_insides(face, foot) {
+                if inside < 0.0 {
+                    let (d2, e2) = (inside * inside, e.norm_squared());
+                    near_foot &= d2 <= margin * margin * e2;
+                    in_reach &= d2 < in_plane2 * e2;
+                }
+            }
+            in_reach
+                && in_plane2 > 0.0
+                && (near_foot
+                    || (self.plane[g] != NO_PLANE
+                        && self.rim_clearance[g] <= 1e-9 * face.circumradius))
         });
     }
 

@@ -147,10 +147,16 @@ impl WallFace {
     /// Whether the sphere (`centre`, `reach`) may reach the face: it reaches
     /// the (warp-widened) plane and, in that plane, the disk it cuts meets
     /// the face's circumscribed circle. Every point of the face lies within
-    /// `warp` of its plane and `circumradius` of its centre, so a face the
-    /// sphere reaches always passes (the test is conservative, never exact).
+    /// `warp` of its plane, `circumradius` of its centre and inside its
+    /// bounding box, so a face the sphere reaches always passes (the test is
+    /// conservative, never exact).
     #[inline]
     pub fn reached_by(&self, centre: &Vec3, reach: Real) -> bool {
+        // beyond the bounding box grown by the reach: out of reach (cheaply)
+        if (0..3).any(|k| centre[k] < self.bb_min[k] - reach || centre[k] > self.bb_max[k] + reach)
+        {
+            return false;
+        }
         let offset = centre - self.centre;
         let plane_distance = offset.dot(&self.normal);
         if reach + plane_distance + self.warp <= 0.0 || plane_distance - self.warp >= reach {
