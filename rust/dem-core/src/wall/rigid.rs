@@ -534,22 +534,23 @@ impl RigidSurface {
                 return false;
             }
             let foot = centre - face.normal * signed;
+            let on_rim =
+                self.plane[g] != NO_PLANE && self.rim_clearance[g] <= 1e-9 * face.circumradius;
             // the foot point at least as far outside the face as beyond each
             // edge line: (inside / |e|)² against the squares of the distances
             let in_plane2 = reach2 - signed * signed;
-            let (mut near_foot, mut in_reach) = (true, true);
+            if in_plane2 <= 0.0 {
+                return false;
+            }
             for (inside, e) in edge_insides(face, foot) {
                 if inside < 0.0 {
                     let (d2, e2) = (inside * inside, e.norm_squared());
-                    near_foot &= d2 <= margin * margin * e2;
-                    in_reach &= d2 < in_plane2 * e2;
+                    if d2 >= in_plane2 * e2 || (!on_rim && d2 > margin * margin * e2) {
+                        return false;
+                    }
                 }
             }
-            in_reach
-                && in_plane2 > 0.0
-                && (near_foot
-                    || (self.plane[g] != NO_PLANE
-                        && self.rim_clearance[g] <= 1e-9 * face.circumradius))
+            true
         });
     }
 
