@@ -111,7 +111,8 @@ pub struct RigidSurface {
     /// See [`Self::contacts`] for what it saves.
     plane: Vec<u32>,
     /// For each face of a plane: its distance to the rim of its plane (the
-    /// edges no other face of the plane shares), exact up to the reach the
+    /// edges no other face of the plane shares, less the concave valleys with
+    /// flat faces of other planes; see `plane_rim`), exact up to the reach the
     /// surface was built for, a hair less for round-off; 0 where the face
     /// touches the rim. See [`Self::plane_clears_others`] and
     /// [`Self::foot_faces`].
@@ -358,8 +359,9 @@ impl RigidSurface {
     /// (every other face of the plane is then at least ρ from q, so at least
     /// R from the centre), or misses the plane's rim (another face's nearest
     /// point to the centre is then on an edge or corner it shares within the
-    /// plane, from where the surface leads on towards q: no local minimum of
-    /// the distance, no contact). Margins of 1e-9 cover round-off.
+    /// plane, from where the surface leads on towards q, or on a concave
+    /// valley, from where either face leads closer: no local minimum of the
+    /// distance, no contact). Margins of 1e-9 cover round-off.
     fn plane_clears_others(&self, walls: &WallSet, fi: u32, centre: &Vec3, radius: Real) -> bool {
         if self.plane[fi as usize] == NO_PLANE {
             return false;
