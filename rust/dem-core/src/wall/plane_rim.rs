@@ -14,7 +14,7 @@
 //! plane's faces, the surface leads on towards the foot point. So a sphere
 //! whose foot point lies farther than its radius from the rim has one contact
 //! with the whole plane, whichever face the foot point is on
-//! ([`crate::wall::RigidSurface::interior_only`]).
+//! ([`crate::wall::RigidSurface::foot_faces`]).
 //!
 //! [`clearances`] gives, for each face, its distances to the rim and to the
 //! outline of its plane, exact up to a reach set by the largest sphere

@@ -29,7 +29,7 @@ pub struct WallContact {
 
 /// The plane of one wall face, all a particle needs of the wall while its
 /// contact can only be at the foot point of its centre on that plane
-/// ([`crate::wall::RigidSurface::interior_only`]): kept with the particle's
+/// ([`crate::wall::RigidSurface::foot_faces`]): kept with the particle's
 /// wall candidates, so that its contact is found without reading the face.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ContactPlane {
