@@ -125,6 +125,13 @@ pub(crate) fn nearest_face_first(walls: &WallSet, x: &Vec3, faces: &mut [u32]) {
 /// id: 8 keeps memory order and saves most of that work.
 const REORDER_EVERY: usize = 8;
 
+/// Neighbour-list builds one listing of the wall faces near each particle
+/// serves. A particle moves less than skin/2 between two builds, so faces
+/// listed for a travel of the whole skin (within radius + skin, as the bins
+/// allow) serve two: on a finely meshed wall the listing costs more than the
+/// pair list's build, and the faces kept for the longer travel cost little.
+const WALL_LISTING_EVERY: usize = 2;
+
 /// Particles per task when the wall faces near each particle are listed.
 const CANDIDATE_CHUNK: usize = 1024;
 
@@ -199,6 +206,8 @@ pub struct Scene {
     pairs: PairList,
     /// Pair forces owed across blocks, per block (scratch of the pair pass).
     pair_deferred: Vec<Vec<DeferredForce>>,
+    /// The pair-list build at which the wall faces were last listed.
+    walls_listed_at: Option<usize>,
     /// Wall contacts of each particle in the current step.
     wall_out: WallOutput,
     /// Wall faces near each particle, listed with the pair list.
@@ -412,6 +421,7 @@ impl Scene {
             grid: CellGrid::default(),
             pairs: PairList::default(),
             pair_deferred: Vec::new(),
+            walls_listed_at: None,
             wall_out: WallOutput::default(),
             wall_candidates: WallCandidates::default(),
             pool: Arc::new(pool),
@@ -539,11 +549,12 @@ impl Scene {
             ));
         }
         if self.wall_method == WallMethod::Rigid {
-            // a sphere looks at most its radius plus the skin from its centre
+            // the clearances are asked up to a radius plus a listing's travel
+            // (see WALL_LISTING_EVERY), less than this
             let skin = self.props.solution.skin * 2.0 * self.particles.max_radius();
             self.rigid = Some(RigidSurface::build_with_reach(
                 &self.walls,
-                self.particles.max_radius() + skin,
+                self.particles.max_radius() + 2.0 * skin,
             ));
         }
         self.motions =
@@ -568,6 +579,7 @@ impl Scene {
         self.bins = FaceBins::build_with_margin(&self.walls.faces, bin_size, reach);
         let restored = std::mem::take(&mut self.pairs);
         self.pairs = PairList::new(skin);
+        self.walls_listed_at = None;
         self.pairs
             .set_history_by_ids(restored.history_by_ids(&self.particles.id));
         let pool = Arc::clone(&self.pool);
@@ -835,22 +847,35 @@ impl Scene {
     /// (history then follows the ids; otherwise it is merged by index).
     fn rebuild_pairs(&mut self) {
         let p = &mut self.particles;
-        if self.pairs.builds.is_multiple_of(REORDER_EVERY) || self.pairs.is_detached() {
+        let reorder = self.pairs.builds.is_multiple_of(REORDER_EVERY) || self.pairs.is_detached();
+        if reorder {
             self.pairs.detach(&p.id);
             self.grid
                 .rebuild(&p.pos, 2.0 * p.max_radius() + self.pairs.skin());
             let order = self.grid.cell_order().to_vec();
             p.permute(&order);
         }
+        let build = self.pairs.builds;
         self.pairs.rebuild(&mut self.grid, &p.pos, &p.radius, &p.id);
+        // the wall faces listed at a build serve the next WALL_LISTING_EVERY - 1
+        // builds too, unless the particles were renumbered
+        if !reorder
+            && self
+                .walls_listed_at
+                .is_some_and(|b| build < b + WALL_LISTING_EVERY)
+        {
+            return;
+        }
+        self.walls_listed_at = Some(build);
         let listing = Instant::now();
-        // faces a particle can reach before the next rebuild (it moves < skin/2)
-        // glued spheres stand out of the faces by their radius
+        // faces a particle can reach before the listing is next renewed (it
+        // moves less than skin/2 between two builds): glued spheres stand out
+        // of the faces by their radius
         let skin = self.pairs.skin() + self.glued.as_ref().map_or(0.0, |g| g.radius());
         // in threads by fixed chunks of particles, joined in chunk order
         let (walls, bins, rigid) = (&self.walls, &self.bins, self.rigid.as_ref());
-        // how far a centre moves before the next build
-        let travel = 0.5 * self.pairs.skin();
+        // how far a centre moves before the listing is next renewed
+        let travel = 0.5 * self.pairs.skin() * WALL_LISTING_EVERY as Real;
         let (pos, radius) = (&p.pos, &p.radius);
         let chunks: Vec<WallCandidates> = (0..p.len().div_ceil(CANDIDATE_CHUNK))
             .into_par_iter()
