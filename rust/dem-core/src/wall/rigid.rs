@@ -20,7 +20,7 @@
 //! Overlap δ = R − |c − p|, normal (c − p)/|c − p|.
 
 use super::plane_rim::{clearances, planes, Corners, NO_PLANE};
-use super::wall_contact::WallContact;
+use super::wall_contact::{contact_at, WallContact};
 use super::wall_set::{WallFace, WallSet};
 use crate::math::{Real, Vec3};
 use std::collections::HashMap;
@@ -126,11 +126,15 @@ pub struct RigidSurface {
 /// front of it) and its foot point there, when the sphere reaches the plane
 /// from the front (−R < s ≤ 0); `None` behind the face or out of reach.
 fn plane_foot(face: &WallFace, centre: &Vec3, radius: Real) -> Option<(Real, Vec3)> {
+    let (signed, foot) = foot_point(face, centre);
+    (signed <= 0.0 && -signed < radius).then_some((signed, foot))
+}
+
+/// The signed distance of `centre` from the plane of `face` (negative in
+/// front of it) and its foot point there.
+fn foot_point(face: &WallFace, centre: &Vec3) -> (Real, Vec3) {
     let signed = (centre - face.centre).dot(&face.normal);
-    if signed > 0.0 || -signed >= radius {
-        return None;
-    }
-    Some((signed, centre - face.normal * signed))
+    (signed, centre - face.normal * signed)
 }
 
 /// For each edge k of `face`, from corner k to the next: e_k × (q − v_k) · n̂,
@@ -490,20 +494,9 @@ impl RigidSurface {
         radius: Real,
         out: &mut Vec<WallContact>,
     ) {
-        let gap = centre - point;
-        let dist2 = gap.norm_squared();
-        if dist2 >= radius * radius || dist2 == 0.0 {
-            return;
+        if let Some(contact) = contact_at(fi, face.patch, centre, point, radius) {
+            Self::push_unique(out, contact, radius);
         }
-        let dist = dist2.sqrt();
-        let contact = WallContact {
-            face: fi,
-            patch: face.patch,
-            point: *point,
-            normal: gap / dist,
-            overlap: radius - dist,
-        };
-        Self::push_unique(out, contact, radius);
     }
 
     /// Drop from `faces` the faces that cannot touch the sphere (`centre`,
@@ -529,15 +522,14 @@ impl RigidSurface {
             if !self.flat_convex[g] {
                 return true;
             }
+            // (a flat convex face is a face of a plane)
             let face = &walls.faces[g];
-            let signed = (centre - face.centre).dot(&face.normal);
+            let (signed, foot) = foot_point(face, centre);
             let margin = travel * (1.0 + 1e-9) + 1e-12 * face.circumradius;
             if signed > margin {
                 return false;
             }
-            let foot = centre - face.normal * signed;
-            let on_rim =
-                self.plane[g] != NO_PLANE && self.rim_clearance[g] <= 1e-9 * face.circumradius;
+            let on_rim = self.rim_clearance[g] <= 1e-9 * face.circumradius;
             // the foot point at least as far outside the face as beyond each
             // edge line: (inside / |e|)² against the squares of the distances
             let in_plane2 = reach2 - signed * signed;
@@ -629,15 +621,16 @@ impl RigidSurface {
             .copied()
             .filter(|&g| self.plane[g as usize] == plane);
         let alone = members.clone().count() == 1;
-        let Some(f) = members.find(|&g| {
+        let Some((f, foot)) = members.find_map(|g| {
             let face = &walls.faces[g as usize];
-            let foot = centre - face.normal * (centre - face.centre).dot(&face.normal);
-            edge_insides(face, foot).all(|(inside, _)| inside >= 0.0)
+            let (_, foot) = foot_point(face, centre);
+            edge_insides(face, foot)
+                .all(|(inside, _)| inside >= 0.0)
+                .then_some((g, foot))
         }) else {
             return false;
         };
         let face = &walls.faces[f as usize];
-        let foot = centre - face.normal * (centre - face.centre).dot(&face.normal);
         let margin = travel * (1.0 + 1e-9) + 1e-12 * face.circumradius;
         let deep = edge_insides(face, foot).all(|(inside, e)| {
             inside > 0.0 && inside * inside > margin * margin * e.norm_squared()

@@ -64,20 +64,34 @@ impl ContactPlane {
             return None;
         }
         let point = centre - self.normal * signed;
-        let gap = centre - point;
-        let dist2 = gap.norm_squared();
-        if dist2 >= radius * radius || dist2 == 0.0 {
-            return None;
-        }
-        let dist = dist2.sqrt();
-        Some(WallContact {
-            face: self.face,
-            patch: self.patch as usize,
-            point,
-            normal: gap / dist,
-            overlap: radius - dist,
-        })
+        contact_at(self.face, self.patch as usize, centre, &point, radius)
     }
+}
+
+/// The contact of the sphere (`centre`, `radius`) at `point` of face `face`
+/// on `patch` (a local minimum of the distance to the wall), when the sphere
+/// reaches it.
+#[inline]
+pub(crate) fn contact_at(
+    face: u32,
+    patch: usize,
+    centre: &Vec3,
+    point: &Vec3,
+    radius: Real,
+) -> Option<WallContact> {
+    let gap = centre - point;
+    let dist2 = gap.norm_squared();
+    if dist2 >= radius * radius || dist2 == 0.0 {
+        return None;
+    }
+    let dist = dist2.sqrt();
+    Some(WallContact {
+        face,
+        patch,
+        point: *point,
+        normal: gap / dist,
+        overlap: radius - dist,
+    })
 }
 
 /// Contacts of the sphere (`centre`, `radius`) with the walls, into `out`
