@@ -85,6 +85,10 @@ pub struct Clearances {
     /// From the outline (every edge not shared within the plane): how far the
     /// foot point of a centre over the face may move and stay in the plane.
     pub outline: Vec<Real>,
+    /// For each corner of each face (aligned with [`Corners::ids`]): whether
+    /// the edge from it to the next corner is on the outline of the face's
+    /// plane; `false` for faces of no plane.
+    pub outline_edge: Vec<bool>,
 }
 
 /// For each face of a plane, its distances to the rim and to the outline of
@@ -205,6 +209,13 @@ pub fn clearances(
     let mut near = Vec::new();
     let mut out = Clearances::default();
     for (f, &p) in plane.iter().enumerate() {
+        let ids = corners.of(f);
+        out.outline_edge.extend((0..ids.len()).map(|k| {
+            let (u, w) = edge(ids, k);
+            p != NO_PLANE && at_edge[&(p, u, w)] != 2
+        }));
+    }
+    for (f, &p) in plane.iter().enumerate() {
         let (rim_clear, outline_clear) = {
             if p == NO_PLANE {
                 out.rim.push(0.0);
@@ -261,7 +272,7 @@ pub fn clearances(
 }
 
 /// Distance from `x` to the segment ab.
-fn point_segment_distance(x: &Vec3, a: &Vec3, b: &Vec3) -> Real {
+pub(crate) fn point_segment_distance(x: &Vec3, a: &Vec3, b: &Vec3) -> Real {
     let e = b - a;
     let t = ((x - a).dot(&e) / e.norm_squared()).clamp(0.0, 1.0);
     (x - (a + e * t)).norm()

@@ -19,7 +19,7 @@
 //!
 //! Overlap δ = R − |c − p|, normal (c − p)/|c − p|.
 
-use super::plane_rim::{clearances, planes, Corners, NO_PLANE};
+use super::plane_rim::{clearances, planes, point_segment_distance, Corners, NO_PLANE};
 use super::wall_contact::{contact_at, WallContact};
 use super::wall_set::{WallFace, WallSet};
 use crate::math::{Real, Vec3};
@@ -120,6 +120,9 @@ pub struct RigidSurface {
     /// For each face of a plane: its distance to the outline of its plane
     /// (the rim and the concave valleys), as `rim_clearance`.
     outline_clearance: Vec<Real>,
+    /// For each corner (aligned with `corners`): whether the edge to the next
+    /// corner is on the outline of its face's plane.
+    outline_edge: Vec<bool>,
 }
 
 /// The signed distance s of `centre` from the plane of `face` (negative in
@@ -233,6 +236,7 @@ impl RigidSurface {
         let clear = clearances(walls, &s.plane, &corners, reach);
         s.rim_clearance = clear.rim;
         s.outline_clearance = clear.outline;
+        s.outline_edge = clear.outline_edge;
         s.corner_edge_start.push(0);
         for fi in 0..walls.faces.len() {
             let ids = &s.corners[s.corner_start[fi] as usize..s.corner_start[fi + 1] as usize];
@@ -569,7 +573,9 @@ impl RigidSurface {
     ///   and the nearest points of those faces lead on towards the foot
     ///   point, no local minimum);
     /// - or the face is farther than radius + travel from the plane's rim and
-    ///   farther than travel from its outline: the foot point may cross onto
+    ///   the foot point farther than travel from the plane's outline (the face
+    ///   itself is, or no outline edge of a listed face of the plane comes
+    ///   that close: `foot_keeps_off_outline`): the foot point may cross onto
     ///   other faces of the plane (the same plane, to round-off), never out of
     ///   it, and no rim point comes in reach.
     ///
@@ -637,12 +643,59 @@ impl RigidSurface {
         });
         let rim = self.rim_clearance[f as usize];
         let on_face = deep && (alone || rim > radius * (1.0 + 1e-9));
-        let in_plane =
-            rim > (radius + travel) * (1.0 + 1e-9) && self.outline_clearance[f as usize] > margin;
+        let in_plane = rim > (radius + travel) * (1.0 + 1e-9)
+            && (self.outline_clearance[f as usize] > margin
+                || self.foot_keeps_off_outline(walls, faces, k, centre, travel));
         if on_face || in_plane {
             out.push(f);
         }
         on_face || in_plane
+    }
+
+    /// Whether the foot point of `centre` on the plane of `faces[k]` (its first
+    /// listed face) stays farther than `travel` from the plane's outline: no
+    /// outline edge of a listed face of the plane within `travel` of the foot
+    /// point comes that close. This lets a sphere in a concave valley of fine
+    /// faces keep its foot points where its foot point on one wall lies near
+    /// an edge between two faces along the valley.
+    ///
+    /// Why the listed faces suffice: the centre moves to c' with |c' − c| < t
+    /// (t = `travel`). The plane's contact can only be wrong if the sphere
+    /// then reaches the plane, |s'| < R, with its foot point q' out of the
+    /// plane. The segment from q to q' leaves the plane at a point y of an
+    /// outline edge, with |q − y| ≤ |q' − q| = L and L² + (|s| − R)² < t². So
+    /// |c − y|² = s² + |q − y|² < t² + 2|s|R − R² ≤ (R + t)², as |s| ≤ R + t
+    /// for a listed plane: y's face lies within radius + travel of the centre
+    /// (the reach of the listing) and within `travel` of q, and
+    /// [`Self::drop_idle_plane_faces`] keeps such faces of a plane.
+    fn foot_keeps_off_outline(
+        &self,
+        walls: &WallSet,
+        faces: &[u32],
+        k: usize,
+        centre: &Vec3,
+        travel: Real,
+    ) -> bool {
+        let plane = self.plane[faces[k] as usize];
+        let (_, foot) = foot_point(&walls.faces[faces[k] as usize], centre);
+        faces[k..]
+            .iter()
+            .filter(|&&g| self.plane[g as usize] == plane)
+            .all(|&g| {
+                let face = &walls.faces[g as usize];
+                let margin = travel * (1.0 + 1e-9) + 1e-12 * face.circumradius;
+                // faces beyond travel of the foot point by one edge line need no look
+                let beyond = edge_insides(face, foot).any(|(inside, e)| {
+                    inside < 0.0 && inside * inside > margin * margin * e.norm_squared()
+                });
+                let first = self.corner_start[g as usize] as usize;
+                let v = &face.vertices;
+                beyond
+                    || (0..v.len()).all(|j| {
+                        !self.outline_edge[first + j]
+                            || point_segment_distance(&foot, &v[j], &v[(j + 1) % v.len()]) > margin
+                    })
+            })
     }
 
     /// Contacts with the triangle fan of polygon `fi`.
@@ -924,6 +977,8 @@ mod tests {
             .filter(|f| floor(f) && s.rim_clearance[*f] > 0.07)
             .collect();
         let (mut qualified, mut refused, mut touching, mut crossed, mut valley) = (0, 0, 0, 0, 0);
+        // qualified with a foot point near an edge of a face on the outline
+        let mut near_outline = 0;
         let mut feet = Vec::new();
         for n in 0..80_000 {
             let (c, radius) = if n % 4 == 3 {
@@ -965,6 +1020,12 @@ mod tests {
             }
             qualified += 1;
             valley += (feet.len() > 1) as usize;
+            near_outline += feet.iter().any(|&f| {
+                let face = &w.faces[f as usize];
+                let (_, foot) = foot_point(face, &c);
+                s.outline_clearance[f as usize] <= travel
+                    && edge_insides(face, foot).any(|(inside, e)| inside < travel * e.norm())
+            }) as usize;
             let planes: Vec<ContactPlane> =
                 feet.iter().map(|&f| ContactPlane::of_face(&w, f)).collect();
             let moves = if n % 4 == 0 { 8 } else { 4 };
@@ -994,8 +1055,13 @@ mod tests {
             }
         }
         assert!(
-            qualified > 1000 && refused > 2000 && touching > 2000 && crossed > 100 && valley > 100,
-            "{qualified} {refused} {touching} {crossed} {valley}"
+            qualified > 1000
+                && refused > 2000
+                && touching > 2000
+                && crossed > 100
+                && valley > 100
+                && near_outline > 100,
+            "{qualified} {refused} {touching} {crossed} {valley} {near_outline}"
         );
     }
 
