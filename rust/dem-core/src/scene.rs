@@ -127,10 +127,20 @@ const REORDER_EVERY: usize = 8;
 
 /// Neighbour-list builds one listing of the wall faces near each particle
 /// serves. A particle moves less than skin/2 between two builds, so faces
-/// listed for a travel of the whole skin (within radius + skin, as the bins
-/// allow) serve two: on a finely meshed wall the listing costs more than the
+/// listed for a travel of twice the skin (within radius + 2 skin, as the bins
+/// allow) serve four: on a finely meshed wall the listing costs more than the
 /// pair list's build, and the faces kept for the longer travel cost little.
-const WALL_LISTING_EVERY: usize = 2;
+/// (On the peers' dense bed in a box of 19,845 faces, 1,000 steps: the
+/// listing took 1.9 % of the step at 2 builds, 1.2 % at 4; the wall pass
+/// stayed at 7.6–8.1 %.)
+const WALL_LISTING_EVERY: usize = 4;
+
+/// How far a particle's centre moves before the wall faces listed at a build
+/// are listed anew [m], for a neighbour skin `skin` [m]: half the skin per
+/// build served.
+fn wall_listing_travel(skin: Real) -> Real {
+    0.5 * skin * WALL_LISTING_EVERY as Real
+}
 
 /// Particles per task when the wall faces near each particle are listed.
 const CANDIDATE_CHUNK: usize = 1024;
@@ -549,12 +559,12 @@ impl Scene {
             ));
         }
         if self.wall_method == WallMethod::Rigid {
-            // the clearances are asked up to a radius plus a listing's travel
-            // (see WALL_LISTING_EVERY), less than this
+            // the clearances are asked up to a radius plus a listing's travel,
+            // less than this
             let skin = self.props.solution.skin * 2.0 * self.particles.max_radius();
             self.rigid = Some(RigidSurface::build_with_reach(
                 &self.walls,
-                self.particles.max_radius() + 2.0 * skin,
+                self.particles.max_radius() + wall_listing_travel(skin) + skin,
             ));
         }
         self.motions =
@@ -573,9 +583,10 @@ impl Scene {
         // the farthest a particle's wall candidates are looked for (see
         // rebuild_pairs): the bin of its centre then lists them all
         // (a hair more, for the round-off of the same sum in another order)
-        let reach =
-            (self.particles.max_radius() + skin + self.glued.as_ref().map_or(0.0, |g| g.radius()))
-                * (1.0 + 1e-12);
+        let reach = (self.particles.max_radius()
+            + wall_listing_travel(skin)
+            + self.glued.as_ref().map_or(0.0, |g| g.radius()))
+            * (1.0 + 1e-12);
         self.bins = FaceBins::build_with_margin(&self.walls.faces, bin_size, reach);
         let restored = std::mem::take(&mut self.pairs);
         self.pairs = PairList::new(skin);
@@ -868,14 +879,14 @@ impl Scene {
         }
         self.walls_listed_at = Some(build);
         let listing = Instant::now();
-        // faces a particle can reach before the listing is next renewed (it
-        // moves less than skin/2 between two builds): glued spheres stand out
-        // of the faces by their radius
-        let skin = self.pairs.skin() + self.glued.as_ref().map_or(0.0, |g| g.radius());
+        // how far a centre moves before the listing is next renewed (less
+        // than skin/2 between two builds), and so how far beyond its radius
+        // it can reach a face meanwhile: glued spheres stand out of the faces
+        // by their radius
+        let travel = wall_listing_travel(self.pairs.skin());
+        let beyond = travel + self.glued.as_ref().map_or(0.0, |g| g.radius());
         // in threads by fixed chunks of particles, joined in chunk order
         let (walls, bins, rigid) = (&self.walls, &self.bins, self.rigid.as_ref());
-        // how far a centre moves before the listing is next renewed
-        let travel = 0.5 * self.pairs.skin() * WALL_LISTING_EVERY as Real;
         let (pos, radius) = (&p.pos, &p.radius);
         let chunks: Vec<WallCandidates> = (0..p.len().div_ceil(CANDIDATE_CHUNK))
             .into_par_iter()
@@ -886,7 +897,7 @@ impl Scene {
                 let (mut near, mut feet) = (Vec::new(), Vec::new());
                 let first = chunk * CANDIDATE_CHUNK;
                 for i in first..(first + CANDIDATE_CHUNK).min(pos.len()) {
-                    near_faces(walls, bins, &pos[i], radius[i] + skin, &mut near);
+                    near_faces(walls, bins, &pos[i], radius[i] + beyond, &mut near);
                     if let Some(surface) = rigid {
                         surface.drop_idle_plane_faces(walls, &pos[i], radius[i], travel, &mut near);
                     }
