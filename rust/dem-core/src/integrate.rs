@@ -69,22 +69,28 @@ fn kicks_and_drift<const HALF_KICKS: usize, const DRIFT: bool>(
         .enumerate()
         .map(|(c, (((x, v), w), mut g))| {
             let lo = c * CHUNK;
+            let hi = lo + x.len();
+            // the chunk's slices of what is read, so the loop has no bounds to check
+            let (f, t, m, j) = (
+                &force[lo..hi],
+                &torque[lo..hi],
+                &mass[lo..hi],
+                &inertia[lo..hi],
+            );
+            let r = reference.map(|r| &r[lo..hi]);
             let mut moved: Real = 0.0;
             for k in 0..x.len() {
-                let i = lo + k;
                 // (each half kick on its own: the same sums as two passes)
                 for _ in 0..HALF_KICKS {
                     if let Some(g) = g.as_deref_mut() {
                         g[k].drag_impulse += g[k].drag_force * (0.5 * h);
                     }
-                    half_kick(
-                        &mut v[k], &mut w[k], &force[i], &torque[i], mass[i], inertia[i], h,
-                    );
+                    half_kick(&mut v[k], &mut w[k], &f[k], &t[k], m[k], j[k], h);
                 }
                 if DRIFT {
                     x[k] += v[k] * h;
-                    if let Some(r) = reference {
-                        moved = moved.max((x[k] - r[i]).norm_squared());
+                    if let Some(r) = r {
+                        moved = moved.max((x[k] - r[k]).norm_squared());
                     }
                 }
             }
