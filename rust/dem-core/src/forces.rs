@@ -88,14 +88,13 @@ impl PairStore<'_> {
 /// touching (the history is then cleared).
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-fn pair_contact<L: ContactLaw + ?Sized>(
+fn pair_contact<L: ContactLaw + ?Sized, const ENERGY: bool, const ROLLING: bool>(
     a: &PairBody,
     j: usize,
     xi: &mut Vec3,
     store: &PairStore<'_>,
     law: &L,
     dt: Real,
-    with_energy: bool,
     rolling_friction: Real,
 ) -> Option<PairOutput> {
     let pos_j = store.pos[j];
@@ -121,7 +120,7 @@ fn pair_contact<L: ContactLaw + ?Sized>(
         m_eff: effective(a.mass, store.mass[j]),
     };
     let force = law.force(&k, xi, dt);
-    let rolling = if rolling_friction > 0.0 {
+    let rolling = if ROLLING {
         rolling::torque(
             rolling_friction,
             k.r_eff,
@@ -138,7 +137,7 @@ fn pair_contact<L: ContactLaw + ?Sized>(
         force,
         arm: normal.cross(&force),
         overlap_fraction: k.overlap / (2.0 * ri.min(rj)),
-        energy: if with_energy {
+        energy: if ENERGY {
             law.elastic_energy(&k, xi)
         } else {
             0.0
@@ -182,6 +181,29 @@ pub fn pair_forces<L: ContactLaw + ?Sized>(
     dt: Real,
     gravity: Vec3,
     with_energy: bool,
+    rolling_friction: Real,
+    deferred: &mut Vec<Vec<DeferredForce>>,
+) -> PairTotals {
+    // the options compiled in, so that a scene pays for none it does not use
+    let r = rolling_friction;
+    match (with_energy, rolling_friction > 0.0) {
+        (false, false) => {
+            pair_forces_with::<L, false, false>(list, p, law, dt, gravity, r, deferred)
+        }
+        (true, false) => pair_forces_with::<L, true, false>(list, p, law, dt, gravity, r, deferred),
+        (false, true) => pair_forces_with::<L, false, true>(list, p, law, dt, gravity, r, deferred),
+        (true, true) => pair_forces_with::<L, true, true>(list, p, law, dt, gravity, r, deferred),
+    }
+}
+
+/// [`pair_forces`] with the elastic energy summed if `ENERGY`, and rolling
+/// resistance if `ROLLING`.
+fn pair_forces_with<L: ContactLaw + ?Sized, const ENERGY: bool, const ROLLING: bool>(
+    list: &mut PairList,
+    p: &mut ParticleStore,
+    law: &L,
+    dt: Real,
+    gravity: Vec3,
     rolling_friction: Real,
     deferred: &mut Vec<Vec<DeferredForce>>,
 ) -> PairTotals {
@@ -247,14 +269,20 @@ pub fn pair_forces<L: ContactLaw + ?Sized>(
                 let xis = &mut xis[run.start - first..run.end - first];
                 for (pair, xi) in pairs[run].iter().zip(xis.iter_mut()) {
                     let j = pair[1] as usize;
-                    let Some(o) =
-                        pair_contact(&body, j, xi, &store, law, dt, with_energy, rolling_friction)
-                    else {
+                    let Some(o) = pair_contact::<L, ENERGY, ROLLING>(
+                        &body,
+                        j,
+                        xi,
+                        &store,
+                        law,
+                        dt,
+                        rolling_friction,
+                    ) else {
                         continue;
                     };
                     // the torques are summed as arms, turned into torques by −r
                     // at the end: a rolling torque M enters as −M / r
-                    let (arm_a, arm_j) = if rolling_friction > 0.0 {
+                    let (arm_a, arm_j) = if ROLLING {
                         (
                             o.arm - o.rolling / body.radius,
                             o.arm + o.rolling / store.radius[j],

@@ -8,7 +8,12 @@ steps; every engine starts from the same data file). Times are the engines'
 own loop times (set-up excluded), the median of --repeats runs. Prints
 particle-steps per second and ratios, and the final statistics of the
 settling run side by side: particle-particle contacts, mean overlap / d,
-kinetic energy; ours must agree with LAMMPS within a few per cent.
+kinetic energy; ours must agree with LAMMPS within a few per cent. Then the
+share of the step that wall contact takes: ours from its own pass timers (the
+wall pass and the listing of the faces near each particle at the neighbour
+builds), for the box of 5 faces and of 19,845; LIGGGHTS's "Other" share, where
+its wall fixes run together with its integration and gravity, for flat and STL
+walls.
 """
 import argparse
 import hashlib
@@ -50,6 +55,11 @@ if md5 != "e1b18cb35dfdc764c5bf4947be119ecf":
 subprocess.run([sys.executable, "gen_box_stl.py", "0.02", "0.058875", "box_N10k.stl"], check=True, stdout=subprocess.DEVNULL)
 
 
+def other_share(log):
+    """The "Other" share [%] of the first run of a LIGGGHTS log: its fixes (walls, integration, gravity)."""
+    return float(re.search(r"Other time \(%\) = \S+ \((\S+)\)", log).group(1))
+
+
 def loop_time(log):
     """The first 'Loop time' of a LAMMPS/LIGGGHTS log: the timed run."""
     return float(re.search(r"Loop time of (\S+) on", log).group(1))
@@ -74,19 +84,27 @@ def liggghts(data, steps, walls):
                "-var", "walls", walls, "-var", "diag", "0", "-var", "stl", "box_N10k.stl",
                "-log", "log.liggghts", "-screen", "/dev/null"], "log.liggghts")
     step, atoms, ke, rke, zmax, npp = last_thermo(log, 6)
-    return loop_time(log), {"contacts": npp, "kinetic": ke, "rotational": rke}
+    return loop_time(log), {"contacts": npp, "kinetic": ke, "rotational": rke, "wall_share": other_share(log)}
 
 
 def ours(data, steps, threads, faces_per_side=1):
     out = run([args.engine, data, str(steps), "--threads", str(threads), "--faces-per-side", str(faces_per_side)])
     v = dict(l.split()[:2] for l in out.splitlines() if len(l.split()) >= 2)
+    passes = [l.split()[1:] for l in out.splitlines() if l.startswith("pass_seconds")][0]
+    t = dict(zip(passes[::2], map(float, passes[1::2])))
+    # wall_listing is a part of neighbour
+    share = 100 * (t["walls"] + t["wall_listing"]) / (t["neighbour"] + t["pairs"] + t["walls"] + t["integration"])
     return float(v["seconds"]), {"contacts": float(v["pair_contacts"]), "mean_overlap": float(v["mean_overlap_fraction"]),
-                                 "kinetic": float(v["kinetic_energy"]), "rotational": float(v["rotational_energy"])}
+                                 "kinetic": float(v["kinetic_energy"]), "rotational": float(v["rotational_energy"]),
+                                 "wall_share": share}
 
 
 def median_of(fn, *a):
     results = [fn(*a) for _ in range(repeats)]
-    return statistics.median(r[0] for r in results), results[-1][1]
+    stats = dict(results[-1][1])
+    if "wall_share" in stats:
+        stats["wall_share"] = statistics.median(r[1]["wall_share"] for r in results)
+    return statistics.median(r[0] for r in results), stats
 
 
 engines = [("LAMMPS 2021 gran/hooke/history", lambda d, s: lammps(d, s))]
@@ -105,7 +123,8 @@ run(["lmp", "-in", "in.writedense.lammps", "-var", "datafile", "data.N10k", "-va
 table = []
 for name, fn in engines:
     t_settle, stats = median_of(fn, "data.N10k", NSTEPS)
-    t_dense, _ = median_of(fn, "dense.N10k.data", NDENSE)
+    t_dense, dense_stats = median_of(fn, "dense.N10k.data", NDENSE)
+    stats["dense_wall_share"] = dense_stats.get("wall_share")
     table.append((name, N * NSTEPS / t_settle, N * NDENSE / t_dense, stats))
     print("%-32s settle %.3e  dense %.3e particle-steps/s" % (name, table[-1][1], table[-1][2]), flush=True)
 
@@ -127,3 +146,10 @@ for name, _, _, st in table:
 lam, our = ref[3], ours_rows[0][3]
 for key in ("contacts", "mean_overlap", "kinetic"):
     print("ours vs LAMMPS %-13s %+.2f %%" % (key, 100 * (our[key] - lam[key]) / lam[key]))
+
+print("\nshare of the step in wall contact [%] (median of %d)" % repeats)
+print("%-32s %10s %10s" % ("engine", "settle", "dense"))
+for name, _, _, st in table:
+    if st.get("wall_share") is not None and ("face box" in name or name.startswith("LIGGGHTS") or name == "ours, 1 thread"):
+        label = name + (" (Other)" if name.startswith("LIGGGHTS") else ", 5-face box" if name == "ours, 1 thread" else "")
+        print("%-32s %10.1f %10.1f" % (label, st["wall_share"], st["dense_wall_share"]))
