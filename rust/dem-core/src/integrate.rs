@@ -11,12 +11,12 @@ use crate::particles::ParticleStore;
 use rayon::iter::Either;
 use rayon::prelude::*;
 
-/// Particles per parallel task: the pair pass's block
-/// ([`crate::forces::PAIR_BLOCK`]). Once the other passes run in threads too,
-/// the thread that summed a block's forces has its arrays at hand (at 1e4
-/// particles on two cores: 0.25–0.39 ms a step against 0.37–0.41 ms with
-/// one task of 65536, measured faster before the other passes were split).
-pub(crate) const CHUNK: usize = crate::forces::PAIR_BLOCK;
+/// Particles per parallel task. Each particle's update is its own, so the
+/// result does not depend on it; small enough that 1e4 particles give two
+/// threads an even share (20 tasks; with tasks of the pair pass's 2048 there
+/// were 5, and the pass took 0.138–0.155 s against 0.128–0.132 s per 1000
+/// dense steps on two threads, the same on one).
+pub(crate) const CHUNK: usize = 512;
 
 /// Half kick of one particle with its force `f` and torque `t`.
 #[inline(always)]

@@ -147,7 +147,7 @@ lam, our = ref[3], ours_rows[0][3]
 for key in ("contacts", "mean_overlap", "kinetic"):
     print("ours vs LAMMPS %-13s %+.2f %%" % (key, 100 * (our[key] - lam[key]) / lam[key]))
 
-print("\nshare of the step in wall contact [%] (median of %d)" % repeats)
+print("\nshare of the step in wall contact [%%] (median of %d)" % repeats)
 print("%-32s %10s %10s" % ("engine", "settle", "dense"))
 for name, _, _, st in table:
     if st.get("wall_share") is not None and ("face box" in name or name.startswith("LIGGGHTS") or name == "ours, 1 thread"):
