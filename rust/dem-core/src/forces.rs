@@ -422,12 +422,80 @@ pub struct WallCandidates {
 }
 
 impl WallCandidates {
-    fn faces_of(&self, k: usize) -> &[u32] {
+    /// None listed.
+    pub fn new() -> Self {
+        Self {
+            start: vec![0],
+            plane_start: vec![0],
+            ..Self::default()
+        }
+    }
+
+    /// The faces of the `k`th active particle (none when it has planes).
+    pub fn faces_of(&self, k: usize) -> &[u32] {
         &self.faces[self.start[k] as usize..self.start[k + 1] as usize]
     }
 
-    fn planes_of(&self, k: usize) -> &[ContactPlane] {
+    /// The planes of the `k`th active particle.
+    pub fn planes_of(&self, k: usize) -> &[ContactPlane] {
         &self.planes[self.plane_start[k] as usize..self.plane_start[k + 1] as usize]
+    }
+
+    /// Add particle `i` (above every particle added before) with its faces
+    /// or planes.
+    pub fn push(&mut self, i: u32, faces: &[u32], planes: &[ContactPlane]) {
+        debug_assert!(self.active.last().is_none_or(|&a| a < i));
+        self.active.push(i);
+        self.faces.extend_from_slice(faces);
+        self.planes.extend_from_slice(planes);
+        self.start.push(self.faces.len() as u32);
+        self.plane_start.push(self.planes.len() as u32);
+    }
+
+    /// Append `other`'s active particles `range`, all after these.
+    pub fn append(&mut self, other: &WallCandidates, range: std::ops::Range<usize>) {
+        if range.is_empty() {
+            return;
+        }
+        debug_assert!(self
+            .active
+            .last()
+            .is_none_or(|&a| other.active[range.clone()].first().is_none_or(|&b| a < b)));
+        let (f0, f1) = (other.start[range.start], other.start[range.end]);
+        let (p0, p1) = (other.plane_start[range.start], other.plane_start[range.end]);
+        let (faces, planes) = (self.faces.len() as u32, self.planes.len() as u32);
+        self.active.extend_from_slice(&other.active[range.clone()]);
+        self.faces
+            .extend_from_slice(&other.faces[f0 as usize..f1 as usize]);
+        self.planes
+            .extend_from_slice(&other.planes[p0 as usize..p1 as usize]);
+        self.start.extend(
+            other.start[range.start + 1..=range.end]
+                .iter()
+                .map(|s| s - f0 + faces),
+        );
+        self.plane_start.extend(
+            other.plane_start[range.start + 1..=range.end]
+                .iter()
+                .map(|s| s - p0 + planes),
+        );
+    }
+
+    /// The same candidates after the particles are put in `order` (the new
+    /// index k holds the particle of old index `order[k]`).
+    pub fn permuted(&self, order: &[usize]) -> Self {
+        let mut slot = vec![u32::MAX; order.len()];
+        for (k, &i) in self.active.iter().enumerate() {
+            slot[i as usize] = k as u32;
+        }
+        let mut out = Self::new();
+        for (new, &old) in order.iter().enumerate() {
+            let k = slot[old] as usize;
+            if k != u32::MAX as usize {
+                out.push(new as u32, self.faces_of(k), self.planes_of(k));
+            }
+        }
+        out
     }
 }
 

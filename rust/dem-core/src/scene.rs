@@ -125,21 +125,14 @@ pub(crate) fn nearest_face_first(walls: &WallSet, x: &Vec3, faces: &mut [u32]) {
 /// id: 8 keeps memory order and saves most of that work.
 const REORDER_EVERY: usize = 8;
 
-/// Neighbour-list builds one listing of the wall faces near each particle
-/// serves. A particle moves less than skin/2 between two builds, so faces
-/// listed for a travel of twice the skin (within radius + 2 skin, as the bins
-/// allow) serve four: on a finely meshed wall the listing costs more than the
-/// pair list's build, and the faces kept for the longer travel cost little.
-/// (On the peers' dense bed in a box of 19,845 faces, 1,000 steps: the
-/// listing took 1.9 % of the step at 2 builds, 1.2 % at 4; the wall pass
-/// stayed at 7.6–8.1 %.)
-const WALL_LISTING_EVERY: usize = 4;
-
-/// How far a particle's centre moves before the wall faces listed at a build
-/// are listed anew [m], for a neighbour skin `skin` [m]: half the skin per
-/// build served.
+/// How far a particle's centre may move from where the wall faces near it
+/// were listed before they are listed anew [m], for a neighbour skin `skin`
+/// [m]: twice the skin. The longer it is, the less often a particle is listed
+/// and the more faces each listing keeps (on a finely meshed wall the
+/// listing costs more than the pair list's build; the wall pass changes
+/// little). Particles at rest near a wall keep their listing while they stay.
 fn wall_listing_travel(skin: Real) -> Real {
-    0.5 * skin * WALL_LISTING_EVERY as Real
+    2.0 * skin
 }
 
 /// Particles per task when the wall faces near each particle are listed.
@@ -216,8 +209,9 @@ pub struct Scene {
     pairs: PairList,
     /// Pair forces owed across blocks, per block (scratch of the pair pass).
     pair_deferred: Vec<Vec<DeferredForce>>,
-    /// The pair-list build at which the wall faces were last listed.
-    walls_listed_at: Option<usize>,
+    /// Centre of each particle when its wall faces were last listed, and the
+    /// pair-list build then (empty when none are).
+    wall_listed_from: Vec<(Vec3, u32)>,
     /// Wall contacts of each particle in the current step.
     wall_out: WallOutput,
     /// Wall faces near each particle, listed with the pair list.
@@ -431,9 +425,9 @@ impl Scene {
             grid: CellGrid::default(),
             pairs: PairList::default(),
             pair_deferred: Vec::new(),
-            walls_listed_at: None,
+            wall_listed_from: Vec::new(),
             wall_out: WallOutput::default(),
-            wall_candidates: WallCandidates::default(),
+            wall_candidates: WallCandidates::new(),
             pool: Arc::new(pool),
             gravity: Vec3::zeros(),
             dt: 0.0,
@@ -590,7 +584,7 @@ impl Scene {
         self.bins = FaceBins::build_with_margin(&self.walls.faces, bin_size, reach);
         let restored = std::mem::take(&mut self.pairs);
         self.pairs = PairList::new(skin);
-        self.walls_listed_at = None;
+        self.wall_listed_from.clear();
         self.pairs
             .set_history_by_ids(restored.history_by_ids(&self.particles.id));
         let pool = Arc::clone(&self.pool);
@@ -855,48 +849,91 @@ impl Scene {
 
     /// Rebuild the pair list; every [`REORDER_EVERY`]th time, first put the
     /// particles in cell order so that neighbours sit close in memory
-    /// (history then follows the ids; otherwise it is merged by index).
+    /// (history then follows the ids; otherwise it is merged by index). Then
+    /// renew the wall faces listed near the particles that need it.
     fn rebuild_pairs(&mut self) {
         let p = &mut self.particles;
-        let reorder = self.pairs.builds.is_multiple_of(REORDER_EVERY) || self.pairs.is_detached();
+        // particles added or removed: indices mean other particles now
+        let renumbered = self.pairs.is_detached();
+        let reorder = self.pairs.builds.is_multiple_of(REORDER_EVERY) || renumbered;
         if reorder {
             self.pairs.detach(&p.id);
             self.grid
                 .rebuild(&p.pos, 2.0 * p.max_radius() + self.pairs.skin());
             let order = self.grid.cell_order().to_vec();
             p.permute(&order);
+            if renumbered || self.wall_listed_from.len() != order.len() {
+                self.wall_listed_from.clear();
+            } else {
+                self.wall_candidates = self.wall_candidates.permuted(&order);
+                self.wall_listed_from = order.iter().map(|&i| self.wall_listed_from[i]).collect();
+            }
         }
-        let build = self.pairs.builds;
         self.pairs.rebuild(&mut self.grid, &p.pos, &p.radius, &p.id);
-        // the wall faces listed at a build serve the next WALL_LISTING_EVERY - 1
-        // builds too, unless the particles were renumbered
-        if !reorder
-            && self
-                .walls_listed_at
-                .is_some_and(|b| build < b + WALL_LISTING_EVERY)
-        {
-            return;
-        }
-        self.walls_listed_at = Some(build);
+        self.list_wall_faces();
+    }
+
+    /// List the wall faces near each particle that needs it; the others keep
+    /// theirs. A particle moves at most half a skin between two builds, and a
+    /// listing serves while its centre stays within the travel of where it
+    /// was made: a particle is listed again when the builds since its last
+    /// listing, or its distance from where it was, could take it beyond the
+    /// travel before the next build (all of them at the first build and after
+    /// particles were added or removed). Particles at rest near a wall are
+    /// then listed once for many builds.
+    fn list_wall_faces(&mut self) {
         let listing = Instant::now();
-        // how far a centre moves before the listing is next renewed (less
-        // than skin/2 between two builds), and so how far beyond its radius
-        // it can reach a face meanwhile: glued spheres stand out of the faces
-        // by their radius
-        let travel = wall_listing_travel(self.pairs.skin());
+        let p = &self.particles;
+        let skin = self.pairs.skin();
+        let travel = wall_listing_travel(skin);
+        let build = self.pairs.builds as u32;
+        // glued spheres stand out of the faces by their radius
         let beyond = travel + self.glued.as_ref().map_or(0.0, |g| g.radius());
-        // in threads by fixed chunks of particles, joined in chunk order
         let (walls, bins, rigid) = (&self.walls, &self.bins, self.rigid.as_ref());
         let (pos, radius) = (&p.pos, &p.radius);
-        let chunks: Vec<WallCandidates> = (0..p.len().div_ceil(CANDIDATE_CHUNK))
-            .into_par_iter()
-            .map(|chunk| {
-                let mut part = WallCandidates::default();
-                part.start.push(0);
-                part.plane_start.push(0);
-                let (mut near, mut feet) = (Vec::new(), Vec::new());
+        let fresh = self.wall_listed_from.len() != p.len();
+        if fresh {
+            self.wall_listed_from = vec![(Vec3::zeros(), 0); p.len()];
+        }
+        // builds a listing serves, and how far from it a centre may be to be
+        // kept for one more
+        let builds = (travel / (0.5 * skin)).round() as u32;
+        let keep2 = (travel - 0.5 * skin).max(0.0).powi(2);
+        let stays = |i: usize, &(from, at): &(Vec3, u32)| {
+            !fresh && (build.wrapping_sub(at) < builds || (pos[i] - from).norm_squared() < keep2)
+        };
+        let old = &self.wall_candidates;
+        // in threads by fixed chunks of particles, joined in chunk order
+        // each chunk's old candidates, and its new ones where any changed
+        type Chunk = (std::ops::Range<usize>, Option<WallCandidates>);
+        let chunks: Vec<Chunk> = self
+            .wall_listed_from
+            .par_chunks_mut(CANDIDATE_CHUNK)
+            .enumerate()
+            .map(|(chunk, from)| {
                 let first = chunk * CANDIDATE_CHUNK;
-                for i in first..(first + CANDIDATE_CHUNK).min(pos.len()) {
+                let k0 = old.active.partition_point(|&a| (a as usize) < first);
+                let k1 = old
+                    .active
+                    .partition_point(|&a| (a as usize) < first + from.len());
+                if from.iter().enumerate().all(|(j, f)| stays(first + j, f)) {
+                    return (k0..k1, None);
+                }
+                let mut part = WallCandidates::new();
+                let (mut near, mut feet, mut planes) = (Vec::new(), Vec::new(), Vec::new());
+                // the old candidates walked in step, kept ones copied in runs
+                let (mut k, mut run) = (k0, k0);
+                for (i, from) in (first..).zip(from.iter_mut()) {
+                    while k < k1 && (old.active[k] as usize) < i {
+                        k += 1;
+                    }
+                    let had = k < k1 && old.active[k] as usize == i;
+                    if stays(i, from) {
+                        continue;
+                    }
+                    part.append(old, run..k);
+                    run = if had { k + 1 } else { k };
+                    *from = (pos[i], build);
                     near_faces(walls, bins, &pos[i], radius[i] + beyond, &mut near);
                     if let Some(surface) = rigid {
                         surface.drop_idle_plane_faces(walls, &pos[i], radius[i], travel, &mut near);
@@ -908,36 +945,28 @@ impl Scene {
                         nearest_face_first(walls, &pos[i], &mut near);
                         surface.foot_faces(walls, &near, &pos[i], radius[i], travel, &mut feet)
                     });
-                    part.active.push(i as u32);
+                    planes.clear();
                     if fast {
                         // the planes are all it needs
-                        part.planes
-                            .extend(feet.iter().map(|&f| ContactPlane::of_face(walls, f)));
+                        planes.extend(feet.iter().map(|&f| ContactPlane::of_face(walls, f)));
+                        part.push(i as u32, &[], &planes);
                     } else {
-                        part.faces.extend_from_slice(&near);
+                        part.push(i as u32, &near, &[]);
                     }
-                    part.start.push(part.faces.len() as u32);
-                    part.plane_start.push(part.planes.len() as u32);
                 }
-                part
+                part.append(old, run..k1);
+                (k0..k1, Some(part))
             })
             .collect();
-        let c = &mut self.wall_candidates;
-        c.active.clear();
-        c.start.clear();
-        c.faces.clear();
-        c.plane_start.clear();
-        c.planes.clear();
-        c.start.push(0);
-        c.plane_start.push(0);
-        for part in chunks {
-            let (faces, planes) = (c.faces.len() as u32, c.planes.len() as u32);
-            c.active.extend_from_slice(&part.active);
-            c.start.extend(part.start[1..].iter().map(|s| s + faces));
-            c.faces.extend_from_slice(&part.faces);
-            c.plane_start
-                .extend(part.plane_start[1..].iter().map(|s| s + planes));
-            c.planes.extend_from_slice(&part.planes);
+        if chunks.iter().any(|(_, part)| part.is_some()) {
+            let mut listed = WallCandidates::new();
+            for (kept, part) in &chunks {
+                match part {
+                    Some(part) => listed.append(part, 0..part.active.len()),
+                    None => listed.append(old, kept.clone()),
+                }
+            }
+            self.wall_candidates = listed;
         }
         self.times.wall_listing += listing.elapsed();
     }
@@ -1238,5 +1267,113 @@ impl Scene {
             if self.pair_law.has_friction() || self.wall_law.has_friction() { "" } else { ", friction" },
             if self.props.particles.fixed { "\n    particles fixed    : yes (a fixed bed: no DEM steps)" } else { "" },
         )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::math::SplitMix64;
+    use serde_json::json;
+
+    /// A closed box [0, l]² × [0, h], each side meshed as n × n quads with
+    /// points of its own (merged by RIGID), normals outward as OpenFOAM's.
+    fn gridded_box(s: &mut Scene, l: Real, h: Real, n: usize) {
+        let sides = [
+            ([0.0, 0.0, 0.0], [0.0, l, 0.0], [l, 0.0, 0.0]),
+            ([0.0, 0.0, h], [l, 0.0, 0.0], [0.0, l, 0.0]),
+            ([0.0, 0.0, 0.0], [0.0, 0.0, h], [0.0, l, 0.0]),
+            ([l, 0.0, 0.0], [0.0, l, 0.0], [0.0, 0.0, h]),
+            ([0.0, 0.0, 0.0], [l, 0.0, 0.0], [0.0, 0.0, h]),
+            ([0.0, l, 0.0], [0.0, 0.0, h], [l, 0.0, 0.0]),
+        ];
+        let (mut points, mut offsets, mut labels) = (Vec::new(), vec![0], Vec::new());
+        for (o, u, v) in sides {
+            let (o, u, v) = (Vec3::from(o), Vec3::from(u), Vec3::from(v));
+            let first = (points.len() / 3) as i32;
+            for j in 0..=n {
+                for i in 0..=n {
+                    let x = o + u * (i as Real / n as Real) + v * (j as Real / n as Real);
+                    points.extend_from_slice(&[x.x, x.y, x.z]);
+                }
+            }
+            let at = |i: usize, j: usize| first + (j * (n + 1) + i) as i32;
+            for j in 0..n {
+                for i in 0..n {
+                    labels.extend([at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)]);
+                    offsets.push(labels.len() as i32);
+                }
+            }
+        }
+        s.add_wall_patch("box", &points, &offsets, &labels)
+            .expect("valid box");
+    }
+
+    /// The wall contacts found through the faces listed near each particle
+    /// (kept from build to build while it stays, renumbered with the
+    /// particles, and often only the planes under it) are those of the full
+    /// RIGID detection over every face of the box, at every step: spheres of
+    /// a hot granular gas under gravity in a box of fine faces, hitting its
+    /// sides, edges and corners at all speeds.
+    #[test]
+    fn listed_wall_contacts_are_those_of_every_face() {
+        let law = json!({"contactModel": "linearSpringDashpot",
+            "linearSpringDashpotCoeffs": {"stiffness": 200.0, "restitution": 0.3, "friction": 0.3}});
+        let settings = json!({"solution": {"timeStepFraction": 0.05}, "particles": {"density": 2500.0},
+            "collision": law, "walls": law, "injection": {"none": {"type": "file", "file": "unused"}}});
+        let mut s =
+            Scene::from_tree(&settings, DictSource::unnamed("test")).expect("valid settings");
+        let (l, d) = (0.008, 0.001);
+        gridded_box(&mut s, l, l, 20);
+        s.set_gravity(Vec3::new(0.0, 0.0, -9.81));
+        let mut rng = SplitMix64::new(7);
+        let mut id = 0;
+        for k in 0..5 {
+            for j in 0..5 {
+                for i in 0..5 {
+                    let x = Vec3::new(i as Real, j as Real, k as Real) * (1.5 * d)
+                        + Vec3::repeat(0.9 * d);
+                    let v = Vec3::new(rng.next_unit(), rng.next_unit(), rng.next_unit())
+                        - Vec3::repeat(0.5);
+                    let origin = Origin::Box {
+                        name: "gas".into(),
+                        index: id as usize,
+                    };
+                    s.add_particle(id, x, d, v * 0.6, Vec3::zeros(), origin)
+                        .expect("valid particle");
+                    id += 1;
+                }
+            }
+        }
+        s.finalise().expect("valid scene");
+        let all: Vec<u32> = (0..s.walls.faces.len() as u32).collect();
+        let mut full = Vec::new();
+        let (mut touching, mut kept) = (0, 0);
+        for _ in 0..1500 {
+            s.evolve(5.0 * s.dt).expect("stable");
+            let build = s.pairs.builds as u32;
+            kept += s.wall_listed_from.iter().filter(|f| f.1 != build).count();
+            let listed: Vec<&crate::forces::WallContactOutput> = s.wall_out.contacts().collect();
+            let p = &s.particles;
+            let surface = s.rigid.as_ref().expect("rigid walls");
+            let mut n_full = 0;
+            for i in 0..p.len() {
+                surface.contacts(&s.walls, &all, &p.pos[i], p.radius[i], &mut full);
+                n_full += full.len();
+                let mine: Vec<_> = listed.iter().filter(|c| c.particle as usize == i).collect();
+                assert_eq!(mine.len(), full.len(), "particle {i} at {:?}", p.pos[i]);
+                for c in &full {
+                    let tol = 1e-9 * p.radius[i];
+                    assert!(
+                        mine.iter().any(|m| (m.point - c.point).norm() < tol
+                            && (m.overlap_fraction * 2.0 * p.radius[i] - c.overlap).abs() < tol),
+                        "particle {i}: {c:?} not listed"
+                    );
+                }
+            }
+            touching += n_full;
+        }
+        // every step has wall contacts, and most particles keep their listing
+        assert!(touching > 30_000 && kept > 125 * 1000, "{touching} {kept}");
     }
 }
