@@ -585,6 +585,7 @@ impl Scene {
         let restored = std::mem::take(&mut self.pairs);
         self.pairs = PairList::new(skin);
         self.wall_listed_from.clear();
+        self.wall_candidates = WallCandidates::new();
         self.pairs
             .set_history_by_ids(restored.history_by_ids(&self.particles.id));
         let pool = Arc::clone(&self.pool);
@@ -864,6 +865,7 @@ impl Scene {
             p.permute(&order);
             if renumbered || self.wall_listed_from.len() != order.len() {
                 self.wall_listed_from.clear();
+                self.wall_candidates = WallCandidates::new();
             } else {
                 self.wall_candidates = self.wall_candidates.permuted(&order);
                 self.wall_listed_from = order.iter().map(|&i| self.wall_listed_from[i]).collect();
@@ -1309,12 +1311,39 @@ mod tests {
             .expect("valid box");
     }
 
+    /// Check each particle's wall contacts of the last step against RIGID
+    /// over every face of the scene; returns how many there are.
+    fn assert_listed_contacts_are_those_of_every_face(s: &Scene) -> usize {
+        let all: Vec<u32> = (0..s.walls.faces.len() as u32).collect();
+        let mut full = Vec::new();
+        let listed: Vec<&crate::forces::WallContactOutput> = s.wall_out.contacts().collect();
+        let p = &s.particles;
+        let surface = s.rigid.as_ref().expect("rigid walls");
+        let mut n_full = 0;
+        for i in 0..p.len() {
+            surface.contacts(&s.walls, &all, &p.pos[i], p.radius[i], &mut full);
+            n_full += full.len();
+            let mine: Vec<_> = listed.iter().filter(|c| c.particle as usize == i).collect();
+            assert_eq!(mine.len(), full.len(), "particle {i} at {:?}", p.pos[i]);
+            for c in &full {
+                let tol = 1e-9 * p.radius[i];
+                assert!(
+                    mine.iter().any(|m| (m.point - c.point).norm() < tol
+                        && (m.overlap_fraction * 2.0 * p.radius[i] - c.overlap).abs() < tol),
+                    "particle {i}: {c:?} not listed"
+                );
+            }
+        }
+        n_full
+    }
+
     /// The wall contacts found through the faces listed near each particle
     /// (kept from build to build while it stays, renumbered with the
     /// particles, and often only the planes under it) are those of the full
     /// RIGID detection over every face of the box, at every step: spheres of
     /// a hot granular gas under gravity in a box of fine faces, hitting its
-    /// sides, edges and corners at all speeds.
+    /// sides, edges and corners at all speeds; then with half of them
+    /// removed, then none.
     #[test]
     fn listed_wall_contacts_are_those_of_every_face() {
         let law = json!({"contactModel": "linearSpringDashpot",
@@ -1346,33 +1375,24 @@ mod tests {
             }
         }
         s.finalise().expect("valid scene");
-        let all: Vec<u32> = (0..s.walls.faces.len() as u32).collect();
-        let mut full = Vec::new();
         let (mut touching, mut kept) = (0, 0);
         for _ in 0..1500 {
             s.evolve(5.0 * s.dt).expect("stable");
             let build = s.pairs.builds as u32;
             kept += s.wall_listed_from.iter().filter(|f| f.1 != build).count();
-            let listed: Vec<&crate::forces::WallContactOutput> = s.wall_out.contacts().collect();
-            let p = &s.particles;
-            let surface = s.rigid.as_ref().expect("rigid walls");
-            let mut n_full = 0;
-            for i in 0..p.len() {
-                surface.contacts(&s.walls, &all, &p.pos[i], p.radius[i], &mut full);
-                n_full += full.len();
-                let mine: Vec<_> = listed.iter().filter(|c| c.particle as usize == i).collect();
-                assert_eq!(mine.len(), full.len(), "particle {i} at {:?}", p.pos[i]);
-                for c in &full {
-                    let tol = 1e-9 * p.radius[i];
-                    assert!(
-                        mine.iter().any(|m| (m.point - c.point).norm() < tol
-                            && (m.overlap_fraction * 2.0 * p.radius[i] - c.overlap).abs() < tol),
-                        "particle {i}: {c:?} not listed"
-                    );
-                }
-            }
-            touching += n_full;
+            touching += assert_listed_contacts_are_those_of_every_face(&s);
         }
+        // particles removed (renumbered): the rest listed anew, then none
+        let gone: Vec<i64> = (0..id).step_by(2).collect();
+        assert_eq!(s.remove_ids(&gone), gone.len());
+        for _ in 0..50 {
+            s.evolve(5.0 * s.dt).expect("stable");
+            assert_listed_contacts_are_those_of_every_face(&s);
+        }
+        let rest: Vec<i64> = (1..id).step_by(2).collect();
+        assert_eq!(s.remove_ids(&rest), rest.len());
+        s.evolve(5.0 * s.dt).expect("no particles");
+        assert_eq!(s.wall_out.n_contacts(), 0);
         // every step has wall contacts, and most particles keep their listing
         assert!(touching > 30_000 && kept > 125 * 1000, "{touching} {kept}");
     }
