@@ -630,13 +630,13 @@ pub fn wall_forces<L: ContactLaw + ?Sized>(
                 }
             }
         });
-    // the springs of this step's contacts replace the old
     for (&i, sum) in candidates.active.iter().zip(&out.sums) {
         if sum.touching {
             p.force[i as usize] += sum.force;
             p.torque[i as usize] += sum.torque;
         }
     }
+    // the springs of this step's contacts replace the old
     let springs = &mut p.wall_springs;
     springs.clear();
     for c in out.contacts() {

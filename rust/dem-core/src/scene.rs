@@ -905,8 +905,8 @@ impl Scene {
             !fresh && (build.wrapping_sub(at) < builds || (pos[i] - from).norm_squared() < keep2)
         };
         let old = &self.wall_candidates;
-        // in threads by fixed chunks of particles, joined in chunk order
-        // each chunk's old candidates, and its new ones where any changed
+        // in threads by fixed chunks of particles, joined in chunk order: each
+        // chunk's old candidates, and its new ones where any changed
         type Chunk = (std::ops::Range<usize>, Option<WallCandidates>);
         let chunks: Vec<Chunk> = self
             .wall_listed_from
@@ -1181,13 +1181,7 @@ impl Scene {
             })?;
             restored.push((i as u32, normal, xi));
         }
-        // (stable: a particle's springs keep the order they were written in)
-        restored.sort_by_key(|s| s.0);
-        let springs = &mut self.particles.wall_springs;
-        springs.clear();
-        for (i, normal, xi) in restored {
-            springs.push(i, normal, xi);
-        }
+        self.particles.wall_springs.replace(restored);
         self.pairs.set_history_by_ids(pairs);
         Ok(())
     }

@@ -56,13 +56,19 @@ impl WallSprings {
     /// Give each spring's particle its new index, `None` for a particle that
     /// is gone (its springs go too), and restore the order by particle.
     pub fn renumber(&mut self, new_index: impl Fn(u32) -> Option<u32>) {
-        let mut kept: Vec<(u32, Vec3, Vec3)> = (0..self.len())
+        let kept: Vec<(u32, Vec3, Vec3)> = (0..self.len())
             .filter_map(|k| new_index(self.particle[k]).map(|i| (i, self.normal[k], self.xi[k])))
             .collect();
+        self.replace(kept);
+    }
+
+    /// Replace them all by `springs` as (particle, normal, ξ), in any order
+    /// of particles (a particle's own keep theirs).
+    pub fn replace(&mut self, mut springs: Vec<(u32, Vec3, Vec3)>) {
         // (stable: a particle's springs keep their order)
-        kept.sort_by_key(|s| s.0);
+        springs.sort_by_key(|s| s.0);
         self.clear();
-        for (i, n, xi) in kept {
+        for (i, n, xi) in springs {
             self.push(i, n, xi);
         }
     }

@@ -73,7 +73,7 @@ impl Corners<'_> {
     }
 }
 
-/// Most bins one face's query may visit before its plane's rim edges are
+/// Most bins one face's query may visit before its plane's outline edges are
 /// all tested instead (a face far larger than the reach).
 const MAX_QUERY_BINS: usize = 1 << 14;
 
@@ -144,24 +144,24 @@ pub fn clearances(
             && (fg.centre - fh.centre).dot(&fh.normal) < -tol
     };
     // the outline's edges, and whether each is on the rim
-    let mut rim: Vec<(u32, u32, u32)> = at_edge
+    let mut outline: Vec<(u32, u32, u32)> = at_edge
         .iter()
         .filter(|&(_, &n)| n != 2)
         .map(|(&key, _)| key)
         .collect();
-    rim.sort_unstable();
-    let on_rim: Vec<bool> = rim.iter().map(|&(p, u, w)| !concave(p, u, w)).collect();
+    outline.sort_unstable();
+    let on_rim: Vec<bool> = outline.iter().map(|&(p, u, w)| !concave(p, u, w)).collect();
     let n_planes = plane
         .iter()
         .filter(|&&p| p != NO_PLANE)
         .map(|&p| p as usize + 1)
         .max()
         .unwrap_or(0);
-    let mut rim_of_plane: Vec<Vec<u32>> = vec![Vec::new(); n_planes];
-    for (e, &(p, _, _)) in rim.iter().enumerate() {
-        rim_of_plane[p as usize].push(e as u32);
+    let mut outline_of_plane: Vec<Vec<u32>> = vec![Vec::new(); n_planes];
+    for (e, &(p, _, _)) in outline.iter().enumerate() {
+        outline_of_plane[p as usize].push(e as u32);
     }
-    // bins of side `cell`: each rim edge, cut in pieces no longer than a
+    // bins of side `cell`: each outline edge, cut in pieces no longer than a
     // side, in the bins its pieces' boxes meet
     let (lo, hi) = corners.vertices.iter().fold(
         (
@@ -181,7 +181,7 @@ pub fn clearances(
         [b.x.floor() as i64, b.y.floor() as i64, b.z.floor() as i64]
     };
     let mut bins: HashMap<(u32, [i64; 3]), Vec<u32>> = HashMap::new();
-    for (e, &(p, u, w)) in rim.iter().enumerate() {
+    for (e, &(p, u, w)) in outline.iter().enumerate() {
         let (a, b) = (corners.vertices[u as usize], corners.vertices[w as usize]);
         let pieces = ((b - a).norm() / cell).ceil().max(1.0) as usize;
         for k in 0..pieces {
@@ -205,7 +205,7 @@ pub fn clearances(
     } else {
         Real::INFINITY
     };
-    let mut seen = vec![u32::MAX; rim.len()];
+    let mut seen = vec![u32::MAX; outline.len()];
     let mut near = Vec::new();
     let mut out = Clearances::default();
     for (f, &p) in plane.iter().enumerate() {
@@ -224,7 +224,7 @@ pub fn clearances(
             }
             let ids = corners.of(f);
             let poly: Vec<Vec3> = ids.iter().map(|&v| corners.vertices[v as usize]).collect();
-            // the rim edges that may lie within reach of the face
+            // the outline edges that may lie within reach of the face
             near.clear();
             let (mut fl, mut fh) = (poly[0], poly[0]);
             for v in &poly {
@@ -237,7 +237,7 @@ pub fn clearances(
                 .map(|a| (bh[a] - bl[a] + 1) as usize)
                 .fold(1usize, |n, k| n.saturating_mul(k));
             if n_bins > MAX_QUERY_BINS {
-                near.extend_from_slice(&rim_of_plane[p as usize]);
+                near.extend_from_slice(&outline_of_plane[p as usize]);
             } else {
                 for i in bl[0]..=bh[0] {
                     for j in bl[1]..=bh[1] {
@@ -255,7 +255,7 @@ pub fn clearances(
             let normal = walls.faces[f].normal;
             let (mut rim_clear, mut outline_clear) = (cap, cap);
             for &e in &near {
-                let (_, u, w) = rim[e as usize];
+                let (_, u, w) = outline[e as usize];
                 let (a, b) = (corners.vertices[u as usize], corners.vertices[w as usize]);
                 let d = polygon_segment_distance(&poly, &normal, &a, &b);
                 outline_clear = outline_clear.min(d);

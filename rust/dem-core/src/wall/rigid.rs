@@ -140,6 +140,12 @@ fn foot_point(face: &WallFace, centre: &Vec3) -> (Real, Vec3) {
     (signed, centre - face.normal * signed)
 }
 
+/// `travel` widened for round-off on `face`: how far a foot point on it is
+/// taken to move.
+fn travel_margin(travel: Real, face: &WallFace) -> Real {
+    travel * (1.0 + 1e-9) + 1e-12 * face.circumradius
+}
+
 /// For each edge k of `face`, from corner k to the next: e_k × (q − v_k) · n̂,
 /// which is |e_k| times how far the in-plane point `q` lies inside that edge
 /// (negative outside), and e_k.
@@ -529,7 +535,7 @@ impl RigidSurface {
             // (a flat convex face is a face of a plane)
             let face = &walls.faces[g];
             let (signed, foot) = foot_point(face, centre);
-            let margin = travel * (1.0 + 1e-9) + 1e-12 * face.circumradius;
+            let margin = travel_margin(travel, face);
             if signed > margin {
                 return false;
             }
@@ -637,7 +643,7 @@ impl RigidSurface {
             return false;
         };
         let face = &walls.faces[f as usize];
-        let margin = travel * (1.0 + 1e-9) + 1e-12 * face.circumradius;
+        let margin = travel_margin(travel, face);
         let deep = edge_insides(face, foot).all(|(inside, e)| {
             inside > 0.0 && inside * inside > margin * margin * e.norm_squared()
         });
@@ -645,14 +651,14 @@ impl RigidSurface {
         let on_face = deep && (alone || rim > radius * (1.0 + 1e-9));
         let in_plane = rim > (radius + travel) * (1.0 + 1e-9)
             && (self.outline_clearance[f as usize] > margin
-                || self.foot_keeps_off_outline(walls, faces, k, centre, travel));
+                || self.foot_keeps_off_outline(walls, faces, k, &foot, travel));
         if on_face || in_plane {
             out.push(f);
         }
         on_face || in_plane
     }
 
-    /// Whether the foot point of `centre` on the plane of `faces[k]` (its first
+    /// Whether the foot point `foot` on the plane of `faces[k]` (its first
     /// listed face) stays farther than `travel` from the plane's outline: no
     /// outline edge of a listed face of the plane within `travel` of the foot
     /// point comes that close. This lets a sphere in a concave valley of fine
@@ -673,19 +679,18 @@ impl RigidSurface {
         walls: &WallSet,
         faces: &[u32],
         k: usize,
-        centre: &Vec3,
+        foot: &Vec3,
         travel: Real,
     ) -> bool {
         let plane = self.plane[faces[k] as usize];
-        let (_, foot) = foot_point(&walls.faces[faces[k] as usize], centre);
         faces[k..]
             .iter()
             .filter(|&&g| self.plane[g as usize] == plane)
             .all(|&g| {
                 let face = &walls.faces[g as usize];
-                let margin = travel * (1.0 + 1e-9) + 1e-12 * face.circumradius;
+                let margin = travel_margin(travel, face);
                 // faces beyond travel of the foot point by one edge line need no look
-                let beyond = edge_insides(face, foot).any(|(inside, e)| {
+                let beyond = edge_insides(face, *foot).any(|(inside, e)| {
                     inside < 0.0 && inside * inside > margin * margin * e.norm_squared()
                 });
                 let first = self.corner_start[g as usize] as usize;
@@ -693,7 +698,7 @@ impl RigidSurface {
                 beyond
                     || (0..v.len()).all(|j| {
                         !self.outline_edge[first + j]
-                            || point_segment_distance(&foot, &v[j], &v[(j + 1) % v.len()]) > margin
+                            || point_segment_distance(foot, &v[j], &v[(j + 1) % v.len()]) > margin
                     })
             })
     }
