@@ -5,6 +5,7 @@
 //! [`pair_forces`]), each particle's wall contacts are its own, and totals
 //! (contact counts, energies, wall loads) are summed in a fixed order.
 
+use crate::contact::batch::{self, ContactBatch, LANES};
 use crate::contact::{effective, rolling, ContactKinematics, ContactLaw};
 use crate::math::{Real, Vec3};
 use crate::neighbour::PairList;
@@ -18,21 +19,6 @@ const MIN_TASK: usize = 512;
 /// Smallest number of particles near walls a task of the wall pass takes:
 /// each costs about as much as a few hundred pair contacts.
 const WALL_TASK: usize = 64;
-
-/// The force of one pair.
-#[derive(Clone, Copy, Debug, Default)]
-pub struct PairOutput {
-    /// Force on the pair's particle a [N] (b receives −f).
-    pub force: Vec3,
-    /// n̂ × f [N]: the torque on each particle is −r (n̂ × f).
-    pub arm: Vec3,
-    /// Overlap over the smaller diameter [-]; zero when not touching.
-    pub overlap_fraction: Real,
-    /// Elastic energy in the contact [J].
-    pub energy: Real,
-    /// Rolling-resistance torque on a [N m] (b receives the opposite).
-    pub rolling: Vec3,
-}
 
 /// Totals of the pair pass.
 #[derive(Clone, Copy, Debug, Default)]
@@ -56,7 +42,6 @@ struct PairBody {
     omega: Vec3,
     radius: Real,
     mass: Real,
-    inertia: Real,
 }
 
 /// The particle arrays the pair pass reads.
@@ -79,71 +64,8 @@ impl PairStore<'_> {
             omega: self.omega[i],
             radius: self.radius[i],
             mass: self.mass[i],
-            inertia: self.inertia[i],
         }
     }
-}
-
-/// The contact of one listed pair (a, j): its force, or `None` when not
-/// touching (the history is then cleared).
-#[inline(always)]
-#[allow(clippy::too_many_arguments)]
-fn pair_contact<L: ContactLaw + ?Sized, const ENERGY: bool, const ROLLING: bool>(
-    a: &PairBody,
-    j: usize,
-    xi: &mut Vec3,
-    store: &PairStore<'_>,
-    law: &L,
-    dt: Real,
-    rolling_friction: Real,
-) -> Option<PairOutput> {
-    let pos_j = store.pos[j];
-    let rj = store.radius[j];
-    let d = a.pos - pos_j;
-    let ri = a.radius;
-    let reach = ri + rj;
-    let dist2 = d.norm_squared();
-    if dist2 >= reach * reach || dist2 == 0.0 {
-        *xi = Vec3::zeros();
-        return None;
-    }
-    let dist = dist2.sqrt();
-    let normal = d / dist;
-    let omega_j = store.omega[j];
-    // velocity of a's surface relative to j's at the contact point
-    let rel_vel = a.vel - store.vel[j] - (a.omega * ri + omega_j * rj).cross(&normal);
-    let k = ContactKinematics {
-        overlap: reach - dist,
-        normal,
-        rel_vel,
-        r_eff: effective(ri, rj),
-        m_eff: effective(a.mass, store.mass[j]),
-    };
-    let force = law.force(&k, xi, dt);
-    let rolling = if ROLLING {
-        rolling::torque(
-            rolling_friction,
-            k.r_eff,
-            force.dot(&normal),
-            &normal,
-            &(a.omega - omega_j),
-            effective(a.inertia, store.inertia[j]),
-            dt,
-        )
-    } else {
-        Vec3::zeros()
-    };
-    Some(PairOutput {
-        force,
-        arm: normal.cross(&force),
-        overlap_fraction: k.overlap / (2.0 * ri.min(rj)),
-        energy: if ENERGY {
-            law.elastic_energy(&k, xi)
-        } else {
-            0.0
-        },
-        rolling,
-    })
 }
 
 /// Particles per block of the pair pass. Fixed, so that the order in which
@@ -160,6 +82,102 @@ pub struct DeferredForce {
     pub force: Vec3,
     /// n̂ × f of the pair [N].
     pub arm: Vec3,
+}
+
+/// Which pair a lane of a [`ContactBatch`] holds.
+#[derive(Clone, Copy, Debug, Default)]
+struct HeldPair {
+    /// First particle.
+    a: u32,
+    /// Second particle.
+    b: u32,
+    /// Its pair's place in the block's springs.
+    slot: u32,
+}
+
+/// The forces and arms of one block of the pair pass, what it owes other
+/// blocks, and its totals.
+struct BlockSums<'a> {
+    /// First particle of the block.
+    lo: usize,
+    /// Force on each particle of the block [N].
+    force: &'a mut [Vec3],
+    /// Sum of n̂ × f over each particle's contacts [N] (torque arms).
+    torque: &'a mut [Vec3],
+    /// Forces owed to the particles of other blocks.
+    owed: &'a mut Vec<DeferredForce>,
+    /// Totals of the block.
+    totals: PairTotals,
+}
+
+impl BlockSums<'_> {
+    /// Compute the forces of the pairs in `batch` and add them onto both
+    /// particles of each, in the batch's order (the list's order), then empty
+    /// the batch; the springs go back to `xis`.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn add<L: ContactLaw + ?Sized, const ENERGY: bool, const ROLLING: bool>(
+        &mut self,
+        batch: &mut ContactBatch,
+        held: &[HeldPair; LANES],
+        xis: &mut [Vec3],
+        store: &PairStore<'_>,
+        law: &L,
+        dt: Real,
+        rolling_friction: Real,
+    ) {
+        if batch.len == 0 {
+            return;
+        }
+        batch.kinematics();
+        law.batch_force(batch, dt, ENERGY);
+        let block = self.lo..self.lo + self.force.len();
+        for (l, h) in held[..batch.len].iter().enumerate() {
+            let (a, b) = (h.a as usize, h.b as usize);
+            xis[h.slot as usize] = batch::get(&batch.xi, l);
+            let force = batch::get(&batch.force, l);
+            let normal = batch::get(&batch.normal, l);
+            let arm = normal.cross(&force);
+            // the torques are summed as arms, turned into torques by −r at
+            // the end: a rolling torque M enters as −M / r
+            let (arm_a, arm_b) = if ROLLING {
+                let m = rolling::torque(
+                    rolling_friction,
+                    batch.r_eff[l],
+                    force.dot(&normal),
+                    &normal,
+                    &(batch::get(&batch.omega_a, l) - batch::get(&batch.omega_b, l)),
+                    effective(store.inertia[a], store.inertia[b]),
+                    dt,
+                );
+                (arm - m / batch.radius_a[l], arm + m / batch.radius_b[l])
+            } else {
+                (arm, arm)
+            };
+            self.force[a - self.lo] += force;
+            self.torque[a - self.lo] += arm_a;
+            if block.contains(&b) {
+                self.force[b - self.lo] -= force;
+                self.torque[b - self.lo] += arm_b;
+            } else {
+                self.owed.push(DeferredForce {
+                    particle: b as u32,
+                    force: -force,
+                    arm: arm_b,
+                });
+            }
+            let overlap_fraction =
+                batch.overlap[l] / (2.0 * batch.radius_a[l].min(batch.radius_b[l]));
+            let totals = &mut self.totals;
+            totals.contacts += 1;
+            totals.overlap_sum += overlap_fraction;
+            totals.overlap_max = totals.overlap_max.max(overlap_fraction);
+            if ENERGY {
+                totals.energy += batch.energy[l];
+            }
+        }
+        batch.len = 0;
+    }
 }
 
 /// Gravity plus every listed pair's contact force and torque onto the particles.
@@ -246,71 +264,25 @@ fn pair_forces_with<L: ContactLaw + ?Sized, const ENERGY: bool, const ROLLING: b
         .zip(runs.into_par_iter())
         .zip(deferred.par_iter_mut())
         .enumerate()
-        .map(|(blk, (((f, t), (first, xis)), owed))| {
-            let lo = blk * PAIR_BLOCK;
-            for (k, (fi, ti)) in f.iter_mut().zip(t.iter_mut()).enumerate() {
-                *fi = gravity * store.mass[lo + k];
-                *ti = Vec3::zeros();
-            }
-            owed.clear();
-            let mut totals = PairTotals::default();
-            if xis.is_empty() {
-                return totals;
-            }
-            for a in lo..lo + f.len() {
-                let run = run_start[a] as usize..run_start[a + 1] as usize;
-                if run.is_empty() {
-                    continue;
-                }
-                let body = store.body(a);
-                // a's force and arm summed in registers, in the list's order,
-                // onto what earlier pairs gave it: the same sum as in memory
-                let (mut f_a, mut t_a) = (f[a - lo], t[a - lo]);
-                let xis = &mut xis[run.start - first..run.end - first];
-                for (pair, xi) in pairs[run].iter().zip(xis.iter_mut()) {
-                    let j = pair[1] as usize;
-                    let Some(o) = pair_contact::<L, ENERGY, ROLLING>(
-                        &body,
-                        j,
-                        xi,
-                        &store,
-                        law,
-                        dt,
-                        rolling_friction,
-                    ) else {
-                        continue;
-                    };
-                    // the torques are summed as arms, turned into torques by −r
-                    // at the end: a rolling torque M enters as −M / r
-                    let (arm_a, arm_j) = if ROLLING {
-                        (
-                            o.arm - o.rolling / body.radius,
-                            o.arm + o.rolling / store.radius[j],
-                        )
-                    } else {
-                        (o.arm, o.arm)
-                    };
-                    f_a += o.force;
-                    t_a += arm_a;
-                    if (lo..lo + f.len()).contains(&j) {
-                        f[j - lo] -= o.force;
-                        t[j - lo] += arm_j;
-                    } else {
-                        owed.push(DeferredForce {
-                            particle: j as u32,
-                            force: -o.force,
-                            arm: arm_j,
-                        });
-                    }
-                    totals.contacts += 1;
-                    totals.overlap_sum += o.overlap_fraction;
-                    totals.overlap_max = totals.overlap_max.max(o.overlap_fraction);
-                    totals.energy += o.energy;
-                }
-                f[a - lo] = f_a;
-                t[a - lo] = t_a;
-            }
-            totals
+        .map(|(blk, (((force, torque), (first, xis)), owed))| {
+            let mut sums = BlockSums {
+                lo: blk * PAIR_BLOCK,
+                force,
+                torque,
+                owed,
+                totals: PairTotals::default(),
+            };
+            let pass = PairPass {
+                pairs,
+                run_start,
+                store: &store,
+                law,
+                dt,
+                gravity,
+                rolling_friction,
+            };
+            pair_block::<L, ENERGY, ROLLING>(&pass, &mut sums, first, xis);
+            sums.totals
         })
         .collect();
     for owed in deferred.iter() {
@@ -332,6 +304,114 @@ fn pair_forces_with<L: ContactLaw + ?Sized, const ENERGY: bool, const ROLLING: b
         totals.energy += b.energy;
     }
     totals
+}
+
+/// What every block of the pair pass reads.
+struct PairPass<'a, L: ?Sized> {
+    pairs: &'a [[u32; 2]],
+    run_start: &'a [u32],
+    store: &'a PairStore<'a>,
+    law: &'a L,
+    dt: Real,
+    gravity: Vec3,
+    rolling_friction: Real,
+}
+
+impl<L: ?Sized> Clone for PairPass<'_, L> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+
+impl<L: ?Sized> Copy for PairPass<'_, L> {}
+
+/// Gravity and the pair forces onto one block's particles (`sums`), the
+/// pairs of the block starting at `first` in the list, with springs `xis`.
+///
+/// Compiled a second time for processors with AVX2, chosen at run time: the
+/// lanes of the batches then go four to an instruction instead of two. The
+/// arithmetic is the same (no fused multiply–add), so are the bits.
+#[multiversion::multiversion(targets("x86_64+avx+avx2"))]
+fn pair_block<L: ContactLaw + ?Sized, const ENERGY: bool, const ROLLING: bool>(
+    pass: &PairPass<'_, L>,
+    sums: &mut BlockSums<'_>,
+    first: usize,
+    xis: &mut [Vec3],
+) {
+    let PairPass {
+        pairs,
+        run_start,
+        store,
+        law,
+        dt,
+        gravity,
+        rolling_friction,
+    } = *pass;
+    let lo = sums.lo;
+    for (k, (fi, ti)) in sums
+        .force
+        .iter_mut()
+        .zip(sums.torque.iter_mut())
+        .enumerate()
+    {
+        *fi = gravity * store.mass[lo + k];
+        *ti = Vec3::zeros();
+    }
+    sums.owed.clear();
+    if xis.is_empty() {
+        return;
+    }
+    let mut batch = ContactBatch::default();
+    let mut held = [HeldPair::default(); LANES];
+    for a in lo..lo + sums.force.len() {
+        let run = run_start[a] as usize..run_start[a + 1] as usize;
+        if run.is_empty() {
+            continue;
+        }
+        let body = store.body(a);
+        for (slot, pair) in (run.start - first..).zip(&pairs[run]) {
+            let j = pair[1] as usize;
+            let d = body.pos - store.pos[j];
+            let rj = store.radius[j];
+            let reach = body.radius + rj;
+            let dist2 = d.norm_squared();
+            // gathered whether touching or not, kept only if touching:
+            // no branch to mispredict on a coin toss
+            let touching = dist2 < reach * reach && dist2 != 0.0;
+            let l = batch.len;
+            batch::set(&mut batch.d, l, &d);
+            batch.dist2[l] = dist2;
+            batch.radius_a[l] = body.radius;
+            batch.radius_b[l] = rj;
+            batch.mass_a[l] = body.mass;
+            batch.mass_b[l] = store.mass[j];
+            batch::set(&mut batch.dv, l, &(body.vel - store.vel[j]));
+            batch::set(&mut batch.omega_a, l, &body.omega);
+            batch::set(&mut batch.omega_b, l, &store.omega[j]);
+            let xi = xis[slot];
+            batch::set(&mut batch.xi, l, &xi);
+            // (a spring left by a contact that ended is cleared)
+            xis[slot] = if touching { xi } else { Vec3::zeros() };
+            held[l] = HeldPair {
+                a: a as u32,
+                b: j as u32,
+                slot: slot as u32,
+            };
+            batch.len += usize::from(touching);
+            if batch.is_full() {
+                sums.add::<L, ENERGY, ROLLING>(
+                    &mut batch,
+                    &held,
+                    xis,
+                    store,
+                    law,
+                    dt,
+                    rolling_friction,
+                );
+            }
+        }
+    }
+    sums.add::<L, ENERGY, ROLLING>(&mut batch, &held, xis, store, law, dt, rolling_friction);
 }
 
 /// One wall contact of the last step, for the per-patch loads and the

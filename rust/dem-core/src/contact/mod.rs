@@ -9,6 +9,7 @@
 //!
 //! For a wall, `r_eff` is the particle radius and `m_eff` the particle mass.
 
+pub mod batch;
 pub mod laws;
 pub mod rolling;
 pub mod tangential;

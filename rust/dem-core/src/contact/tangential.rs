@@ -68,6 +68,61 @@ pub fn spring_force(
     }
 }
 
+/// [`spring_force`] without branches, for the lanes of a
+/// [`crate::contact::batch::ContactBatch`]: both sides of each choice are
+/// computed and one is selected, so that a loop over lanes compiles to packed
+/// arithmetic. Bitwise the same force and spring as [`spring_force`].
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+pub fn spring_force_selected(
+    xi: &mut Vec3,
+    normal: &Vec3,
+    rel_vel: &Vec3,
+    normal_force: Real,
+    friction: Real,
+    k_t: Real,
+    gamma_t: Real,
+    dt: Real,
+) -> Vec3 {
+    // 1. onto the current tangent plane, keeping the length
+    let xi_n = xi.dot(normal);
+    let length2 = xi.norm_squared();
+    let projected = *xi - normal * xi_n;
+    let projected2 = length2 - xi_n * xi_n;
+    let stretch = (length2 / projected2).sqrt();
+    let turned = select3(projected2 > 0.0, &(projected * stretch), &projected);
+    let xi_turned = select3(xi_n != 0.0, &turned, xi);
+    // 2. integrate the slip
+    let v_t = rel_vel - normal * rel_vel.dot(normal);
+    let xi_new = xi_turned + v_t * dt;
+    let limit = friction * normal_force.max(0.0);
+    let spring = xi_new * k_t;
+    let spring2 = spring.norm_squared();
+    // 3. sliding: the spring is held at the limit
+    let sliding = spring2 > limit * limit;
+    let held = limit / spring2.sqrt();
+    // 4. sticking: spring and dashpot, never beyond the limit
+    let f_t = -spring - v_t * gamma_t;
+    let magnitude2 = f_t.norm_squared();
+    let capped = select3(
+        magnitude2 > limit * limit,
+        &(f_t * (limit / magnitude2.sqrt())),
+        &f_t,
+    );
+    *xi = select3(sliding, &(xi_new * held), &xi_new);
+    select3(sliding, &(-spring * held), &capped)
+}
+
+/// `a` if `pick`, else `b`, component by component (a select, not a branch).
+#[inline(always)]
+fn select3(pick: bool, a: &Vec3, b: &Vec3) -> Vec3 {
+    Vec3::new(
+        if pick { a.x } else { b.x },
+        if pick { a.y } else { b.y },
+        if pick { a.z } else { b.z },
+    )
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -87,6 +142,50 @@ mod tests {
         let f = spring_force(&mut xi, &n, &v, 10.0, 0.5, 100.0, 0.0, 1e-3);
         assert!((f.norm() - 5.0).abs() < 1e-12, "{f:?}");
         assert!((xi.x - 0.05).abs() < 1e-12, "{xi:?}");
+    }
+
+    /// The branch-free twin gives the same bits on every path: new
+    /// contacts, turning springs, sticking, capped and sliding contacts.
+    #[test]
+    fn selected_twin_matches_bit_for_bit() {
+        let mut rng = crate::math::SplitMix64::new(7);
+        let mut u = |s: Real| s * (2.0 * rng.next_unit() - 1.0);
+        let mut paths = [0usize; 4];
+        for case in 0..20_000 {
+            let normal = Vec3::new(u(1.0), u(1.0), u(1.0) + 1.5).normalize();
+            let mut xi = match case % 4 {
+                0 => Vec3::zeros(),
+                1 => normal.cross(&Vec3::new(u(1e-4), u(1e-4), u(1e-4))),
+                _ => Vec3::new(u(1e-4), u(1e-4), u(1e-4)),
+            };
+            let rel_vel = Vec3::new(u(1.0), u(1.0), u(1.0));
+            let (f_n, mu, k_t, gamma_t) =
+                (u(2.0), u(0.5).abs(), 1e3 * (1.0 + u(0.5)), u(0.2).abs());
+            let mut xi2 = xi;
+            let f = spring_force(&mut xi, &normal, &rel_vel, f_n, mu, k_t, gamma_t, 1e-4);
+            let f2 =
+                spring_force_selected(&mut xi2, &normal, &rel_vel, f_n, mu, k_t, gamma_t, 1e-4);
+            for c in 0..3 {
+                assert_eq!(
+                    f[c].to_bits(),
+                    f2[c].to_bits(),
+                    "case {case}: {f:?} vs {f2:?}"
+                );
+                assert_eq!(xi[c].to_bits(), xi2[c].to_bits(), "case {case}");
+            }
+            let limit = mu * f_n.max(0.0);
+            let path = if (xi * k_t).norm() > limit {
+                0
+            } else if f.norm() < limit * (1.0 - 1e-12) {
+                1
+            } else {
+                2
+            };
+            paths[path] += 1;
+            paths[3] += usize::from(case % 4 == 0);
+        }
+        // sliding, sticking and capped contacts all seen
+        assert!(paths.iter().all(|&n| n > 500), "{paths:?}");
     }
 
     #[test]

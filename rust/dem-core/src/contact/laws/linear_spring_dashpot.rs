@@ -16,6 +16,7 @@
 
 use super::{check_range, ContactLaw, ContactSide};
 use crate::config::{ConfigError, DictSource};
+use crate::contact::batch::{self, ContactBatch, LANES};
 use crate::contact::{tangential, ContactKinematics};
 use crate::math::{Real, Vec3};
 use serde::Deserialize;
@@ -174,6 +175,11 @@ impl ContactLaw for LinearSpringDashpot {
         f
     }
 
+    /// [`Self::force`] lane by lane (see [`batch_force`]).
+    fn batch_force(&self, b: &mut ContactBatch, dt: Real, with_energy: bool) {
+        batch_force(self, b, dt, with_energy);
+    }
+
     fn elastic_energy(&self, k: &ContactKinematics, xi: &Vec3) -> Real {
         0.5 * self.stiffness * k.overlap * k.overlap
             + 0.5 * self.tangential_stiffness * xi.norm_squared()
@@ -203,6 +209,41 @@ impl ContactLaw for LinearSpringDashpot {
             s += ", frictionless";
         }
         s + ")"
+    }
+}
+
+/// [`LinearSpringDashpot::force`] for every lane of `b`, in loops without
+/// branches (packed arithmetic), the energies if `with_energy`. Compiled a
+/// second time for processors with AVX2, chosen at run time: four lanes to
+/// an instruction instead of two; the same arithmetic (no fused
+/// multiply–add), so the same bits.
+#[multiversion::multiversion(targets("x86_64+avx+avx2"))]
+fn batch_force(law: &LinearSpringDashpot, b: &mut ContactBatch, dt: Real, with_energy: bool) {
+    for l in 0..LANES {
+        let (n, v) = (batch::get(&b.normal, l), batch::get(&b.rel_vel, l));
+        let gamma_n = law.damping(b.m_eff[l]);
+        let f_n = law.stiffness * b.overlap[l] - gamma_n * v.dot(&n);
+        let mut f = n * f_n;
+        if law.friction > 0.0 {
+            let mut xi = batch::get(&b.xi, l);
+            f += tangential::spring_force_selected(
+                &mut xi,
+                &n,
+                &v,
+                f_n,
+                law.friction,
+                law.tangential_stiffness,
+                law.tangential_damping * gamma_n,
+                dt,
+            );
+            batch::set(&mut b.xi, l, &xi);
+        }
+        batch::set(&mut b.force, l, &f);
+    }
+    if with_energy {
+        for l in 0..LANES {
+            b.energy[l] = law.elastic_energy(&b.contact(l), &batch::get(&b.xi, l));
+        }
     }
 }
 

@@ -8,6 +8,7 @@
 pub mod hertz_mindlin;
 pub mod linear_spring_dashpot;
 
+use super::batch::{self, ContactBatch};
 use super::ContactKinematics;
 use crate::config::{ConfigError, ConfigErrorKind, DictSource};
 use crate::forces::{self, DeferredForce, PairTotals, WallCandidates, WallDetector, WallOutput};
@@ -41,6 +42,24 @@ pub trait ContactLaw: Send + Sync + std::fmt::Debug {
     fn has_friction(&self) -> bool;
     /// One line describing the law and its coefficients, for the log.
     fn describe(&self) -> String;
+
+    /// The forces of the touching pairs of `batch`, whose kinematics are
+    /// computed, onto `batch.force`, their springs updated in `batch.xi`
+    /// (and their elastic energies if `with_energy`). By default lane by lane
+    /// through [`Self::force`]; a law may do it in packed arithmetic, to the
+    /// same bits.
+    fn batch_force(&self, batch: &mut ContactBatch, dt: Real, with_energy: bool) {
+        for l in 0..batch.len {
+            let k = batch.contact(l);
+            let mut xi = batch::get(&batch.xi, l);
+            let f = self.force(&k, &mut xi, dt);
+            batch::set(&mut batch.force, l, &f);
+            batch::set(&mut batch.xi, l, &xi);
+            if with_energy {
+                batch.energy[l] = self.elastic_energy(&k, &xi);
+            }
+        }
+    }
 
     /// The pair pass of a step with this law (see [`crate::forces::pair_forces`]).
     // NOTE: a default method is compiled for each law's concrete type, so the

@@ -1,0 +1,157 @@
+//! Pair contacts in batches of [`LANES`], held field by field ("lanes").
+//!
+//! The pair pass gathers the touching pairs of the Verlet list into a batch,
+//! then computes their kinematics and forces lane by lane, in loops without
+//! branches that the compiler turns into packed (SIMD) arithmetic: one packed
+//! square root or division serves several contacts, and the contacts of a
+//! batch overlap instead of waiting on each other's long chains of divisions
+//! and roots. Each lane does the very operations, in the very order, of the
+//! scalar [`crate::contact::ContactLaw::force`], so the results are the same
+//! to the last bit.
+
+use super::ContactKinematics;
+use crate::math::{Real, Vec3};
+
+/// Contacts in a batch.
+pub const LANES: usize = 8;
+
+/// One quantity for each contact of a batch.
+pub type Lane = [Real; LANES];
+
+/// A 3-vector for each contact of a batch: `v[0][l]` is the x of lane l.
+pub type Lane3 = [Lane; 3];
+
+/// The touching pairs of a batch: what was gathered of their particles,
+/// their kinematics, springs and forces.
+#[derive(Clone, Debug)]
+pub struct ContactBatch {
+    /// Lanes in use (the others hold harmless values).
+    pub len: usize,
+    /// Position of the first particle relative to the second [m].
+    pub d: Lane3,
+    /// |d|² [m²].
+    pub dist2: Lane,
+    /// Radii [m].
+    pub radius_a: Lane,
+    /// Radii [m].
+    pub radius_b: Lane,
+    /// Masses [kg].
+    pub mass_a: Lane,
+    /// Masses [kg].
+    pub mass_b: Lane,
+    /// Velocity of the first particle relative to the second [m/s].
+    pub dv: Lane3,
+    /// Angular velocities [rad/s].
+    pub omega_a: Lane3,
+    /// Angular velocities [rad/s].
+    pub omega_b: Lane3,
+    /// Overlap δ [m].
+    pub overlap: Lane,
+    /// Unit normal from the second particle to the first.
+    pub normal: Lane3,
+    /// Velocity of the first surface relative to the second at the contact [m/s].
+    pub rel_vel: Lane3,
+    /// Effective radius [m].
+    pub r_eff: Lane,
+    /// Effective mass [kg].
+    pub m_eff: Lane,
+    /// Tangential spring [m]: the last step's in, this step's out.
+    pub xi: Lane3,
+    /// Force on the first particle [N].
+    pub force: Lane3,
+    /// Elastic energy [J] (set only when asked for).
+    pub energy: Lane,
+}
+
+impl Default for ContactBatch {
+    fn default() -> Self {
+        // unit spheres a unit apart, so that unused lanes never divide by zero
+        let one = [1.0; LANES];
+        let zero = [0.0; LANES];
+        Self {
+            len: 0,
+            d: [one, zero, zero],
+            dist2: one,
+            radius_a: one,
+            radius_b: one,
+            mass_a: one,
+            mass_b: one,
+            dv: [zero; 3],
+            omega_a: [zero; 3],
+            omega_b: [zero; 3],
+            overlap: zero,
+            normal: [one, zero, zero],
+            rel_vel: [zero; 3],
+            r_eff: one,
+            m_eff: one,
+            xi: [zero; 3],
+            force: [zero; 3],
+            energy: zero,
+        }
+    }
+}
+
+/// Vector `v` of lane `l`.
+#[inline(always)]
+pub fn get(v: &Lane3, l: usize) -> Vec3 {
+    Vec3::new(v[0][l], v[1][l], v[2][l])
+}
+
+/// Set vector `v` of lane `l`.
+#[inline(always)]
+pub fn set(v: &mut Lane3, l: usize, x: &Vec3) {
+    v[0][l] = x.x;
+    v[1][l] = x.y;
+    v[2][l] = x.z;
+}
+
+impl ContactBatch {
+    /// Whether every lane is in use.
+    pub fn is_full(&self) -> bool {
+        self.len == LANES
+    }
+
+    /// Overlap, normal, relative velocity and effective radius and mass of
+    /// every lane, from what was gathered.
+    #[inline(always)]
+    pub fn kinematics(&mut self) {
+        for l in 0..LANES {
+            let dist = self.dist2[l].sqrt();
+            let (ra, rb) = (self.radius_a[l], self.radius_b[l]);
+            let n = [
+                self.d[0][l] / dist,
+                self.d[1][l] / dist,
+                self.d[2][l] / dist,
+            ];
+            // (ω_a r_a + ω_b r_b) × n̂
+            let w = [
+                self.omega_a[0][l] * ra + self.omega_b[0][l] * rb,
+                self.omega_a[1][l] * ra + self.omega_b[1][l] * rb,
+                self.omega_a[2][l] * ra + self.omega_b[2][l] * rb,
+            ];
+            let spin = [
+                w[1] * n[2] - w[2] * n[1],
+                w[2] * n[0] - w[0] * n[2],
+                w[0] * n[1] - w[1] * n[0],
+            ];
+            for c in 0..3 {
+                self.normal[c][l] = n[c];
+                self.rel_vel[c][l] = self.dv[c][l] - spin[c];
+            }
+            self.overlap[l] = (ra + rb) - dist;
+            self.r_eff[l] = super::effective(ra, rb);
+            self.m_eff[l] = super::effective(self.mass_a[l], self.mass_b[l]);
+        }
+    }
+
+    /// The kinematics of lane `l`, for a law that works contact by contact.
+    pub fn contact(&self, l: usize) -> ContactKinematics {
+        ContactKinematics {
+            overlap: self.overlap[l],
+            normal: get(&self.normal, l),
+            rel_vel: get(&self.rel_vel, l),
+            r_eff: self.r_eff[l],
+            m_eff: self.m_eff[l],
+        }
+    }
+}
