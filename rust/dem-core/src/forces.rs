@@ -131,16 +131,17 @@ impl BlockSums<'_> {
         }
         batch.kinematics();
         law.batch_force(batch, dt, ENERGY);
+        batch.arms();
         let block = self.lo..self.lo + self.force.len();
         for (l, h) in held[..batch.len].iter().enumerate() {
             let (a, b) = (h.a as usize, h.b as usize);
             xis[h.slot as usize] = batch::get(&batch.xi, l);
             let force = batch::get(&batch.force, l);
-            let normal = batch::get(&batch.normal, l);
-            let arm = normal.cross(&force);
+            let arm = batch::get(&batch.arm, l);
             // the torques are summed as arms, turned into torques by −r at
             // the end: a rolling torque M enters as −M / r
             let (arm_a, arm_b) = if ROLLING {
+                let normal = batch::get(&batch.normal, l);
                 let m = rolling::torque(
                     rolling_friction,
                     batch.r_eff[l],
@@ -166,8 +167,7 @@ impl BlockSums<'_> {
                     arm: arm_b,
                 });
             }
-            let overlap_fraction =
-                batch.overlap[l] / (2.0 * batch.radius_a[l].min(batch.radius_b[l]));
+            let overlap_fraction = batch.overlap_fraction[l];
             let totals = &mut self.totals;
             totals.contacts += 1;
             totals.overlap_sum += overlap_fraction;

@@ -61,6 +61,10 @@ pub struct ContactBatch {
     pub force: Lane3,
     /// Elastic energy [J] (set only when asked for).
     pub energy: Lane,
+    /// n̂ × force [N]: the torque on each particle is −r (n̂ × force).
+    pub arm: Lane3,
+    /// Overlap over the smaller diameter [-].
+    pub overlap_fraction: Lane,
 }
 
 impl Default for ContactBatch {
@@ -87,6 +91,8 @@ impl Default for ContactBatch {
             xi: [zero; 3],
             force: [zero; 3],
             energy: zero,
+            arm: [zero; 3],
+            overlap_fraction: zero,
         }
     }
 }
@@ -141,6 +147,18 @@ impl ContactBatch {
             self.overlap[l] = (ra + rb) - dist;
             self.r_eff[l] = super::effective(ra, rb);
             self.m_eff[l] = super::effective(self.mass_a[l], self.mass_b[l]);
+        }
+    }
+
+    /// The torque arm and overlap fraction of every lane, once the forces
+    /// are known.
+    #[inline(always)]
+    pub fn arms(&mut self) {
+        for l in 0..LANES {
+            let (n, f) = (get(&self.normal, l), get(&self.force, l));
+            set(&mut self.arm, l, &n.cross(&f));
+            self.overlap_fraction[l] =
+                self.overlap[l] / (2.0 * self.radius_a[l].min(self.radius_b[l]));
         }
     }
 
