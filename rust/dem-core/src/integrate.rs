@@ -18,11 +18,12 @@ use rayon::prelude::*;
 /// dense steps on two threads, the same on one).
 pub(crate) const CHUNK: usize = 512;
 
-/// Half kick of one particle with its force `f` and torque `t`.
+/// Half kick of one particle with its force `f` and torque `t`, given
+/// h / 2m and h / 2I (worked out once for both half kicks of a pass).
 #[inline(always)]
-fn half_kick(v: &mut Vec3, w: &mut Vec3, f: &Vec3, t: &Vec3, mass: Real, inertia: Real, h: Real) {
-    *v += f * (0.5 * h / mass);
-    *w += t * (0.5 * h / inertia);
+fn half_kick(v: &mut Vec3, w: &mut Vec3, f: &Vec3, t: &Vec3, kick_v: Real, kick_w: Real) {
+    *v += f * kick_v;
+    *w += t * kick_w;
 }
 
 /// Each task's gas records (`None` without gas), alongside its particles.
@@ -80,12 +81,13 @@ fn kicks_and_drift<const HALF_KICKS: usize, const DRIFT: bool>(
             let r = reference.map(|r| &r[lo..hi]);
             let mut moved: Real = 0.0;
             for k in 0..x.len() {
+                let (kick_v, kick_w) = (0.5 * h / m[k], 0.5 * h / j[k]);
                 // (each half kick on its own: the same sums as two passes)
                 for _ in 0..HALF_KICKS {
                     if let Some(g) = g.as_deref_mut() {
                         g[k].drag_impulse += g[k].drag_force * (0.5 * h);
                     }
-                    half_kick(&mut v[k], &mut w[k], &f[k], &t[k], m[k], j[k], h);
+                    half_kick(&mut v[k], &mut w[k], &f[k], &t[k], kick_v, kick_w);
                 }
                 if DRIFT {
                     x[k] += v[k] * h;
