@@ -13,9 +13,6 @@ use crate::particles::ParticleStore;
 use crate::wall::{ContactPlane, WallContact, WallMotion};
 use rayon::prelude::*;
 
-/// Smallest number of items a rayon task takes (keeps tiny scenes serial).
-const MIN_TASK: usize = 512;
-
 /// Smallest number of particles near walls a task of the wall pass takes:
 /// each costs about as much as a few hundred pair contacts.
 const WALL_TASK: usize = 64;
@@ -68,10 +65,23 @@ impl PairStore<'_> {
     }
 }
 
-/// Particles per block of the pair pass. Fixed, so that the order in which
-/// each particle's forces are summed, and so the result to the last bit, does
-/// not depend on the number of threads.
-pub const PAIR_BLOCK: usize = 2048;
+/// Blocks the pair pass splits the particles into, when there are enough:
+/// sixteen share evenly between 2, 4, 8 or 16 threads.
+pub const PAIR_BLOCKS: usize = 16;
+
+/// Fewest particles in a block of the pair pass.
+pub const MIN_PAIR_BLOCK: usize = 512;
+
+/// Particles per block of the pair pass for `n` particles. It depends on `n`
+/// alone, so that the order in which each particle's forces are summed, and
+/// so the result to the last bit, does not depend on the number of threads.
+/// (With a fixed 2048, 1e4 particles made 5 blocks, 3 for one thread and 2
+/// for the other.)
+pub fn pair_block_size(n: usize) -> usize {
+    n.div_ceil(PAIR_BLOCKS)
+        .next_multiple_of(64)
+        .max(MIN_PAIR_BLOCK)
+}
 
 /// A pair force owed to a particle of another block.
 #[derive(Clone, Copy, Debug)]
@@ -182,7 +192,7 @@ impl BlockSums<'_> {
 
 /// Gravity plus every listed pair's contact force and torque onto the particles.
 ///
-/// Particles are split in fixed blocks of [`PAIR_BLOCK`] indices; pairs are
+/// Particles are split in blocks of [`pair_block_size`] indices; pairs are
 /// sorted by their first particle, so each block owns a contiguous run of
 /// pairs. Blocks run in parallel and add each force onto both particles when
 /// both are theirs; a force owed to another block's particle is deferred and
@@ -226,7 +236,8 @@ fn pair_forces_with<L: ContactLaw + ?Sized, const ENERGY: bool, const ROLLING: b
     deferred: &mut Vec<Vec<DeferredForce>>,
 ) -> PairTotals {
     let n = p.len();
-    let n_blocks = n.div_ceil(PAIR_BLOCK).max(1);
+    let block = pair_block_size(n);
+    let n_blocks = n.div_ceil(block).max(1);
     deferred.resize_with(n_blocks, Vec::new);
     let (pairs, run_start, history) = list.runs_and_history_mut();
     // before the first build there are no runs (and no pairs)
@@ -243,7 +254,7 @@ fn pair_forces_with<L: ContactLaw + ?Sized, const ENERGY: bool, const ROLLING: b
     let mut runs = Vec::with_capacity(n_blocks);
     let mut rest: &mut [Vec3] = history;
     for blk in 0..n_blocks {
-        let (first, end) = (run_of(blk * PAIR_BLOCK), run_of((blk + 1) * PAIR_BLOCK));
+        let (first, end) = (run_of(blk * block), run_of((blk + 1) * block));
         let (mine, tail) = std::mem::take(&mut rest).split_at_mut(end - first);
         runs.push((first, mine));
         rest = tail;
@@ -259,14 +270,14 @@ fn pair_forces_with<L: ContactLaw + ?Sized, const ENERGY: bool, const ROLLING: b
     };
     let (force, torque) = (&mut p.force, &mut p.torque);
     let block_totals: Vec<PairTotals> = force
-        .par_chunks_mut(PAIR_BLOCK)
-        .zip(torque.par_chunks_mut(PAIR_BLOCK))
+        .par_chunks_mut(block)
+        .zip(torque.par_chunks_mut(block))
         .zip(runs.into_par_iter())
         .zip(deferred.par_iter_mut())
         .enumerate()
         .map(|(blk, (((force, torque), (first, xis)), owed))| {
             let mut sums = BlockSums {
-                lo: blk * PAIR_BLOCK,
+                lo: blk * block,
                 force,
                 torque,
                 owed,
@@ -282,20 +293,37 @@ fn pair_forces_with<L: ContactLaw + ?Sized, const ENERGY: bool, const ROLLING: b
                 rolling_friction,
             };
             pair_block::<L, ENERGY, ROLLING>(&pass, &mut sums, first, xis);
+            // by receiving block, each one's in the order owed (a stable sort)
+            sums.owed.sort_by_key(|d| d.particle as usize / block);
             sums.totals
         })
         .collect();
-    for owed in deferred.iter() {
-        for d in owed {
-            force[d.particle as usize] += d.force;
-            torque[d.particle as usize] += d.arm;
-        }
-    }
-    torque
-        .par_iter_mut()
-        .zip(store.radius.par_iter())
-        .with_min_len(MIN_TASK)
-        .for_each(|(t, r)| *t = -*t * *r);
+    // the forces owed, block by block in parallel: each block takes its
+    // share of every block's list (sorted by receiving block, so a share is
+    // one range), the lists in block order, so each particle receives them
+    // in the same order for any number of threads; then the arms become
+    // torques
+    let deferred = &*deferred;
+    force
+        .par_chunks_mut(block)
+        .zip(torque.par_chunks_mut(block))
+        .enumerate()
+        .for_each(|(blk, (f, t))| {
+            let (lo, hi) = (blk * block, blk * block + f.len());
+            for owed in deferred {
+                let start = owed.partition_point(|d| (d.particle as usize) < lo);
+                for d in owed[start..]
+                    .iter()
+                    .take_while(|d| (d.particle as usize) < hi)
+                {
+                    f[d.particle as usize - lo] += d.force;
+                    t[d.particle as usize - lo] += d.arm;
+                }
+            }
+            for (t, r) in t.iter_mut().zip(&store.radius[lo..]) {
+                *t = -*t * *r;
+            }
+        });
     let mut totals = PairTotals::default();
     for b in &block_totals {
         totals.contacts += b.contacts;
