@@ -30,17 +30,6 @@ pub struct PairTotals {
     pub energy: Real,
 }
 
-/// What the pair pass reads of a particle: one copy per run of pairs for the
-/// run's first particle, read straight from the store for its partners.
-#[derive(Clone, Copy, Debug)]
-struct PairBody {
-    pos: Vec3,
-    vel: Vec3,
-    omega: Vec3,
-    radius: Real,
-    mass: Real,
-}
-
 /// The particle arrays the pair pass reads.
 #[derive(Clone, Copy)]
 struct PairStore<'a> {
@@ -50,19 +39,6 @@ struct PairStore<'a> {
     radius: &'a [Real],
     mass: &'a [Real],
     inertia: &'a [Real],
-}
-
-impl PairStore<'_> {
-    #[inline(always)]
-    fn body(&self, i: usize) -> PairBody {
-        PairBody {
-            pos: self.pos[i],
-            vel: self.vel[i],
-            omega: self.omega[i],
-            radius: self.radius[i],
-            mass: self.mass[i],
-        }
-    }
 }
 
 /// Blocks the pair pass splits the particles into, when there are enough:
@@ -94,6 +70,25 @@ pub struct DeferredForce {
     pub arm: Vec3,
 }
 
+/// The pair forces one block owes the particles of other blocks, by
+/// receiving block, each list in the order owed; kept from step to step so
+/// that no step allocates.
+#[derive(Clone, Debug, Default)]
+pub struct OwedForces {
+    /// The forces owed to the particles of each block.
+    to_block: Vec<Vec<DeferredForce>>,
+}
+
+impl OwedForces {
+    /// None owed, to any of `n_blocks` blocks.
+    fn clear(&mut self, n_blocks: usize) {
+        self.to_block.resize_with(n_blocks, Vec::new);
+        for owed in &mut self.to_block {
+            owed.clear();
+        }
+    }
+}
+
 /// Which pair a lane of a [`ContactBatch`] holds.
 #[derive(Clone, Copy, Debug, Default)]
 struct HeldPair {
@@ -110,12 +105,14 @@ struct HeldPair {
 struct BlockSums<'a> {
     /// First particle of the block.
     lo: usize,
+    /// Particles per block.
+    size: usize,
     /// Force on each particle of the block [N].
     force: &'a mut [Vec3],
     /// Sum of n̂ × f over each particle's contacts [N] (torque arms).
     torque: &'a mut [Vec3],
     /// Forces owed to the particles of other blocks.
-    owed: &'a mut Vec<DeferredForce>,
+    owed: &'a mut OwedForces,
     /// Totals of the block.
     totals: PairTotals,
 }
@@ -138,6 +135,16 @@ impl BlockSums<'_> {
     ) {
         if batch.len == 0 {
             return;
+        }
+        // the rest of what the touching pairs need, now that they are known
+        for (l, h) in held[..batch.len].iter().enumerate() {
+            let (a, b) = (h.a as usize, h.b as usize);
+            batch.mass_a[l] = store.mass[a];
+            batch.mass_b[l] = store.mass[b];
+            batch::set(&mut batch.dv, l, &(store.vel[a] - store.vel[b]));
+            batch::set(&mut batch.omega_a, l, &store.omega[a]);
+            batch::set(&mut batch.omega_b, l, &store.omega[b]);
+            batch::set(&mut batch.xi, l, &xis[h.slot as usize]);
         }
         batch.kinematics();
         law.batch_force(batch, dt, ENERGY);
@@ -171,7 +178,7 @@ impl BlockSums<'_> {
                 self.force[b - self.lo] -= force;
                 self.torque[b - self.lo] += arm_b;
             } else {
-                self.owed.push(DeferredForce {
+                self.owed.to_block[b / self.size].push(DeferredForce {
                     particle: b as u32,
                     force: -force,
                     arm: arm_b,
@@ -210,7 +217,7 @@ pub fn pair_forces<L: ContactLaw + ?Sized>(
     gravity: Vec3,
     with_energy: bool,
     rolling_friction: Real,
-    deferred: &mut Vec<Vec<DeferredForce>>,
+    deferred: &mut Vec<OwedForces>,
 ) -> PairTotals {
     // the options compiled in, so that a scene pays for none it does not use
     let r = rolling_friction;
@@ -233,12 +240,12 @@ fn pair_forces_with<L: ContactLaw + ?Sized, const ENERGY: bool, const ROLLING: b
     dt: Real,
     gravity: Vec3,
     rolling_friction: Real,
-    deferred: &mut Vec<Vec<DeferredForce>>,
+    deferred: &mut Vec<OwedForces>,
 ) -> PairTotals {
     let n = p.len();
     let block = pair_block_size(n);
     let n_blocks = n.div_ceil(block).max(1);
-    deferred.resize_with(n_blocks, Vec::new);
+    deferred.resize_with(n_blocks, OwedForces::default);
     let (pairs, run_start, history) = list.runs_and_history_mut();
     // before the first build there are no runs (and no pairs)
     let listed = run_start.len() == n + 1;
@@ -276,8 +283,10 @@ fn pair_forces_with<L: ContactLaw + ?Sized, const ENERGY: bool, const ROLLING: b
         .zip(deferred.par_iter_mut())
         .enumerate()
         .map(|(blk, (((force, torque), (first, xis)), owed))| {
+            owed.clear(n_blocks);
             let mut sums = BlockSums {
                 lo: blk * block,
+                size: block,
                 force,
                 torque,
                 owed,
@@ -293,29 +302,21 @@ fn pair_forces_with<L: ContactLaw + ?Sized, const ENERGY: bool, const ROLLING: b
                 rolling_friction,
             };
             pair_block::<L, ENERGY, ROLLING>(&pass, &mut sums, first, xis);
-            // by receiving block, each one's in the order owed (a stable sort)
-            sums.owed.sort_by_key(|d| d.particle as usize / block);
             sums.totals
         })
         .collect();
-    // the forces owed, block by block in parallel: each block takes its
-    // share of every block's list (sorted by receiving block, so a share is
-    // one range), the lists in block order, so each particle receives them
-    // in the same order for any number of threads; then the arms become
-    // torques
+    // the forces owed, block by block in parallel, each from every block's
+    // list for it in block order: each particle receives them in the same
+    // order for any number of threads; then the arms become torques
     let deferred = &*deferred;
     force
         .par_chunks_mut(block)
         .zip(torque.par_chunks_mut(block))
         .enumerate()
         .for_each(|(blk, (f, t))| {
-            let (lo, hi) = (blk * block, blk * block + f.len());
+            let lo = blk * block;
             for owed in deferred {
-                let start = owed.partition_point(|d| (d.particle as usize) < lo);
-                for d in owed[start..]
-                    .iter()
-                    .take_while(|d| (d.particle as usize) < hi)
-                {
+                for d in &owed.to_block[blk] {
                     f[d.particle as usize - lo] += d.force;
                     t[d.particle as usize - lo] += d.arm;
                 }
@@ -385,7 +386,6 @@ fn pair_block<L: ContactLaw + ?Sized, const ENERGY: bool, const ROLLING: bool>(
         *fi = gravity * store.mass[lo + k];
         *ti = Vec3::zeros();
     }
-    sums.owed.clear();
     if xis.is_empty() {
         return;
     }
@@ -396,29 +396,24 @@ fn pair_block<L: ContactLaw + ?Sized, const ENERGY: bool, const ROLLING: bool>(
         if run.is_empty() {
             continue;
         }
-        let body = store.body(a);
+        let (pos_a, radius_a) = (store.pos[a], store.radius[a]);
         for (slot, pair) in (run.start - first..).zip(&pairs[run]) {
             let j = pair[1] as usize;
-            let d = body.pos - store.pos[j];
+            let d = pos_a - store.pos[j];
             let rj = store.radius[j];
-            let reach = body.radius + rj;
+            let reach = radius_a + rj;
             let dist2 = d.norm_squared();
-            // gathered whether touching or not, kept only if touching:
-            // no branch to mispredict on a coin toss
+            // written whether touching or not, kept only if touching: no
+            // branch to mispredict on a coin toss (the rest of what a pair
+            // needs is read once the batch is full, for the touching ones)
             let touching = dist2 < reach * reach && dist2 != 0.0;
             let l = batch.len;
             batch::set(&mut batch.d, l, &d);
             batch.dist2[l] = dist2;
-            batch.radius_a[l] = body.radius;
+            batch.radius_a[l] = radius_a;
             batch.radius_b[l] = rj;
-            batch.mass_a[l] = body.mass;
-            batch.mass_b[l] = store.mass[j];
-            batch::set(&mut batch.dv, l, &(body.vel - store.vel[j]));
-            batch::set(&mut batch.omega_a, l, &body.omega);
-            batch::set(&mut batch.omega_b, l, &store.omega[j]);
-            let xi = xis[slot];
-            batch::set(&mut batch.xi, l, &xi);
             // (a spring left by a contact that ended is cleared)
+            let xi = xis[slot];
             xis[slot] = if touching { xi } else { Vec3::zeros() };
             held[l] = HeldPair {
                 a: a as u32,

@@ -9,7 +9,7 @@
 use crate::config::{ConfigError, ConfigErrorKind, DemProperties, DictSource, Injector};
 use crate::contact::{effective, rolling, select_contact_law, ContactLaw, ContactSide};
 use crate::coupling::{self, GasCoupling, GasMomentum, GasProperties};
-use crate::forces::{DeferredForce, WallCandidates, WallOutput};
+use crate::forces::{OwedForces, WallCandidates, WallOutput};
 use crate::integrate;
 use crate::math::{Real, Vec3};
 use crate::neighbour::{CellGrid, PairList};
@@ -208,7 +208,7 @@ pub struct Scene {
     /// Verlet list of pairs with their tangential history.
     pairs: PairList,
     /// Pair forces owed across blocks, per block (scratch of the pair pass).
-    pair_deferred: Vec<Vec<DeferredForce>>,
+    pair_deferred: Vec<OwedForces>,
     /// Centre of each particle when its wall faces were last listed, and the
     /// pair-list build then (empty when none are).
     wall_listed_from: Vec<(Vec3, u32)>,

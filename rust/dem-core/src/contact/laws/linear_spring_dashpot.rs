@@ -219,6 +219,13 @@ impl ContactLaw for LinearSpringDashpot {
 /// multiply–add), so the same bits.
 #[multiversion::multiversion(targets("x86_64+avx+avx2"))]
 fn batch_force(law: &LinearSpringDashpot, b: &mut ContactBatch, dt: Real, with_energy: bool) {
+    batch_lanes(law, b, dt, with_energy);
+}
+
+/// The loops of [`batch_force`], compiled into each of its versions (and,
+/// called alone, for the processor the build targets).
+#[inline(always)]
+fn batch_lanes(law: &LinearSpringDashpot, b: &mut ContactBatch, dt: Real, with_energy: bool) {
     for l in 0..LANES {
         let (n, v) = (batch::get(&b.normal, l), batch::get(&b.rel_vel, l));
         let gamma_n = law.damping(b.m_eff[l]);
@@ -313,6 +320,72 @@ mod tests {
             let (t_end, v_end) = (t - dt + s * dt, v_prev + s * (v - v_prev));
             assert!((v_end - e).abs() < 1e-6 * e, "e {e}: rebound {v_end}");
             assert!((t_end - t_c).abs() < 1e-6 * t_c, "e {e}: {t_end} vs {t_c}");
+        }
+    }
+
+    /// The packed lanes give the very forces, springs and energies of
+    /// `force` contact by contact, to the bit, on every path of the spring.
+    #[test]
+    fn batch_matches_contact_by_contact() {
+        let src = DictSource::unnamed("test");
+        let l = LinearSpringDashpot::from_coeffs(
+            &LinearSpringDashpotCoeffs {
+                stiffness: 25.0,
+                restitution: 0.9,
+                friction: 0.3,
+                tangential_stiffness: None,
+                tangential_damping: 0.5,
+            },
+            "c",
+            &src,
+        )
+        .expect("valid coefficients");
+        let mut rng = crate::math::SplitMix64::new(11);
+        let mut u = |s: Real| s * (2.0 * rng.next_unit() - 1.0);
+        let dt = 1e-5;
+        for round in 0..2_000 {
+            let mut b = ContactBatch::default();
+            let mut expected = Vec::new();
+            for lane in 0..LANES {
+                let normal = Vec3::new(u(1.0), u(1.0), 1.5 + u(1.0)).normalize();
+                let k = ContactKinematics {
+                    overlap: 1e-5 * (1.0 + u(1.0)),
+                    normal,
+                    rel_vel: Vec3::new(u(0.1), u(0.1), u(0.1)),
+                    r_eff: 2.5e-4,
+                    m_eff: 6.5e-7 * (1.0 + u(0.5)),
+                };
+                // fresh, turning and long springs: sticking, capped and sliding
+                let xi = match (round + lane) % 3 {
+                    0 => Vec3::zeros(),
+                    1 => Vec3::new(u(1e-6), u(1e-6), u(1e-6)),
+                    _ => Vec3::new(u(1e-4), u(1e-4), u(1e-4)),
+                };
+                b.overlap[lane] = k.overlap;
+                batch::set(&mut b.normal, lane, &k.normal);
+                batch::set(&mut b.rel_vel, lane, &k.rel_vel);
+                b.r_eff[lane] = k.r_eff;
+                b.m_eff[lane] = k.m_eff;
+                batch::set(&mut b.xi, lane, &xi);
+                let mut xi_one = xi;
+                let f = l.force(&k, &mut xi_one, dt);
+                expected.push((f, xi_one, l.elastic_energy(&k, &xi_one)));
+            }
+            b.len = LANES;
+            // the version chosen for this processor, and the baseline one
+            let mut baseline = b.clone();
+            l.batch_force(&mut b, dt, true);
+            batch_lanes(&l, &mut baseline, dt, true);
+            for b in [&b, &baseline] {
+                for (lane, (f, xi, e)) in expected.iter().enumerate() {
+                    let (bf, bxi) = (batch::get(&b.force, lane), batch::get(&b.xi, lane));
+                    for c in 0..3 {
+                        assert_eq!(bf[c].to_bits(), f[c].to_bits(), "{bf:?} vs {f:?}");
+                        assert_eq!(bxi[c].to_bits(), xi[c].to_bits(), "{bxi:?} vs {xi:?}");
+                    }
+                    assert_eq!(b.energy[lane].to_bits(), e.to_bits());
+                }
+            }
         }
     }
 

@@ -11,7 +11,7 @@ pub mod linear_spring_dashpot;
 use super::batch::{self, ContactBatch};
 use super::ContactKinematics;
 use crate::config::{ConfigError, ConfigErrorKind, DictSource};
-use crate::forces::{self, DeferredForce, PairTotals, WallCandidates, WallDetector, WallOutput};
+use crate::forces::{self, OwedForces, PairTotals, WallCandidates, WallDetector, WallOutput};
 use crate::math::{Real, Vec3};
 use crate::neighbour::PairList;
 use crate::particles::ParticleStore;
@@ -73,7 +73,7 @@ pub trait ContactLaw: Send + Sync + std::fmt::Debug {
         gravity: Vec3,
         with_energy: bool,
         rolling_friction: Real,
-        deferred: &mut Vec<Vec<DeferredForce>>,
+        deferred: &mut Vec<OwedForces>,
     ) -> PairTotals {
         forces::pair_forces(
             list,
