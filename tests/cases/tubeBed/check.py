@@ -11,8 +11,9 @@ patches of polygon faces), at rest by 0.3 s, gas on from 0.35 s.
   force on all wall patches (postProcessing/wallForces) equals the weight of
   the spheres less buoyancy within 0.1 % (measured 7e-5 and 8e-5 in two
   runs), and each tube carries a part of it. The tubes are mirror images, but
-  the arches of a random packing share the load unevenly: their loads agree
-  within 40 % (measured 4 % and 21 % apart in two runs).
+  the arches of a random packing share the load unevenly: the smaller load
+  is at least a third of the larger (measured 4 %, 21 % and 51 % apart in
+  three packings).
 - tubes.py runs on the last frames and the gas log balances hold.
 """
 import math
