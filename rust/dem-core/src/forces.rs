@@ -30,6 +30,17 @@ pub struct PairTotals {
     pub energy: Real,
 }
 
+/// What the pair pass reads of a particle: one copy per run of pairs for the
+/// run's first particle, read straight from the store for its partners.
+#[derive(Clone, Copy, Debug)]
+struct PairBody {
+    pos: Vec3,
+    vel: Vec3,
+    omega: Vec3,
+    radius: Real,
+    mass: Real,
+}
+
 /// The particle arrays the pair pass reads.
 #[derive(Clone, Copy)]
 struct PairStore<'a> {
@@ -41,23 +52,25 @@ struct PairStore<'a> {
     inertia: &'a [Real],
 }
 
-/// Blocks the pair pass splits the particles into, when there are enough:
-/// sixteen share evenly between 2, 4, 8 or 16 threads.
-pub const PAIR_BLOCKS: usize = 16;
-
-/// Fewest particles in a block of the pair pass.
-pub const MIN_PAIR_BLOCK: usize = 512;
-
-/// Particles per block of the pair pass for `n` particles. It depends on `n`
-/// alone, so that the order in which each particle's forces are summed, and
-/// so the result to the last bit, does not depend on the number of threads.
-/// (With a fixed 2048, 1e4 particles made 5 blocks, 3 for one thread and 2
-/// for the other.)
-pub fn pair_block_size(n: usize) -> usize {
-    n.div_ceil(PAIR_BLOCKS)
-        .next_multiple_of(64)
-        .max(MIN_PAIR_BLOCK)
+impl PairStore<'_> {
+    #[inline(always)]
+    fn body(&self, i: usize) -> PairBody {
+        PairBody {
+            pos: self.pos[i],
+            vel: self.vel[i],
+            omega: self.omega[i],
+            radius: self.radius[i],
+            mass: self.mass[i],
+        }
+    }
 }
+
+/// Particles per block of the pair pass. Fixed, so that the order in which
+/// each particle's forces are summed, and so the result to the last bit, does
+/// not depend on the number of threads. (Blocks of n/16 or n/8 particles
+/// share 1e4 particles evenly between two threads, but more pairs then
+/// cross blocks: 12 % and 6 % slower on one thread, 22 % and 17 % on two.)
+pub const PAIR_BLOCK: usize = 2048;
 
 /// A pair force owed to a particle of another block.
 #[derive(Clone, Copy, Debug)]
@@ -136,16 +149,6 @@ impl BlockSums<'_> {
         if batch.len == 0 {
             return;
         }
-        // the rest of what the touching pairs need, now that they are known
-        for (l, h) in held[..batch.len].iter().enumerate() {
-            let (a, b) = (h.a as usize, h.b as usize);
-            batch.mass_a[l] = store.mass[a];
-            batch.mass_b[l] = store.mass[b];
-            batch::set(&mut batch.dv, l, &(store.vel[a] - store.vel[b]));
-            batch::set(&mut batch.omega_a, l, &store.omega[a]);
-            batch::set(&mut batch.omega_b, l, &store.omega[b]);
-            batch::set(&mut batch.xi, l, &xis[h.slot as usize]);
-        }
         batch.kinematics();
         law.batch_force(batch, dt, ENERGY);
         batch.arms();
@@ -199,7 +202,7 @@ impl BlockSums<'_> {
 
 /// Gravity plus every listed pair's contact force and torque onto the particles.
 ///
-/// Particles are split in blocks of [`pair_block_size`] indices; pairs are
+/// Particles are split in fixed blocks of [`PAIR_BLOCK`] indices; pairs are
 /// sorted by their first particle, so each block owns a contiguous run of
 /// pairs. Blocks run in parallel and add each force onto both particles when
 /// both are theirs; a force owed to another block's particle is deferred and
@@ -243,7 +246,7 @@ fn pair_forces_with<L: ContactLaw + ?Sized, const ENERGY: bool, const ROLLING: b
     deferred: &mut Vec<OwedForces>,
 ) -> PairTotals {
     let n = p.len();
-    let block = pair_block_size(n);
+    let block = PAIR_BLOCK;
     let n_blocks = n.div_ceil(block).max(1);
     deferred.resize_with(n_blocks, OwedForces::default);
     let (pairs, run_start, history) = list.runs_and_history_mut();
@@ -396,24 +399,30 @@ fn pair_block<L: ContactLaw + ?Sized, const ENERGY: bool, const ROLLING: bool>(
         if run.is_empty() {
             continue;
         }
-        let (pos_a, radius_a) = (store.pos[a], store.radius[a]);
+        let body = store.body(a);
         for (slot, pair) in (run.start - first..).zip(&pairs[run]) {
             let j = pair[1] as usize;
-            let d = pos_a - store.pos[j];
+            let d = body.pos - store.pos[j];
             let rj = store.radius[j];
-            let reach = radius_a + rj;
+            let reach = body.radius + rj;
             let dist2 = d.norm_squared();
-            // written whether touching or not, kept only if touching: no
-            // branch to mispredict on a coin toss (the rest of what a pair
-            // needs is read once the batch is full, for the touching ones)
+            // gathered whether touching or not, kept only if touching: no
+            // branch to mispredict on a coin toss (and the partner's lines
+            // are all asked for at once)
             let touching = dist2 < reach * reach && dist2 != 0.0;
             let l = batch.len;
             batch::set(&mut batch.d, l, &d);
             batch.dist2[l] = dist2;
-            batch.radius_a[l] = radius_a;
+            batch.radius_a[l] = body.radius;
             batch.radius_b[l] = rj;
-            // (a spring left by a contact that ended is cleared)
+            batch.mass_a[l] = body.mass;
+            batch.mass_b[l] = store.mass[j];
+            batch::set(&mut batch.dv, l, &(body.vel - store.vel[j]));
+            batch::set(&mut batch.omega_a, l, &body.omega);
+            batch::set(&mut batch.omega_b, l, &store.omega[j]);
             let xi = xis[slot];
+            batch::set(&mut batch.xi, l, &xi);
+            // (a spring left by a contact that ended is cleared)
             xis[slot] = if touching { xi } else { Vec3::zeros() };
             held[l] = HeldPair {
                 a: a as u32,
