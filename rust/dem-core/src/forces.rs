@@ -30,17 +30,6 @@ pub struct PairTotals {
     pub energy: Real,
 }
 
-/// What the pair pass reads of a particle: one copy per run of pairs for the
-/// run's first particle, read straight from the store for its partners.
-#[derive(Clone, Copy, Debug)]
-struct PairBody {
-    pos: Vec3,
-    vel: Vec3,
-    omega: Vec3,
-    radius: Real,
-    mass: Real,
-}
-
 /// The particle arrays the pair pass reads.
 #[derive(Clone, Copy)]
 struct PairStore<'a> {
@@ -50,19 +39,6 @@ struct PairStore<'a> {
     radius: &'a [Real],
     mass: &'a [Real],
     inertia: &'a [Real],
-}
-
-impl PairStore<'_> {
-    #[inline(always)]
-    fn body(&self, i: usize) -> PairBody {
-        PairBody {
-            pos: self.pos[i],
-            vel: self.vel[i],
-            omega: self.omega[i],
-            radius: self.radius[i],
-            mass: self.mass[i],
-        }
-    }
 }
 
 /// Particles per block of the pair pass. Fixed, so that the order in which
@@ -297,7 +273,6 @@ fn pair_forces_with<L: ContactLaw + ?Sized, const ENERGY: bool, const ROLLING: b
             };
             let pass = PairPass {
                 pairs,
-                run_start,
                 store: &store,
                 law,
                 dt,
@@ -341,7 +316,6 @@ fn pair_forces_with<L: ContactLaw + ?Sized, const ENERGY: bool, const ROLLING: b
 /// What every block of the pair pass reads.
 struct PairPass<'a, L: ?Sized> {
     pairs: &'a [[u32; 2]],
-    run_start: &'a [u32],
     store: &'a PairStore<'a>,
     law: &'a L,
     dt: Real,
@@ -372,7 +346,6 @@ fn pair_block<L: ContactLaw + ?Sized, const ENERGY: bool, const ROLLING: bool>(
 ) {
     let PairPass {
         pairs,
-        run_start,
         store,
         law,
         dt,
@@ -392,44 +365,31 @@ fn pair_block<L: ContactLaw + ?Sized, const ENERGY: bool, const ROLLING: bool>(
     if xis.is_empty() {
         return;
     }
+    let pairs = &pairs[first..first + xis.len()];
+    let mut screened = Screened::default();
     let mut batch = ContactBatch::default();
     let mut held = [HeldPair::default(); LANES];
-    for a in lo..lo + sums.force.len() {
-        let run = run_start[a] as usize..run_start[a + 1] as usize;
-        if run.is_empty() {
-            continue;
-        }
-        let body = store.body(a);
-        for (slot, pair) in (run.start - first..).zip(&pairs[run]) {
-            let j = pair[1] as usize;
-            let d = body.pos - store.pos[j];
-            let rj = store.radius[j];
-            let reach = body.radius + rj;
-            let dist2 = d.norm_squared();
-            // gathered whether touching or not, kept only if touching: no
-            // branch to mispredict on a coin toss (and the partner's lines
-            // are all asked for at once)
-            let touching = dist2 < reach * reach && dist2 != 0.0;
+    for start in (0..pairs.len()).step_by(SCREEN) {
+        let chunk = start..(start + SCREEN).min(pairs.len());
+        // which listed pairs touch: a short loop without branches over every
+        // pair, so that the rest of the gather is done for those alone
+        screened.screen(store, &pairs[chunk.clone()], &mut xis[chunk], start);
+        for s in 0..screened.len {
+            let h = screened.pair[s];
+            let (a, b) = (h.a as usize, h.b as usize);
             let l = batch.len;
-            batch::set(&mut batch.d, l, &d);
-            batch.dist2[l] = dist2;
-            batch.radius_a[l] = body.radius;
-            batch.radius_b[l] = rj;
-            batch.mass_a[l] = body.mass;
-            batch.mass_b[l] = store.mass[j];
-            batch::set(&mut batch.dv, l, &(body.vel - store.vel[j]));
-            batch::set(&mut batch.omega_a, l, &body.omega);
-            batch::set(&mut batch.omega_b, l, &store.omega[j]);
-            let xi = xis[slot];
-            batch::set(&mut batch.xi, l, &xi);
-            // (a spring left by a contact that ended is cleared)
-            xis[slot] = if touching { xi } else { Vec3::zeros() };
-            held[l] = HeldPair {
-                a: a as u32,
-                b: j as u32,
-                slot: slot as u32,
-            };
-            batch.len += usize::from(touching);
+            batch::set(&mut batch.d, l, &screened.d[s]);
+            batch.dist2[l] = screened.dist2[s];
+            batch.radius_a[l] = store.radius[a];
+            batch.radius_b[l] = store.radius[b];
+            batch.mass_a[l] = store.mass[a];
+            batch.mass_b[l] = store.mass[b];
+            batch::set(&mut batch.dv, l, &(store.vel[a] - store.vel[b]));
+            batch::set(&mut batch.omega_a, l, &store.omega[a]);
+            batch::set(&mut batch.omega_b, l, &store.omega[b]);
+            batch::set(&mut batch.xi, l, &screened.xi[s]);
+            held[l] = h;
+            batch.len += 1;
             if batch.is_full() {
                 sums.add::<L, ENERGY, ROLLING>(
                     &mut batch,
@@ -444,6 +404,73 @@ fn pair_block<L: ContactLaw + ?Sized, const ENERGY: bool, const ROLLING: bool>(
         }
     }
     sums.add::<L, ENERGY, ROLLING>(&mut batch, &held, xis, store, law, dt, rolling_friction);
+}
+
+/// Listed pairs screened at a time for contact.
+const SCREEN: usize = 64;
+
+/// The touching pairs among [`SCREEN`] listed ones, in list order, with the
+/// centre-to-centre vector and its square found on the way.
+struct Screened {
+    /// How many touch.
+    len: usize,
+    /// Position of the first particle relative to the second [m].
+    d: [Vec3; SCREEN],
+    /// |d|² [m²].
+    dist2: [Real; SCREEN],
+    /// The pair and its spring's place.
+    pair: [HeldPair; SCREEN],
+    /// The spring [m].
+    xi: [Vec3; SCREEN],
+}
+
+impl Default for Screened {
+    fn default() -> Self {
+        Self {
+            len: 0,
+            d: [Vec3::zeros(); SCREEN],
+            dist2: [0.0; SCREEN],
+            pair: [HeldPair::default(); SCREEN],
+            xi: [Vec3::zeros(); SCREEN],
+        }
+    }
+}
+
+impl Screened {
+    /// Keep the touching pairs of `pairs` (at most [`SCREEN`]; the first is
+    /// the block's pair `start`) with their springs `xis`, and clear those.
+    #[inline(always)]
+    fn screen(
+        &mut self,
+        store: &PairStore<'_>,
+        pairs: &[[u32; 2]],
+        xis: &mut [Vec3],
+        start: usize,
+    ) {
+        self.len = 0;
+        for (k, (pair, xi)) in pairs.iter().zip(xis.iter_mut()).enumerate() {
+            let (a, b) = (pair[0] as usize, pair[1] as usize);
+            let d = store.pos[a] - store.pos[b];
+            let reach = store.radius[a] + store.radius[b];
+            let dist2 = d.norm_squared();
+            let touching = dist2 < reach * reach && dist2 != 0.0;
+            // written in any case, kept by counting it
+            let s = self.len % SCREEN;
+            self.d[s] = d;
+            self.dist2[s] = dist2;
+            self.pair[s] = HeldPair {
+                a: pair[0],
+                b: pair[1],
+                slot: (start + k) as u32,
+            };
+            self.xi[s] = *xi;
+            self.len += usize::from(touching);
+        }
+        // every spring cleared, those of the touching pairs kept above: a
+        // spring left by a contact that ended is gone (and no branch on a
+        // coin toss picks which to clear)
+        xis.fill(Vec3::zeros());
+    }
 }
 
 /// One wall contact of the last step, for the per-patch loads and the
