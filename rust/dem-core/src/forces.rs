@@ -366,6 +366,14 @@ fn pair_block<L: ContactLaw + ?Sized, const ENERGY: bool, const ROLLING: bool>(
         return;
     }
     let pairs = &pairs[first..first + xis.len()];
+    // (slices of one length: one bounds check serves them all)
+    let n = store.pos.len();
+    let (radius, mass, vel, omega) = (
+        &store.radius[..n],
+        &store.mass[..n],
+        &store.vel[..n],
+        &store.omega[..n],
+    );
     let mut screened = Screened::default();
     let mut batch = ContactBatch::default();
     let mut held = [HeldPair::default(); LANES];
@@ -380,13 +388,13 @@ fn pair_block<L: ContactLaw + ?Sized, const ENERGY: bool, const ROLLING: bool>(
             let l = batch.len;
             batch::set(&mut batch.d, l, &screened.d[s]);
             batch.dist2[l] = screened.dist2[s];
-            batch.radius_a[l] = store.radius[a];
-            batch.radius_b[l] = store.radius[b];
-            batch.mass_a[l] = store.mass[a];
-            batch.mass_b[l] = store.mass[b];
-            batch::set(&mut batch.dv, l, &(store.vel[a] - store.vel[b]));
-            batch::set(&mut batch.omega_a, l, &store.omega[a]);
-            batch::set(&mut batch.omega_b, l, &store.omega[b]);
+            batch.radius_a[l] = radius[a];
+            batch.radius_b[l] = radius[b];
+            batch.mass_a[l] = mass[a];
+            batch.mass_b[l] = mass[b];
+            batch::set(&mut batch.dv, l, &(vel[a] - vel[b]));
+            batch::set(&mut batch.omega_a, l, &omega[a]);
+            batch::set(&mut batch.omega_b, l, &omega[b]);
             batch::set(&mut batch.xi, l, &screened.xi[s]);
             held[l] = h;
             batch.len += 1;
@@ -447,15 +455,17 @@ impl Screened {
         xis: &mut [Vec3],
         start: usize,
     ) {
-        self.len = 0;
+        // (slices of one length: one bounds check serves both)
+        let (pos, radius) = (store.pos, &store.radius[..store.pos.len()]);
+        let mut len = 0;
         for (k, (pair, xi)) in pairs.iter().zip(xis.iter_mut()).enumerate() {
             let (a, b) = (pair[0] as usize, pair[1] as usize);
-            let d = store.pos[a] - store.pos[b];
-            let reach = store.radius[a] + store.radius[b];
+            let d = pos[a] - pos[b];
+            let reach = radius[a] + radius[b];
             let dist2 = d.norm_squared();
             let touching = dist2 < reach * reach && dist2 != 0.0;
             // written in any case, kept by counting it
-            let s = self.len % SCREEN;
+            let s = len % SCREEN;
             self.d[s] = d;
             self.dist2[s] = dist2;
             self.pair[s] = HeldPair {
@@ -464,8 +474,9 @@ impl Screened {
                 slot: (start + k) as u32,
             };
             self.xi[s] = *xi;
-            self.len += usize::from(touching);
+            len += usize::from(touching);
         }
+        self.len = len;
         // every spring cleared, those of the touching pairs kept above: a
         // spring left by a contact that ended is gone (and no branch on a
         // coin toss picks which to clear)
