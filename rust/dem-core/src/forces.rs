@@ -140,7 +140,7 @@ impl BlockSums<'_> {
                 let normal = batch::get(&batch.normal, l);
                 let m = rolling::torque(
                     rolling_friction,
-                    batch.r_eff[l],
+                    effective(batch.radius_a[l], batch.radius_b[l]),
                     force.dot(&normal),
                     &normal,
                     &(batch::get(&batch.omega_a, l) - batch::get(&batch.omega_b, l)),

@@ -51,8 +51,6 @@ pub struct ContactBatch {
     pub normal: Lane3,
     /// Velocity of the first surface relative to the second at the contact [m/s].
     pub rel_vel: Lane3,
-    /// Effective radius [m].
-    pub r_eff: Lane,
     /// Effective mass [kg].
     pub m_eff: Lane,
     /// Tangential spring [m]: the last step's in, this step's out.
@@ -86,7 +84,6 @@ impl Default for ContactBatch {
             overlap: zero,
             normal: [one, zero, zero],
             rel_vel: [zero; 3],
-            r_eff: one,
             m_eff: one,
             xi: [zero; 3],
             force: [zero; 3],
@@ -117,8 +114,9 @@ impl ContactBatch {
         self.len == LANES
     }
 
-    /// Overlap, normal, relative velocity and effective radius and mass of
-    /// every lane, from what was gathered.
+    /// Overlap, normal, relative velocity and effective mass of every lane
+    /// (the effective radius, which the linear law does not need, is left to
+    /// [`Self::contact`]), from what was gathered.
     #[inline(always)]
     pub fn kinematics(&mut self) {
         for l in 0..LANES {
@@ -145,7 +143,6 @@ impl ContactBatch {
                 self.rel_vel[c][l] = self.dv[c][l] - spin[c];
             }
             self.overlap[l] = (ra + rb) - dist;
-            self.r_eff[l] = super::effective(ra, rb);
             self.m_eff[l] = super::effective(self.mass_a[l], self.mass_b[l]);
         }
     }
@@ -168,7 +165,7 @@ impl ContactBatch {
             overlap: self.overlap[l],
             normal: get(&self.normal, l),
             rel_vel: get(&self.rel_vel, l),
-            r_eff: self.r_eff[l],
+            r_eff: super::effective(self.radius_a[l], self.radius_b[l]),
             m_eff: self.m_eff[l],
         }
     }

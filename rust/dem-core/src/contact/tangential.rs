@@ -100,17 +100,15 @@ pub fn spring_force_selected(
     let spring2 = spring.norm_squared();
     // 3. sliding: the spring is held at the limit
     let sliding = spring2 > limit * limit;
-    let held = limit / spring2.sqrt();
     // 4. sticking: spring and dashpot, never beyond the limit
     let f_t = -spring - v_t * gamma_t;
     let magnitude2 = f_t.norm_squared();
-    let capped = select3(
-        magnitude2 > limit * limit,
-        &(f_t * (limit / magnitude2.sqrt())),
-        &f_t,
-    );
-    *xi = select3(sliding, &(xi_new * held), &xi_new);
-    select3(sliding, &(-spring * held), &capped)
+    // one root and one division serve both: the scale of the held spring
+    // when sliding, of the capped force otherwise
+    let scale = limit / (if sliding { spring2 } else { magnitude2 }).sqrt();
+    let capped = select3(magnitude2 > limit * limit, &(f_t * scale), &f_t);
+    *xi = select3(sliding, &(xi_new * scale), &xi_new);
+    select3(sliding, &(-spring * scale), &capped)
 }
 
 /// `a` if `pick`, else `b`, component by component (a select, not a branch).
