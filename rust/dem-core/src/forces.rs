@@ -48,6 +48,18 @@ struct PairStore<'a> {
 /// cross blocks: 12 % and 6 % slower on one thread, 22 % and 17 % on two.)
 pub const PAIR_BLOCK: usize = 2048;
 
+/// What the pair pass counts beside the forces: its totals are read after a
+/// call of the scene's advance, so only its last step needs them.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PairTally {
+    /// Nothing: [`PairTotals`] comes back zero.
+    Nothing,
+    /// Contacts and their overlaps.
+    Contacts,
+    /// Contacts, overlaps and the elastic energy.
+    ContactsAndEnergy,
+}
+
 /// A pair force owed to a particle of another block.
 #[derive(Clone, Copy, Debug)]
 pub struct DeferredForce {
@@ -112,7 +124,7 @@ impl BlockSums<'_> {
     /// the batch; the springs go back to `xis`.
     #[allow(clippy::too_many_arguments)]
     #[inline(always)]
-    fn add<L: ContactLaw + ?Sized, const ENERGY: bool, const ROLLING: bool>(
+    fn add<L: ContactLaw + ?Sized, const TALLY: bool, const ENERGY: bool, const ROLLING: bool>(
         &mut self,
         batch: &mut ContactBatch,
         held: &[HeldPair; LANES],
@@ -128,6 +140,9 @@ impl BlockSums<'_> {
         batch.kinematics();
         law.batch_force(batch, dt, ENERGY);
         batch.arms();
+        if TALLY {
+            batch.overlap_fractions();
+        }
         let block = self.lo..self.lo + self.force.len();
         for (l, h) in held[..batch.len].iter().enumerate() {
             let (a, b) = (h.a as usize, h.b as usize);
@@ -163,13 +178,15 @@ impl BlockSums<'_> {
                     arm: arm_b,
                 });
             }
-            let overlap_fraction = batch.overlap_fraction[l];
-            let totals = &mut self.totals;
-            totals.contacts += 1;
-            totals.overlap_sum += overlap_fraction;
-            totals.overlap_max = totals.overlap_max.max(overlap_fraction);
-            if ENERGY {
-                totals.energy += batch.energy[l];
+            if TALLY {
+                let overlap_fraction = batch.overlap_fraction[l];
+                let totals = &mut self.totals;
+                totals.contacts += 1;
+                totals.overlap_sum += overlap_fraction;
+                totals.overlap_max = totals.overlap_max.max(overlap_fraction);
+                if ENERGY {
+                    totals.energy += batch.energy[l];
+                }
             }
         }
         batch.len = 0;
@@ -194,25 +211,43 @@ pub fn pair_forces<L: ContactLaw + ?Sized>(
     law: &L,
     dt: Real,
     gravity: Vec3,
-    with_energy: bool,
+    tally: PairTally,
     rolling_friction: Real,
     deferred: &mut Vec<OwedForces>,
 ) -> PairTotals {
     // the options compiled in, so that a scene pays for none it does not use
     let r = rolling_friction;
-    match (with_energy, rolling_friction > 0.0) {
-        (false, false) => {
-            pair_forces_with::<L, false, false>(list, p, law, dt, gravity, r, deferred)
+    use PairTally::*;
+    match (tally, rolling_friction > 0.0) {
+        (Nothing, false) => {
+            pair_forces_with::<L, false, false, false>(list, p, law, dt, gravity, r, deferred)
         }
-        (true, false) => pair_forces_with::<L, true, false>(list, p, law, dt, gravity, r, deferred),
-        (false, true) => pair_forces_with::<L, false, true>(list, p, law, dt, gravity, r, deferred),
-        (true, true) => pair_forces_with::<L, true, true>(list, p, law, dt, gravity, r, deferred),
+        (Contacts, false) => {
+            pair_forces_with::<L, true, false, false>(list, p, law, dt, gravity, r, deferred)
+        }
+        (ContactsAndEnergy, false) => {
+            pair_forces_with::<L, true, true, false>(list, p, law, dt, gravity, r, deferred)
+        }
+        (Nothing, true) => {
+            pair_forces_with::<L, false, false, true>(list, p, law, dt, gravity, r, deferred)
+        }
+        (Contacts, true) => {
+            pair_forces_with::<L, true, false, true>(list, p, law, dt, gravity, r, deferred)
+        }
+        (ContactsAndEnergy, true) => {
+            pair_forces_with::<L, true, true, true>(list, p, law, dt, gravity, r, deferred)
+        }
     }
 }
 
-/// [`pair_forces`] with the elastic energy summed if `ENERGY`, and rolling
-/// resistance if `ROLLING`.
-fn pair_forces_with<L: ContactLaw + ?Sized, const ENERGY: bool, const ROLLING: bool>(
+/// [`pair_forces`] with the totals summed if `TALLY` (and the elastic energy
+/// if `ENERGY` too), and rolling resistance if `ROLLING`.
+fn pair_forces_with<
+    L: ContactLaw + ?Sized,
+    const TALLY: bool,
+    const ENERGY: bool,
+    const ROLLING: bool,
+>(
     list: &mut PairList,
     p: &mut ParticleStore,
     law: &L,
@@ -279,7 +314,7 @@ fn pair_forces_with<L: ContactLaw + ?Sized, const ENERGY: bool, const ROLLING: b
                 gravity,
                 rolling_friction,
             };
-            pair_block::<L, ENERGY, ROLLING>(&pass, &mut sums, first, xis);
+            pair_block::<L, TALLY, ENERGY, ROLLING>(&pass, &mut sums, first, xis);
             sums.totals
         })
         .collect();
@@ -338,7 +373,12 @@ impl<L: ?Sized> Copy for PairPass<'_, L> {}
 /// lanes of the batches then go four to an instruction instead of two. The
 /// arithmetic is the same (no fused multiply–add), so are the bits.
 #[multiversion::multiversion(targets("x86_64+avx+avx2"))]
-fn pair_block<L: ContactLaw + ?Sized, const ENERGY: bool, const ROLLING: bool>(
+fn pair_block<
+    L: ContactLaw + ?Sized,
+    const TALLY: bool,
+    const ENERGY: bool,
+    const ROLLING: bool,
+>(
     pass: &PairPass<'_, L>,
     sums: &mut BlockSums<'_>,
     first: usize,
@@ -399,7 +439,7 @@ fn pair_block<L: ContactLaw + ?Sized, const ENERGY: bool, const ROLLING: bool>(
             held[l] = h;
             batch.len += 1;
             if batch.is_full() {
-                sums.add::<L, ENERGY, ROLLING>(
+                sums.add::<L, TALLY, ENERGY, ROLLING>(
                     &mut batch,
                     &held,
                     xis,
@@ -411,7 +451,7 @@ fn pair_block<L: ContactLaw + ?Sized, const ENERGY: bool, const ROLLING: bool>(
             }
         }
     }
-    sums.add::<L, ENERGY, ROLLING>(&mut batch, &held, xis, store, law, dt, rolling_friction);
+    sums.add::<L, TALLY, ENERGY, ROLLING>(&mut batch, &held, xis, store, law, dt, rolling_friction);
 }
 
 /// Listed pairs screened at a time for contact.

@@ -9,7 +9,7 @@
 use crate::config::{ConfigError, ConfigErrorKind, DemProperties, DictSource, Injector};
 use crate::contact::{effective, rolling, select_contact_law, ContactLaw, ContactSide};
 use crate::coupling::{self, GasCoupling, GasMomentum, GasProperties};
-use crate::forces::{OwedForces, WallCandidates, WallOutput};
+use crate::forces::{OwedForces, PairTally, WallCandidates, WallOutput};
 use crate::integrate;
 use crate::math::{Real, Vec3};
 use crate::neighbour::{CellGrid, PairList};
@@ -589,7 +589,7 @@ impl Scene {
         self.pairs
             .set_history_by_ids(restored.history_by_ids(&self.particles.id));
         let pool = Arc::clone(&self.pool);
-        pool.install(|| self.compute_forces(0.0, 0.0));
+        pool.install(|| self.compute_forces(0.0, 0.0, true));
         self.ready = true;
         Ok(())
     }
@@ -762,7 +762,8 @@ impl Scene {
             for (imp, f) in self.patch_impulse.iter_mut().zip(&self.patch_now) {
                 *imp += f * (0.5 * h);
             }
-            self.compute_forces(h, moved);
+            // (the totals are read after the last step only)
+            self.compute_forces(h, moved, s + 1 == n);
             let start = Instant::now();
             for (imp, f) in self.patch_impulse.iter_mut().zip(&self.patch_now) {
                 *imp += f * (0.5 * h);
@@ -782,7 +783,8 @@ impl Scene {
     /// is the step over which the tangential springs advance (0: none).
     /// Leaves the per-patch load of this instant in `patch_now`. `moved` is
     /// the largest squared displacement since the pair list was built [m²].
-    fn compute_forces(&mut self, h: Real, moved: Real) {
+    /// The pair contacts are counted into the step's statistics if `tally`.
+    fn compute_forces(&mut self, h: Real, moved: Real, tally: bool) {
         let check = Instant::now();
         if self.pairs.needs_rebuild(self.particles.len(), moved) {
             self.rebuild_pairs();
@@ -795,7 +797,11 @@ impl Scene {
             p,
             h,
             self.gravity,
-            self.track_energy,
+            match (tally, self.track_energy) {
+                (false, _) => PairTally::Nothing,
+                (true, false) => PairTally::Contacts,
+                (true, true) => PairTally::ContactsAndEnergy,
+            },
             self.rolling_friction[0],
             &mut self.pair_deferred,
         );

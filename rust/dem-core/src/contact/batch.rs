@@ -147,13 +147,19 @@ impl ContactBatch {
         }
     }
 
-    /// The torque arm and overlap fraction of every lane, once the forces
-    /// are known.
+    /// The torque arm of every lane, once the forces are known.
     #[inline(always)]
     pub fn arms(&mut self) {
         for l in 0..LANES {
             let (n, f) = (get(&self.normal, l), get(&self.force, l));
             set(&mut self.arm, l, &n.cross(&f));
+        }
+    }
+
+    /// The overlap fraction of every lane.
+    #[inline(always)]
+    pub fn overlap_fractions(&mut self) {
+        for l in 0..LANES {
             self.overlap_fraction[l] =
                 self.overlap[l] / (2.0 * self.radius_a[l].min(self.radius_b[l]));
         }

@@ -11,7 +11,9 @@ pub mod linear_spring_dashpot;
 use super::batch::{self, ContactBatch};
 use super::ContactKinematics;
 use crate::config::{ConfigError, ConfigErrorKind, DictSource};
-use crate::forces::{self, OwedForces, PairTotals, WallCandidates, WallDetector, WallOutput};
+use crate::forces::{
+    self, OwedForces, PairTally, PairTotals, WallCandidates, WallDetector, WallOutput,
+};
 use crate::math::{Real, Vec3};
 use crate::neighbour::PairList;
 use crate::particles::ParticleStore;
@@ -71,7 +73,7 @@ pub trait ContactLaw: Send + Sync + std::fmt::Debug {
         p: &mut ParticleStore,
         dt: Real,
         gravity: Vec3,
-        with_energy: bool,
+        tally: PairTally,
         rolling_friction: Real,
         deferred: &mut Vec<OwedForces>,
     ) -> PairTotals {
@@ -81,7 +83,7 @@ pub trait ContactLaw: Send + Sync + std::fmt::Debug {
             self,
             dt,
             gravity,
-            with_energy,
+            tally,
             rolling_friction,
             deferred,
         )
