@@ -18,8 +18,30 @@ use rayon::prelude::*;
 /// dense steps on two threads, the same on one).
 pub(crate) const CHUNK: usize = 512;
 
+/// h / 2m and h / 2I of every particle, for steps of length h: worked out
+/// once for a run of steps (and again whenever the particles are put in
+/// another order), not twice a step.
+#[derive(Clone, Debug, Default)]
+pub struct HalfKicks {
+    /// h / 2m [s/kg].
+    per_mass: Vec<Real>,
+    /// h / 2I [s/(kg m²)].
+    per_inertia: Vec<Real>,
+}
+
+impl HalfKicks {
+    /// The factors of the particles of `p` for steps of length `h` [s].
+    pub fn set(&mut self, p: &ParticleStore, h: Real) {
+        self.per_mass.clear();
+        self.per_mass.extend(p.mass.iter().map(|m| 0.5 * h / m));
+        self.per_inertia.clear();
+        self.per_inertia
+            .extend(p.inertia.iter().map(|j| 0.5 * h / j));
+    }
+}
+
 /// Half kick of one particle with its force `f` and torque `t`, given
-/// h / 2m and h / 2I (worked out once for both half kicks of a pass).
+/// h / 2m and h / 2I.
 #[inline(always)]
 fn half_kick(v: &mut Vec3, w: &mut Vec3, f: &Vec3, t: &Vec3, kick_v: Real, kick_w: Real) {
     *v += f * kick_v;
@@ -47,6 +69,7 @@ fn gas_chunks(
 /// without), so that the rebuild check needs no pass of its own.
 fn kicks_and_drift<const HALF_KICKS: usize, const DRIFT: bool>(
     p: &mut ParticleStore,
+    kicks: &HalfKicks,
     h: Real,
     reference: Option<&[Vec3]>,
 ) -> Real {
@@ -54,14 +77,13 @@ fn kicks_and_drift<const HALF_KICKS: usize, const DRIFT: bool>(
         pos,
         vel,
         omega,
-        mass,
-        inertia,
         force,
         torque,
         gas,
         ..
     } = p;
     let n = pos.len();
+    assert_eq!(kicks.per_mass.len(), n, "half kicks of other particles");
     let reference = reference.filter(|r| r.len() == n);
     pos.par_chunks_mut(CHUNK)
         .zip(vel.par_chunks_mut(CHUNK))
@@ -72,16 +94,16 @@ fn kicks_and_drift<const HALF_KICKS: usize, const DRIFT: bool>(
             let lo = c * CHUNK;
             let hi = lo + x.len();
             // the chunk's slices of what is read, so the loop has no bounds to check
-            let (f, t, m, j) = (
+            let (f, t, kv, kw) = (
                 &force[lo..hi],
                 &torque[lo..hi],
-                &mass[lo..hi],
-                &inertia[lo..hi],
+                &kicks.per_mass[lo..hi],
+                &kicks.per_inertia[lo..hi],
             );
             let r = reference.map(|r| &r[lo..hi]);
             let mut moved: Real = 0.0;
             for k in 0..x.len() {
-                let (kick_v, kick_w) = (0.5 * h / m[k], 0.5 * h / j[k]);
+                let (kick_v, kick_w) = (kv[k], kw[k]);
                 // (each half kick on its own: the same sums as two passes)
                 for _ in 0..HALF_KICKS {
                     if let Some(g) = g.as_deref_mut() {
@@ -103,20 +125,30 @@ fn kicks_and_drift<const HALF_KICKS: usize, const DRIFT: bool>(
 
 /// First half of a step: half kick with the current forces, then the full
 /// drift. Returns the largest squared displacement from `reference` [m²].
-pub fn kick_drift(p: &mut ParticleStore, h: Real, reference: Option<&[Vec3]>) -> Real {
-    kicks_and_drift::<1, true>(p, h, reference)
+pub fn kick_drift(
+    p: &mut ParticleStore,
+    kicks: &HalfKicks,
+    h: Real,
+    reference: Option<&[Vec3]>,
+) -> Real {
+    kicks_and_drift::<1, true>(p, kicks, h, reference)
 }
 
 /// The second half of one step and the first half of the next in one pass
 /// (bitwise the same as [`kick`] then [`kick_drift`]: both use the forces of
 /// this instant). Returns the largest squared displacement from `reference`.
-pub fn kick_kick_drift(p: &mut ParticleStore, h: Real, reference: Option<&[Vec3]>) -> Real {
-    kicks_and_drift::<2, true>(p, h, reference)
+pub fn kick_kick_drift(
+    p: &mut ParticleStore,
+    kicks: &HalfKicks,
+    h: Real,
+    reference: Option<&[Vec3]>,
+) -> Real {
+    kicks_and_drift::<2, true>(p, kicks, h, reference)
 }
 
 /// Second half of a step: half kick with the new forces.
-pub fn kick(p: &mut ParticleStore, h: Real) {
-    kicks_and_drift::<1, false>(p, h, None);
+pub fn kick(p: &mut ParticleStore, kicks: &HalfKicks, h: Real) {
+    kicks_and_drift::<1, false>(p, kicks, h, None);
 }
 
 #[cfg(test)]
@@ -137,11 +169,13 @@ mod tests {
         );
         let g = Vec3::new(0.0, 0.0, -9.81);
         let h = 1e-3;
+        let mut kicks = HalfKicks::default();
+        kicks.set(&p, h);
         for _ in 0..1000 {
             p.force[0] = g * p.mass[0];
-            kick_drift(&mut p, h, None);
+            kick_drift(&mut p, &kicks, h, None);
             p.force[0] = g * p.mass[0];
-            kick(&mut p, h);
+            kick(&mut p, &kicks, h);
         }
         let t: Real = 1.0;
         assert!((p.pos[0].z - (-0.5 * 9.81 * t * t)).abs() < 1e-9);

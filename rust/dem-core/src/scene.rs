@@ -754,7 +754,10 @@ impl Scene {
     /// far the particles have moved since the pair list was built.
     fn steps(&mut self, n: usize, h: Real) {
         let start = Instant::now();
-        let mut moved = integrate::kick_drift(&mut self.particles, h, self.pairs.reference());
+        let mut kicks = integrate::HalfKicks::default();
+        kicks.set(&self.particles, h);
+        let mut moved =
+            integrate::kick_drift(&mut self.particles, &kicks, h, self.pairs.reference());
         self.times.integrate += start.elapsed();
         for s in 0..n {
             // impulses count each half kick with the force that kick applies
@@ -763,15 +766,25 @@ impl Scene {
                 *imp += f * (0.5 * h);
             }
             // (the totals are read after the last step only)
+            let builds = self.pairs.builds;
             self.compute_forces(h, moved, s + 1 == n);
             let start = Instant::now();
+            if self.pairs.builds != builds {
+                // a build may have put the particles in another order
+                kicks.set(&self.particles, h);
+            }
             for (imp, f) in self.patch_impulse.iter_mut().zip(&self.patch_now) {
                 *imp += f * (0.5 * h);
             }
             if s + 1 < n {
-                moved = integrate::kick_kick_drift(&mut self.particles, h, self.pairs.reference());
+                moved = integrate::kick_kick_drift(
+                    &mut self.particles,
+                    &kicks,
+                    h,
+                    self.pairs.reference(),
+                );
             } else {
-                integrate::kick(&mut self.particles, h);
+                integrate::kick(&mut self.particles, &kicks, h);
             }
             self.times.integrate += start.elapsed();
             self.time += h;
