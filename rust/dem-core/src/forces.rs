@@ -6,7 +6,7 @@
 //! (contact counts, energies, wall loads) are summed in a fixed order.
 
 use crate::contact::batch::{self, ContactBatch, LANES};
-use crate::contact::{effective, rolling, ContactKinematics, ContactLaw};
+use crate::contact::{effective, rolling, ContactLaw};
 use crate::math::{Real, Vec3};
 use crate::neighbour::PairList;
 use crate::particles::ParticleStore;
@@ -137,7 +137,7 @@ impl BlockSums<'_> {
         if batch.len == 0 {
             return;
         }
-        batch.kinematics();
+        batch.kinematics(law.uses_effective_radius());
         law.batch_force(batch, dt, ENERGY);
         batch.arms();
         if TALLY {
@@ -689,6 +689,92 @@ impl WallCandidates {
     }
 }
 
+/// What the wall pass keeps of a contact in a lane of its batch.
+#[derive(Clone, Copy, Debug, Default)]
+struct HeldWallContact {
+    /// The particle's place among its task's particles near walls.
+    active: u32,
+    /// Index of the particle.
+    particle: u32,
+    /// Patch of the wall.
+    patch: u32,
+    /// Contact point [m].
+    point: Vec3,
+    /// Radius of the particle [m].
+    radius: Real,
+    /// Overlap over the diameter [-].
+    overlap_fraction: Real,
+}
+
+/// Wall contacts waiting for their forces: the law takes them [`LANES`] at a
+/// time, as it takes pairs (packed arithmetic, no branches to mispredict).
+#[derive(Clone, Debug, Default)]
+struct WallBatch {
+    /// Their kinematics and springs.
+    lanes: ContactBatch,
+    /// Which contact each lane holds.
+    held: [HeldWallContact; LANES],
+}
+
+/// What turns a batch of wall contacts into forces on their particles.
+struct WallTally<'a, L: ?Sized> {
+    law: &'a L,
+    dt: Real,
+    with_energy: bool,
+    rolling_friction: Real,
+    omega: &'a [Vec3],
+    inertia: &'a [Real],
+    motions: &'a [WallMotion],
+}
+
+impl<L: ContactLaw + ?Sized> WallTally<'_, L> {
+    /// The forces of the contacts in `batch`, added in the batch's order onto
+    /// the sums of their particles and listed in `found`; empties the batch.
+    #[inline(always)]
+    fn add(&self, batch: &mut WallBatch, sums: &mut [WallSum], found: &mut Vec<WallContactOutput>) {
+        let lanes = &mut batch.lanes;
+        if lanes.len == 0 {
+            return;
+        }
+        self.law.batch_force(lanes, self.dt, self.with_energy);
+        for (l, h) in batch.held[..lanes.len].iter().enumerate() {
+            let (fw, normal) = (batch::get(&lanes.force, l), batch::get(&lanes.normal, l));
+            let sum = &mut sums[h.active as usize];
+            sum.force += fw;
+            sum.torque += (-normal * h.radius).cross(&fw);
+            if self.rolling_friction > 0.0 {
+                let i = h.particle as usize;
+                let motion = &self.motions[h.patch as usize];
+                sum.torque += rolling::torque(
+                    self.rolling_friction,
+                    h.radius,
+                    fw.dot(&normal),
+                    &normal,
+                    &(self.omega[i] - motion.angular_velocity()),
+                    self.inertia[i],
+                    self.dt,
+                );
+            }
+            sum.touching = true;
+            found.push(WallContactOutput {
+                particle: h.particle,
+                patch: h.patch,
+                force: fw,
+                point: h.point,
+                normal,
+                xi: batch::get(&lanes.xi, l),
+                overlap_fraction: h.overlap_fraction,
+                energy: if self.with_energy {
+                    lanes.energy[l]
+                } else {
+                    0.0
+                },
+            });
+        }
+        lanes.len = 0;
+    }
+}
+
 /// A wall contact detector: the contacts of a sphere (centre, radius) with
 /// the listed faces near it, into the vector (RIGID, or face interiors only).
 pub type WallDetector<'a> = &'a (dyn Fn(&[u32], &Vec3, Real, &mut Vec<WallContact>) + Sync);
@@ -738,7 +824,17 @@ pub fn wall_forces<L: ContactLaw + ?Sized>(
             );
             // the springs of the last step, walked in step with the particles
             let mut s = active.first().map_or(0, |&i| springs.first_at(i));
-            for (a, (&i, sum)) in active.iter().zip(sums).enumerate() {
+            let mut batch = WallBatch::default();
+            let tally = WallTally {
+                law,
+                dt,
+                with_energy,
+                rolling_friction,
+                omega,
+                inertia,
+                motions,
+            };
+            for (a, &i) in active.iter().enumerate() {
                 let k = chunk * WALL_TASK + a;
                 while s < springs.len() && springs.particle[s] < i {
                     s += 1;
@@ -778,47 +874,33 @@ pub fn wall_forces<L: ContactLaw + ?Sized>(
                         taken |= 1 << (m - old.start);
                         xi = springs.xi[m];
                     }
-                    let kin = ContactKinematics {
-                        overlap: c.overlap,
-                        normal: c.normal,
-                        // the particle's surface relative to the wall's, at the contact point
-                        rel_vel: vel[i]
-                            - omega[i].cross(&c.normal) * radius[i]
-                            - motions[c.patch].velocity_at(&c.point),
-                        r_eff: radius[i],
-                        m_eff: mass[i],
-                    };
-                    let fw = law.force(&kin, &mut xi, dt);
-                    sum.force += fw;
-                    sum.torque += (-c.normal * radius[i]).cross(&fw);
-                    if rolling_friction > 0.0 {
-                        sum.torque += rolling::torque(
-                            rolling_friction,
-                            radius[i],
-                            fw.dot(&c.normal),
-                            &c.normal,
-                            &(omega[i] - motions[c.patch].angular_velocity()),
-                            inertia[i],
-                            dt,
-                        );
-                    }
-                    sum.touching = true;
-                    found.push(WallContactOutput {
+                    // the particle's surface relative to the wall's, at the contact point
+                    let rel_vel = vel[i]
+                        - omega[i].cross(&c.normal) * radius[i]
+                        - motions[c.patch].velocity_at(&c.point);
+                    let l = batch.lanes.len;
+                    let lanes = &mut batch.lanes;
+                    lanes.overlap[l] = c.overlap;
+                    batch::set(&mut lanes.normal, l, &c.normal);
+                    batch::set(&mut lanes.rel_vel, l, &rel_vel);
+                    lanes.r_eff[l] = radius[i];
+                    lanes.m_eff[l] = mass[i];
+                    batch::set(&mut lanes.xi, l, &xi);
+                    batch.held[l] = HeldWallContact {
+                        active: a as u32,
                         particle: i as u32,
                         patch: c.patch as u32,
-                        force: fw,
                         point: c.point,
-                        normal: c.normal,
-                        xi,
+                        radius: radius[i],
                         overlap_fraction: c.overlap / (2.0 * radius[i]),
-                        energy: if with_energy {
-                            law.elastic_energy(&kin, &xi)
-                        } else {
-                            0.0
-                        },
-                    });
+                    };
+                    lanes.len += 1;
+                    if lanes.is_full() {
+                        tally.add(&mut batch, sums, found);
+                    }
                 }
             }
+            tally.add(&mut batch, sums, found);
         });
     for (&i, sum) in candidates.active.iter().zip(&out.sums) {
         if sum.touching {

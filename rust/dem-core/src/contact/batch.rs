@@ -51,6 +51,8 @@ pub struct ContactBatch {
     pub normal: Lane3,
     /// Velocity of the first surface relative to the second at the contact [m/s].
     pub rel_vel: Lane3,
+    /// Effective radius [m] (set only for the laws that use it).
+    pub r_eff: Lane,
     /// Effective mass [kg].
     pub m_eff: Lane,
     /// Tangential spring [m]: the last step's in, this step's out.
@@ -84,6 +86,7 @@ impl Default for ContactBatch {
             overlap: zero,
             normal: [one, zero, zero],
             rel_vel: [zero; 3],
+            r_eff: one,
             m_eff: one,
             xi: [zero; 3],
             force: [zero; 3],
@@ -114,11 +117,11 @@ impl ContactBatch {
         self.len == LANES
     }
 
-    /// Overlap, normal, relative velocity and effective mass of every lane
-    /// (the effective radius, which the linear law does not need, is left to
-    /// [`Self::contact`]), from what was gathered.
+    /// Overlap, normal, relative velocity and effective mass of every lane,
+    /// and the effective radius if `with_radius` (the linear law does not
+    /// use it), from what was gathered.
     #[inline(always)]
-    pub fn kinematics(&mut self) {
+    pub fn kinematics(&mut self, with_radius: bool) {
         for l in 0..LANES {
             let dist = self.dist2[l].sqrt();
             let (ra, rb) = (self.radius_a[l], self.radius_b[l]);
@@ -143,6 +146,9 @@ impl ContactBatch {
                 self.rel_vel[c][l] = self.dv[c][l] - spin[c];
             }
             self.overlap[l] = (ra + rb) - dist;
+            if with_radius {
+                self.r_eff[l] = super::effective(ra, rb);
+            }
             self.m_eff[l] = super::effective(self.mass_a[l], self.mass_b[l]);
         }
     }
@@ -171,7 +177,7 @@ impl ContactBatch {
             overlap: self.overlap[l],
             normal: get(&self.normal, l),
             rel_vel: get(&self.rel_vel, l),
-            r_eff: super::effective(self.radius_a[l], self.radius_b[l]),
+            r_eff: self.r_eff[l],
             m_eff: self.m_eff[l],
         }
     }

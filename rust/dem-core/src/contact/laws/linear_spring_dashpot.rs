@@ -195,6 +195,10 @@ impl ContactLaw for LinearSpringDashpot {
         self.friction > 0.0
     }
 
+    fn uses_effective_radius(&self) -> bool {
+        false
+    }
+
     fn describe(&self) -> String {
         let mut s = format!(
             "linearSpringDashpot (stiffness {} N/m, restitution {}",
@@ -364,6 +368,7 @@ mod tests {
                 b.overlap[lane] = k.overlap;
                 batch::set(&mut b.normal, lane, &k.normal);
                 batch::set(&mut b.rel_vel, lane, &k.rel_vel);
+                b.r_eff[lane] = k.r_eff;
                 b.m_eff[lane] = k.m_eff;
                 batch::set(&mut b.xi, lane, &xi);
                 let mut xi_one = xi;

@@ -42,6 +42,11 @@ pub trait ContactLaw: Send + Sync + std::fmt::Debug {
     fn contact_time(&self, m_eff: Real, r_eff: Real, speed: Real) -> Real;
     /// Whether the law has tangential forces (friction > 0), and so needs contact history.
     fn has_friction(&self) -> bool;
+    /// Whether the force depends on the effective radius (batched pair
+    /// contacts work it out only for a law that does).
+    fn uses_effective_radius(&self) -> bool {
+        true
+    }
     /// One line describing the law and its coefficients, for the log.
     fn describe(&self) -> String;
 
