@@ -421,13 +421,14 @@ fn pair_block<
         let chunk = start..(start + SCREEN).min(pairs.len());
         // which listed pairs touch: a short loop without branches over every
         // pair, so that the rest of the gather is done for those alone
-        screened.screen(store, &pairs[chunk.clone()], &mut xis[chunk], start);
+        screened.screen(store, &pairs[chunk.clone()], &mut xis[chunk]);
         for s in 0..screened.len {
-            let h = screened.pair[s];
-            let (a, b) = (h.a as usize, h.b as usize);
+            let slot = start + usize::from(screened.at[s]);
+            let [a, b] = pairs[slot].map(|i| i as usize);
+            let d = store.pos[a] - store.pos[b];
             let l = batch.len;
-            batch::set(&mut batch.d, l, &screened.d[s]);
-            batch.dist2[l] = screened.dist2[s];
+            batch::set(&mut batch.d, l, &d);
+            batch.dist2[l] = d.norm_squared();
             batch.radius_a[l] = radius[a];
             batch.radius_b[l] = radius[b];
             batch.mass_a[l] = mass[a];
@@ -436,7 +437,11 @@ fn pair_block<
             batch::set(&mut batch.omega_a, l, &omega[a]);
             batch::set(&mut batch.omega_b, l, &omega[b]);
             batch::set(&mut batch.xi, l, &screened.xi[s]);
-            held[l] = h;
+            held[l] = HeldPair {
+                a: a as u32,
+                b: b as u32,
+                slot: slot as u32,
+            };
             batch.len += 1;
             if batch.is_full() {
                 sums.add::<L, TALLY, ENERGY, ROLLING>(
@@ -456,19 +461,17 @@ fn pair_block<
 
 /// Listed pairs screened at a time for contact.
 const SCREEN: usize = 64;
+// (the places of the screened pairs are held in bytes)
+const _: () = assert!(SCREEN <= 256);
 
-/// The touching pairs among [`SCREEN`] listed ones, in list order, with the
-/// centre-to-centre vector and its square found on the way.
+/// The touching pairs among [`SCREEN`] listed ones, in list order, with
+/// their springs.
 struct Screened {
     /// How many touch.
     len: usize,
-    /// Position of the first particle relative to the second [m].
-    d: [Vec3; SCREEN],
-    /// |d|² [m²].
-    dist2: [Real; SCREEN],
-    /// The pair and its spring's place.
-    pair: [HeldPair; SCREEN],
-    /// The spring [m].
+    /// Place of each among the screened pairs.
+    at: [u8; SCREEN],
+    /// Its spring [m].
     xi: [Vec3; SCREEN],
 }
 
@@ -476,45 +479,30 @@ impl Default for Screened {
     fn default() -> Self {
         Self {
             len: 0,
-            d: [Vec3::zeros(); SCREEN],
-            dist2: [0.0; SCREEN],
-            pair: [HeldPair::default(); SCREEN],
+            at: [0; SCREEN],
             xi: [Vec3::zeros(); SCREEN],
         }
     }
 }
 
 impl Screened {
-    /// Keep the touching pairs of `pairs` (at most [`SCREEN`]; the first is
-    /// the block's pair `start`) with their springs `xis`, and clear those.
+    /// Keep the touching pairs of `pairs` (at most [`SCREEN`]) with their
+    /// springs `xis`, and clear those.
     #[inline(always)]
-    fn screen(
-        &mut self,
-        store: &PairStore<'_>,
-        pairs: &[[u32; 2]],
-        xis: &mut [Vec3],
-        start: usize,
-    ) {
+    fn screen(&mut self, store: &PairStore<'_>, pairs: &[[u32; 2]], xis: &mut [Vec3]) {
         // (slices of one length: one bounds check serves both)
         let (pos, radius) = (store.pos, &store.radius[..store.pos.len()]);
         let mut len = 0;
         for (k, (pair, xi)) in pairs.iter().zip(xis.iter_mut()).enumerate() {
             let (a, b) = (pair[0] as usize, pair[1] as usize);
-            let d = pos[a] - pos[b];
             let reach = radius[a] + radius[b];
-            let dist2 = d.norm_squared();
-            let touching = dist2 < reach * reach && dist2 != 0.0;
-            // written in any case, kept by counting it
+            let dist2 = (pos[a] - pos[b]).norm_squared();
+            // written in any case, kept by counting it (the few that touch
+            // work out their centre distance again)
             let s = len % SCREEN;
-            self.d[s] = d;
-            self.dist2[s] = dist2;
-            self.pair[s] = HeldPair {
-                a: pair[0],
-                b: pair[1],
-                slot: (start + k) as u32,
-            };
+            self.at[s] = k as u8;
             self.xi[s] = *xi;
-            len += usize::from(touching);
+            len += usize::from(dist2 < reach * reach && dist2 != 0.0);
         }
         self.len = len;
         // every spring cleared, those of the touching pairs kept above: a

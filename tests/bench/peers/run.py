@@ -5,7 +5,11 @@ Cases (shared/peers/README.md): N = 10,000 spheres settling for 10,000 steps
 (ours also with the box meshed as 19,845 faces, against LIGGGHTS's STL walls),
 then the dense continuation (the settled state written by LAMMPS, 2,000
 steps; every engine starts from the same data file). Times are the engines'
-own loop times (set-up excluded), the median of --repeats runs. Prints
+own loop times (set-up excluded). The engines take turns, round after round
+(--repeats rounds), so that a machine whose speed drifts (a shared virtual
+machine's can swing by half within minutes) slows them alike; the ratios are
+of the best of each engine's runs (the run least slowed by others), with the
+median beside. Prints
 particle-steps per second and ratios, and the final statistics of the
 settling run side by side: particle-particle contacts, mean overlap / d,
 kinetic energy; ours must agree with LAMMPS within a few per cent. Then the
@@ -28,11 +32,11 @@ ap = argparse.ArgumentParser()
 ap.add_argument("--peers", required=True)
 ap.add_argument("--engine", required=True)
 ap.add_argument("--work", required=True)
-ap.add_argument("--repeats", type=int, default=3)
-ap.add_argument("--quick", action="store_true", help="one repeat, skip LIGGGHTS")
+ap.add_argument("--repeats", type=int, help="rounds (default 3; 1 with --quick)")
+ap.add_argument("--quick", action="store_true", help="skip LIGGGHTS; one round unless --repeats")
 ap.add_argument("--threads", default="1,2")
 args = ap.parse_args()
-repeats = 1 if args.quick else args.repeats
+repeats = args.repeats or (1 if args.quick else 3)
 
 os.makedirs(args.work, exist_ok=True)
 for f in os.listdir(args.peers):
@@ -99,12 +103,13 @@ def ours(data, steps, threads, faces_per_side=1):
                                  "wall_share": share}
 
 
-def median_of(fn, *a):
-    results = [fn(*a) for _ in range(repeats)]
+def summary(results):
+    """Best and median time of one engine's runs, and the statistics of its last (the wall share: median)."""
     stats = dict(results[-1][1])
     if "wall_share" in stats:
         stats["wall_share"] = statistics.median(r[1]["wall_share"] for r in results)
-    return statistics.median(r[0] for r in results), stats
+    times = [r[0] for r in results]
+    return min(times), statistics.median(times), stats
 
 
 engines = [("LAMMPS 2021 gran/hooke/history", lambda d, s: lammps(d, s))]
@@ -120,36 +125,50 @@ engines.append(("ours, 1 thread, 19845-face box", lambda d, s: ours(d, s, 1, 63)
 run(["lmp", "-in", "in.writedense.lammps", "-var", "datafile", "data.N10k", "-var", "nsteps", str(NSTEPS),
      "-log", "log.writedense", "-screen", "none"])
 
-table = []
-for name, fn in engines:
-    t_settle, stats = median_of(fn, "data.N10k", NSTEPS)
-    t_dense, dense_stats = median_of(fn, "dense.N10k.data", NDENSE)
-    stats["dense_wall_share"] = dense_stats.get("wall_share")
-    table.append((name, N * NSTEPS / t_settle, N * NDENSE / t_dense, stats))
-    print("%-32s settle %.3e  dense %.3e particle-steps/s" % (name, table[-1][1], table[-1][2]), flush=True)
+# round after round, every engine in turn: settle, then dense
+runs = {name: ([], []) for name, _ in engines}
+for r in range(repeats):
+    for name, fn in engines:
+        runs[name][0].append(fn("data.N10k", NSTEPS))
+        runs[name][1].append(fn("dense.N10k.data", NDENSE))
+        print("round %d/%d %-32s settle %.3e  dense %.3e particle-steps/s" % (
+            r + 1, repeats, name, N * NSTEPS / runs[name][0][-1][0], N * NDENSE / runs[name][1][-1][0]), flush=True)
 
-print("\nparticle-steps per second (serial unless stated; median of %d; this machine, this run)" % repeats)
-print("%-32s %12s %12s %10s %10s" % ("engine", "settle 10k", "dense 2k", "vs LAMMPS", "(dense)"))
+table = []
+for name, _ in engines:
+    best_settle, median_settle, stats = summary(runs[name][0])
+    best_dense, median_dense, dense_stats = summary(runs[name][1])
+    stats["dense_wall_share"] = dense_stats.get("wall_share")
+    table.append((name, N * NSTEPS / best_settle, N * NDENSE / best_dense, stats,
+                  N * NSTEPS / median_settle, N * NDENSE / median_dense))
+
+print("\nparticle-steps per second (serial unless stated; best of %d rounds, the median in brackets;"
+      " this machine, this run)" % repeats)
+print("%-32s %22s %22s %10s %10s" % ("engine", "settle 10k", "dense 2k", "vs LAMMPS", "(dense)"))
 ref = table[0]
-for name, s, d, _ in table:
-    print("%-32s %12.3e %12.3e %9.2fx %9.2fx" % (name, s, d, s / ref[1], d / ref[2]))
+for name, s, d, _, sm, dm in table:
+    print("%-32s %10.3e (%9.3e) %10.3e (%9.3e) %9.2fx %9.2fx" % (name, s, sm, d, dm, s / ref[1], d / ref[2]))
+print("%-32s %45s %9s %9s" % ("(ratios of the medians)", "", "", ""))
+for name, _, _, _, sm, dm in table[1:]:
+    print("%-32s %45s %9.2fx %9.2fx" % (name, "", sm / ref[4], dm / ref[5]))
 ours_rows = [r for r in table if r[0].startswith("ours") and "face box" not in r[0]]
 if len(ours_rows) >= 2:
-    print("ours: %s vs 1 thread: settle %.2fx, dense %.2fx" % (ours_rows[1][0].split(", ")[1],
-          ours_rows[1][1] / ours_rows[0][1], ours_rows[1][2] / ours_rows[0][2]))
+    print("ours: %s vs 1 thread: settle %.2fx, dense %.2fx (best); %.2fx, %.2fx (medians)" % (
+        ours_rows[1][0].split(", ")[1], ours_rows[1][1] / ours_rows[0][1], ours_rows[1][2] / ours_rows[0][2],
+        ours_rows[1][4] / ours_rows[0][4], ours_rows[1][5] / ours_rows[0][5]))
 
 print("\nfinal state of the settling run (statistics must agree)")
 print("%-32s %10s %14s %14s %14s" % ("engine", "contacts", "mean overlap/d", "kinetic [J]", "rotational [J]"))
-for name, _, _, st in table:
+for name, _, _, st, _, _ in table:
     print("%-32s %10.0f %14s %14.4e %14.4e" % (name, st["contacts"],
           "%.4e" % st["mean_overlap"] if "mean_overlap" in st else "-", st["kinetic"], st["rotational"]))
 lam, our = ref[3], ours_rows[0][3]
 for key in ("contacts", "mean_overlap", "kinetic"):
     print("ours vs LAMMPS %-13s %+.2f %%" % (key, 100 * (our[key] - lam[key]) / lam[key]))
 
-print("\nshare of the step in wall contact [%%] (median of %d)" % repeats)
+print("\nshare of the step in wall contact [%%] (median of %d rounds)" % repeats)
 print("%-32s %10s %10s" % ("engine", "settle", "dense"))
-for name, _, _, st in table:
+for name, _, _, st, _, _ in table:
     if st.get("wall_share") is not None and ("face box" in name or name.startswith("LIGGGHTS") or name == "ours, 1 thread"):
         label = name + (" (Other)" if name.startswith("LIGGGHTS") else ", 5-face box" if name == "ours, 1 thread" else "")
         print("%-32s %10.1f %10.1f" % (label, st["wall_share"], st["dense_wall_share"]))
