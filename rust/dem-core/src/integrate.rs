@@ -6,7 +6,7 @@
 //! conservative forces.
 
 use crate::coupling::GasState;
-use crate::math::{Real, Vec3};
+use crate::math::{as_flat, as_flat_mut, Real, Vec3};
 use crate::particles::ParticleStore;
 use rayon::iter::Either;
 use rayon::prelude::*;
@@ -20,32 +20,28 @@ pub(crate) const CHUNK: usize = 512;
 
 /// h / 2m and h / 2I of every particle, for steps of length h: worked out
 /// once for a run of steps (and again whenever the particles are put in
-/// another order), not twice a step.
+/// another order), not twice a step. Each is held three times over, once
+/// for each component of the velocity it scales, so that the kicks run over
+/// flat arrays of components in packed arithmetic.
 #[derive(Clone, Debug, Default)]
 pub struct HalfKicks {
-    /// h / 2m [s/kg].
+    /// h / 2m for each velocity component [s/kg].
     per_mass: Vec<Real>,
-    /// h / 2I [s/(kg m²)].
+    /// h / 2I for each angular velocity component [s/(kg m²)].
     per_inertia: Vec<Real>,
 }
 
 impl HalfKicks {
     /// The factors of the particles of `p` for steps of length `h` [s].
     pub fn set(&mut self, p: &ParticleStore, h: Real) {
+        let thrice = |x: Real| [x; 3];
         self.per_mass.clear();
-        self.per_mass.extend(p.mass.iter().map(|m| 0.5 * h / m));
+        self.per_mass
+            .extend(p.mass.iter().flat_map(|m| thrice(0.5 * h / m)));
         self.per_inertia.clear();
         self.per_inertia
-            .extend(p.inertia.iter().map(|j| 0.5 * h / j));
+            .extend(p.inertia.iter().flat_map(|j| thrice(0.5 * h / j)));
     }
-}
-
-/// Half kick of one particle with its force `f` and torque `t`, given
-/// h / 2m and h / 2I.
-#[inline(always)]
-fn half_kick(v: &mut Vec3, w: &mut Vec3, f: &Vec3, t: &Vec3, kick_v: Real, kick_w: Real) {
-    *v += f * kick_v;
-    *w += t * kick_w;
 }
 
 /// Each task's gas records (`None` without gas), alongside its particles.
@@ -83,39 +79,45 @@ fn kicks_and_drift<const HALF_KICKS: usize, const DRIFT: bool>(
         ..
     } = p;
     let n = pos.len();
-    assert_eq!(kicks.per_mass.len(), n, "half kicks of other particles");
+    assert_eq!(kicks.per_mass.len(), 3 * n, "half kicks of other particles");
     let reference = reference.filter(|r| r.len() == n);
     pos.par_chunks_mut(CHUNK)
         .zip(vel.par_chunks_mut(CHUNK))
         .zip(omega.par_chunks_mut(CHUNK))
         .zip(gas_chunks(gas, n))
         .enumerate()
-        .map(|(c, (((x, v), w), mut g))| {
+        .map(|(c, (((x, v), w), g))| {
             let lo = c * CHUNK;
             let hi = lo + x.len();
-            // the chunk's slices of what is read, so the loop has no bounds to check
-            let (f, t, kv, kw) = (
-                &force[lo..hi],
-                &torque[lo..hi],
-                &kicks.per_mass[lo..hi],
-                &kicks.per_inertia[lo..hi],
+            if let Some(g) = g {
+                for g in g {
+                    for _ in 0..HALF_KICKS {
+                        g.drag_impulse += g.drag_force * (0.5 * h);
+                    }
+                }
+            }
+            // component by component: the very sums of a particle's vectors,
+            // in a loop the compiler packs
+            let (fx, tx) = (as_flat(&force[lo..hi]), as_flat(&torque[lo..hi]));
+            let (kv, kw) = (
+                &kicks.per_mass[3 * lo..3 * hi],
+                &kicks.per_inertia[3 * lo..3 * hi],
             );
-            let r = reference.map(|r| &r[lo..hi]);
-            let mut moved: Real = 0.0;
-            for k in 0..x.len() {
-                let (kick_v, kick_w) = (kv[k], kw[k]);
+            let (xs, vs, ws) = (as_flat_mut(x), as_flat_mut(v), as_flat_mut(w));
+            for k in 0..vs.len() {
                 // (each half kick on its own: the same sums as two passes)
                 for _ in 0..HALF_KICKS {
-                    if let Some(g) = g.as_deref_mut() {
-                        g[k].drag_impulse += g[k].drag_force * (0.5 * h);
-                    }
-                    half_kick(&mut v[k], &mut w[k], &f[k], &t[k], kick_v, kick_w);
+                    vs[k] += fx[k] * kv[k];
+                    ws[k] += tx[k] * kw[k];
                 }
                 if DRIFT {
-                    x[k] += v[k] * h;
-                    if let Some(r) = r {
-                        moved = moved.max((x[k] - r[k]).norm_squared());
-                    }
+                    xs[k] += vs[k] * h;
+                }
+            }
+            let mut moved: Real = 0.0;
+            if let (true, Some(r)) = (DRIFT, reference) {
+                for (x, r) in x.iter().zip(&r[lo..hi]) {
+                    moved = moved.max((x - r).norm_squared());
                 }
             }
             moved

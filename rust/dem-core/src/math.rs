@@ -11,6 +11,11 @@ pub fn as_flat(v: &[Vec3]) -> &[Real] {
     bytemuck::cast_slice(v)
 }
 
+/// The same view, mutable.
+pub fn as_flat_mut(v: &mut [Vec3]) -> &mut [Real] {
+    bytemuck::cast_slice_mut(v)
+}
+
 /// Read vector `i` out of a flat `xyz` array.
 pub fn vec_at(flat: &[Real], i: usize) -> Vec3 {
     Vec3::new(flat[3 * i], flat[3 * i + 1], flat[3 * i + 2])
