@@ -106,8 +106,6 @@ struct HeldPair {
 struct BlockSums<'a> {
     /// First particle of the block.
     lo: usize,
-    /// Particles per block.
-    size: usize,
     /// Force on each particle of the block [N].
     force: &'a mut [Vec3],
     /// Sum of n̂ × f over each particle's contacts [N] (torque arms).
@@ -172,7 +170,7 @@ impl BlockSums<'_> {
                 self.force[b - self.lo] -= force;
                 self.torque[b - self.lo] += arm_b;
             } else {
-                self.owed.to_block[b / self.size].push(DeferredForce {
+                self.owed.to_block[b / PAIR_BLOCK].push(DeferredForce {
                     particle: b as u32,
                     force: -force,
                     arm: arm_b,
@@ -257,8 +255,7 @@ fn pair_forces_with<
     deferred: &mut Vec<OwedForces>,
 ) -> PairTotals {
     let n = p.len();
-    let block = PAIR_BLOCK;
-    let n_blocks = n.div_ceil(block).max(1);
+    let n_blocks = n.div_ceil(PAIR_BLOCK).max(1);
     deferred.resize_with(n_blocks, OwedForces::default);
     let (pairs, run_start, history) = list.runs_and_history_mut();
     // before the first build there are no runs (and no pairs)
@@ -275,7 +272,7 @@ fn pair_forces_with<
     let mut runs = Vec::with_capacity(n_blocks);
     let mut rest: &mut [Vec3] = history;
     for blk in 0..n_blocks {
-        let (first, end) = (run_of(blk * block), run_of((blk + 1) * block));
+        let (first, end) = (run_of(blk * PAIR_BLOCK), run_of((blk + 1) * PAIR_BLOCK));
         let (mine, tail) = std::mem::take(&mut rest).split_at_mut(end - first);
         runs.push((first, mine));
         rest = tail;
@@ -291,16 +288,15 @@ fn pair_forces_with<
     };
     let (force, torque) = (&mut p.force, &mut p.torque);
     let block_totals: Vec<PairTotals> = force
-        .par_chunks_mut(block)
-        .zip(torque.par_chunks_mut(block))
+        .par_chunks_mut(PAIR_BLOCK)
+        .zip(torque.par_chunks_mut(PAIR_BLOCK))
         .zip(runs.into_par_iter())
         .zip(deferred.par_iter_mut())
         .enumerate()
         .map(|(blk, (((force, torque), (first, xis)), owed))| {
             owed.clear(n_blocks);
             let mut sums = BlockSums {
-                lo: blk * block,
-                size: block,
+                lo: blk * PAIR_BLOCK,
                 force,
                 torque,
                 owed,
@@ -323,11 +319,11 @@ fn pair_forces_with<
     // order for any number of threads; then the arms become torques
     let deferred = &*deferred;
     force
-        .par_chunks_mut(block)
-        .zip(torque.par_chunks_mut(block))
+        .par_chunks_mut(PAIR_BLOCK)
+        .zip(torque.par_chunks_mut(PAIR_BLOCK))
         .enumerate()
         .for_each(|(blk, (f, t))| {
-            let lo = blk * block;
+            let lo = blk * PAIR_BLOCK;
             for owed in deferred {
                 for d in &owed.to_block[blk] {
                     f[d.particle as usize - lo] += d.force;
@@ -688,10 +684,6 @@ struct HeldWallContact {
     patch: u32,
     /// Contact point [m].
     point: Vec3,
-    /// Radius of the particle [m].
-    radius: Real,
-    /// Overlap over the diameter [-].
-    overlap_fraction: Real,
 }
 
 /// Wall contacts waiting for their forces: the law takes them [`LANES`] at a
@@ -705,7 +697,7 @@ struct WallBatch {
 }
 
 /// What turns a batch of wall contacts into forces on their particles.
-struct WallTally<'a, L: ?Sized> {
+struct WallContactForces<'a, L: ?Sized> {
     law: &'a L,
     dt: Real,
     with_energy: bool,
@@ -715,7 +707,7 @@ struct WallTally<'a, L: ?Sized> {
     motions: &'a [WallMotion],
 }
 
-impl<L: ContactLaw + ?Sized> WallTally<'_, L> {
+impl<L: ContactLaw + ?Sized> WallContactForces<'_, L> {
     /// The forces of the contacts in `batch`, added in the batch's order onto
     /// the sums of their particles and listed in `found`; empties the batch.
     #[inline(always)]
@@ -727,15 +719,17 @@ impl<L: ContactLaw + ?Sized> WallTally<'_, L> {
         self.law.batch_force(lanes, self.dt, self.with_energy);
         for (l, h) in batch.held[..lanes.len].iter().enumerate() {
             let (fw, normal) = (batch::get(&lanes.force, l), batch::get(&lanes.normal, l));
+            // (a wall contact's effective radius is the particle's)
+            let radius = lanes.r_eff[l];
             let sum = &mut sums[h.active as usize];
             sum.force += fw;
-            sum.torque += (-normal * h.radius).cross(&fw);
+            sum.torque += (-normal * radius).cross(&fw);
             if self.rolling_friction > 0.0 {
                 let i = h.particle as usize;
                 let motion = &self.motions[h.patch as usize];
                 sum.torque += rolling::torque(
                     self.rolling_friction,
-                    h.radius,
+                    radius,
                     fw.dot(&normal),
                     &normal,
                     &(self.omega[i] - motion.angular_velocity()),
@@ -751,7 +745,7 @@ impl<L: ContactLaw + ?Sized> WallTally<'_, L> {
                 point: h.point,
                 normal,
                 xi: batch::get(&lanes.xi, l),
-                overlap_fraction: h.overlap_fraction,
+                overlap_fraction: lanes.overlap[l] / (2.0 * radius),
                 energy: if self.with_energy {
                     lanes.energy[l]
                 } else {
@@ -813,7 +807,7 @@ pub fn wall_forces<L: ContactLaw + ?Sized>(
             // the springs of the last step, walked in step with the particles
             let mut s = active.first().map_or(0, |&i| springs.first_at(i));
             let mut batch = WallBatch::default();
-            let tally = WallTally {
+            let forces = WallContactForces {
                 law,
                 dt,
                 with_energy,
@@ -879,16 +873,14 @@ pub fn wall_forces<L: ContactLaw + ?Sized>(
                         particle: i as u32,
                         patch: c.patch as u32,
                         point: c.point,
-                        radius: radius[i],
-                        overlap_fraction: c.overlap / (2.0 * radius[i]),
                     };
                     lanes.len += 1;
                     if lanes.is_full() {
-                        tally.add(&mut batch, sums, found);
+                        forces.add(&mut batch, sums, found);
                     }
                 }
             }
-            tally.add(&mut batch, sums, found);
+            forces.add(&mut batch, sums, found);
         });
     for (&i, sum) in candidates.active.iter().zip(&out.sums) {
         if sum.touching {
