@@ -271,6 +271,7 @@ fn run() -> Result<(), String> {
         (n * nsteps) as Real / seconds
     );
     println!("pair_contacts {}", st.pair_contacts);
+    println!("wall_contacts {}", st.wall_contacts);
     println!(
         "mean_overlap_fraction {:.6e}",
         st.mean_pair_overlap_fraction

@@ -41,12 +41,24 @@ struct PairStore<'a> {
     inertia: &'a [Real],
 }
 
-/// Particles per block of the pair pass. Fixed, so that the order in which
-/// each particle's forces are summed, and so the result to the last bit, does
-/// not depend on the number of threads. (Blocks of n/16 or n/8 particles
-/// share 1e4 particles evenly between two threads, but more pairs then
-/// cross blocks: 12 % and 6 % slower on one thread, 22 % and 17 % on two.)
+/// About how many particles a block of the pair pass takes. The blocks are
+/// fixed by the number of particles alone, so that the order in which each
+/// particle's forces are summed, and so the result to the last bit, does not
+/// depend on the number of threads. (Blocks of n/16 or n/8 particles for 1e4
+/// particles: more pairs cross blocks, 12 % and 6 % slower on one thread.)
 pub const PAIR_BLOCK: usize = 2048;
+
+/// The fewest particles a block takes when there are several.
+const MIN_PAIR_BLOCK: usize = 512;
+
+/// Particles per block of the pair pass for `n` particles: about
+/// [`PAIR_BLOCK`], in a number of blocks that is a multiple of four, so that
+/// two or four threads share them evenly (1e4 particles in blocks of 2048
+/// were five blocks, three for one thread and two for the other).
+pub fn pair_block_size(n: usize) -> usize {
+    let fours = ((n + 2 * PAIR_BLOCK) / (4 * PAIR_BLOCK)).max(1);
+    n.div_ceil(4 * fours).max(MIN_PAIR_BLOCK)
+}
 
 /// What the pair pass counts beside the forces: its totals are read after a
 /// call of the scene's advance, so only its last step needs them.
@@ -106,6 +118,8 @@ struct HeldPair {
 struct BlockSums<'a> {
     /// First particle of the block.
     lo: usize,
+    /// Particles per block.
+    block: usize,
     /// Force on each particle of the block [N].
     force: &'a mut [Vec3],
     /// Sum of n̂ × f over each particle's contacts [N] (torque arms).
@@ -170,7 +184,7 @@ impl BlockSums<'_> {
                 self.force[b - self.lo] -= force;
                 self.torque[b - self.lo] += arm_b;
             } else {
-                self.owed.to_block[b / PAIR_BLOCK].push(DeferredForce {
+                self.owed.to_block[b / self.block].push(DeferredForce {
                     particle: b as u32,
                     force: -force,
                     arm: arm_b,
@@ -193,7 +207,7 @@ impl BlockSums<'_> {
 
 /// Gravity plus every listed pair's contact force and torque onto the particles.
 ///
-/// Particles are split in fixed blocks of [`PAIR_BLOCK`] indices; pairs are
+/// Particles are split in fixed blocks of [`pair_block_size`] indices; pairs are
 /// sorted by their first particle, so each block owns a contiguous run of
 /// pairs. Blocks run in parallel and add each force onto both particles when
 /// both are theirs; a force owed to another block's particle is deferred and
@@ -255,7 +269,8 @@ fn pair_forces_with<
     deferred: &mut Vec<OwedForces>,
 ) -> PairTotals {
     let n = p.len();
-    let n_blocks = n.div_ceil(PAIR_BLOCK).max(1);
+    let block = pair_block_size(n);
+    let n_blocks = n.div_ceil(block).max(1);
     deferred.resize_with(n_blocks, OwedForces::default);
     let (pairs, run_start, history) = list.runs_and_history_mut();
     // before the first build there are no runs (and no pairs)
@@ -272,7 +287,7 @@ fn pair_forces_with<
     let mut runs = Vec::with_capacity(n_blocks);
     let mut rest: &mut [Vec3] = history;
     for blk in 0..n_blocks {
-        let (first, end) = (run_of(blk * PAIR_BLOCK), run_of((blk + 1) * PAIR_BLOCK));
+        let (first, end) = (run_of(blk * block), run_of((blk + 1) * block));
         let (mine, tail) = std::mem::take(&mut rest).split_at_mut(end - first);
         runs.push((first, mine));
         rest = tail;
@@ -288,15 +303,16 @@ fn pair_forces_with<
     };
     let (force, torque) = (&mut p.force, &mut p.torque);
     let block_totals: Vec<PairTotals> = force
-        .par_chunks_mut(PAIR_BLOCK)
-        .zip(torque.par_chunks_mut(PAIR_BLOCK))
+        .par_chunks_mut(block)
+        .zip(torque.par_chunks_mut(block))
         .zip(runs.into_par_iter())
         .zip(deferred.par_iter_mut())
         .enumerate()
         .map(|(blk, (((force, torque), (first, xis)), owed))| {
             owed.clear(n_blocks);
             let mut sums = BlockSums {
-                lo: blk * PAIR_BLOCK,
+                lo: blk * block,
+                block,
                 force,
                 torque,
                 owed,
@@ -319,11 +335,11 @@ fn pair_forces_with<
     // order for any number of threads; then the arms become torques
     let deferred = &*deferred;
     force
-        .par_chunks_mut(PAIR_BLOCK)
-        .zip(torque.par_chunks_mut(PAIR_BLOCK))
+        .par_chunks_mut(block)
+        .zip(torque.par_chunks_mut(block))
         .enumerate()
         .for_each(|(blk, (f, t))| {
-            let lo = blk * PAIR_BLOCK;
+            let lo = blk * block;
             for owed in deferred {
                 for d in &owed.to_block[blk] {
                     f[d.particle as usize - lo] += d.force;
