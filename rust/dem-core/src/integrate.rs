@@ -96,33 +96,56 @@ fn kicks_and_drift<const HALF_KICKS: usize, const DRIFT: bool>(
                     }
                 }
             }
-            // component by component: the very sums of a particle's vectors,
-            // in a loop the compiler packs
             let (fx, tx) = (as_flat(&force[lo..hi]), as_flat(&torque[lo..hi]));
             let (kv, kw) = (
                 &kicks.per_mass[3 * lo..3 * hi],
                 &kicks.per_inertia[3 * lo..3 * hi],
             );
             let (xs, vs, ws) = (as_flat_mut(x), as_flat_mut(v), as_flat_mut(w));
-            for k in 0..vs.len() {
-                // (each half kick on its own: the same sums as two passes)
-                for _ in 0..HALF_KICKS {
-                    vs[k] += fx[k] * kv[k];
-                    ws[k] += tx[k] * kw[k];
-                }
-                if DRIFT {
-                    xs[k] += vs[k] * h;
-                }
-            }
+            kick_components::<HALF_KICKS, DRIFT>(xs, vs, ws, [fx, tx, kv, kw], h);
             let mut moved: Real = 0.0;
             if let (true, Some(r)) = (DRIFT, reference) {
                 for (x, r) in x.iter().zip(&r[lo..hi]) {
-                    moved = moved.max((x - r).norm_squared());
+                    // (no NaN to pass over: a plain comparison)
+                    let d2 = (x - r).norm_squared();
+                    moved = if d2 > moved { d2 } else { moved };
                 }
             }
             moved
         })
         .reduce(|| 0.0, Real::max)
+}
+
+/// The kicks and drift of [`kicks_and_drift`] component by component: the
+/// very sums of a particle's vectors, in a loop the compiler packs.
+/// `per` holds the force and torque components and the half-kick factors
+/// of each (h/2m, h/2I).
+///
+/// Compiled a second time for processors with AVX2, chosen at run time (four
+/// components to an instruction instead of two; no fused multiply–add, so
+/// the same bits).
+#[multiversion::multiversion(targets("x86_64+avx+avx2"))]
+fn kick_components<const HALF_KICKS: usize, const DRIFT: bool>(
+    xs: &mut [Real],
+    vs: &mut [Real],
+    ws: &mut [Real],
+    per: [&[Real]; 4],
+    h: Real,
+) {
+    // slices of one length: one bounds check serves them all
+    let m = vs.len();
+    let (xs, ws) = (&mut xs[..m], &mut ws[..m]);
+    let [fx, tx, kv, kw] = per.map(|a| &a[..m]);
+    for k in 0..m {
+        // (each half kick on its own: the same sums as two passes)
+        for _ in 0..HALF_KICKS {
+            vs[k] += fx[k] * kv[k];
+            ws[k] += tx[k] * kw[k];
+        }
+        if DRIFT {
+            xs[k] += vs[k] * h;
+        }
+    }
 }
 
 /// First half of a step: half kick with the current forces, then the full
