@@ -440,7 +440,6 @@ fn pair_block<
             let d = store.pos[a] - store.pos[b];
             let l = batch.len;
             batch::set(&mut batch.d, l, &d);
-            batch.dist2[l] = d.norm_squared();
             batch.radius_a[l] = radius[a];
             batch.radius_b[l] = radius[b];
             batch.mass_a[l] = mass[a];
@@ -448,7 +447,7 @@ fn pair_block<
             batch::set(&mut batch.dv, l, &(vel[a] - vel[b]));
             batch::set(&mut batch.omega_a, l, &omega[a]);
             batch::set(&mut batch.omega_b, l, &omega[b]);
-            batch::set(&mut batch.xi, l, &screened.xi[s]);
+            batch::set(&mut batch.xi, l, &xis[slot]);
             held[l] = HeldPair {
                 a: a as u32,
                 b: b as u32,
@@ -476,15 +475,12 @@ const SCREEN: usize = 64;
 // (the places of the screened pairs are held in bytes)
 const _: () = assert!(SCREEN <= 256);
 
-/// The touching pairs among [`SCREEN`] listed ones, in list order, with
-/// their springs.
+/// The touching pairs among [`SCREEN`] listed ones, in list order.
 struct Screened {
     /// How many touch.
     len: usize,
     /// Place of each among the screened pairs.
     at: [u8; SCREEN],
-    /// Its spring [m].
-    xi: [Vec3; SCREEN],
 }
 
 impl Default for Screened {
@@ -492,14 +488,14 @@ impl Default for Screened {
         Self {
             len: 0,
             at: [0; SCREEN],
-            xi: [Vec3::zeros(); SCREEN],
         }
     }
 }
 
 impl Screened {
-    /// Keep the touching pairs of `pairs` (at most [`SCREEN`]) with their
-    /// springs `xis`, and clear those.
+    /// Keep the places of the touching pairs of `pairs` (at most
+    /// [`SCREEN`]), and clear the springs `xis` of the others: a spring left
+    /// by a contact that ended is gone.
     #[inline(always)]
     fn screen(&mut self, store: &PairStore<'_>, pairs: &[[u32; 2]], xis: &mut [Vec3]) {
         // (slices of one length: one bounds check serves both)
@@ -509,18 +505,16 @@ impl Screened {
             let (a, b) = (pair[0] as usize, pair[1] as usize);
             let reach = radius[a] + radius[b];
             let dist2 = (pos[a] - pos[b]).norm_squared();
+            let touching = dist2 < reach * reach && dist2 != 0.0;
             // written in any case, kept by counting it (the few that touch
-            // work out their centre distance again)
+            // work out their centre distance again); the spring scaled by 1
+            // or 0, so that no branch on a coin toss picks which to clear
             let s = len % SCREEN;
             self.at[s] = k as u8;
-            self.xi[s] = *xi;
-            len += usize::from(dist2 < reach * reach && dist2 != 0.0);
+            *xi *= Real::from(u8::from(touching));
+            len += usize::from(touching);
         }
         self.len = len;
-        // every spring cleared, those of the touching pairs kept above: a
-        // spring left by a contact that ended is gone (and no branch on a
-        // coin toss picks which to clear)
-        xis.fill(Vec3::zeros());
     }
 }
 

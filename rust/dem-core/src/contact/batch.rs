@@ -29,8 +29,6 @@ pub struct ContactBatch {
     pub len: usize,
     /// Position of the first particle relative to the second [m].
     pub d: Lane3,
-    /// |d|² [m²].
-    pub dist2: Lane,
     /// Radii [m].
     pub radius_a: Lane,
     /// Radii [m].
@@ -75,7 +73,6 @@ impl Default for ContactBatch {
         Self {
             len: 0,
             d: [one, zero, zero],
-            dist2: one,
             radius_a: one,
             radius_b: one,
             mass_a: one,
@@ -123,13 +120,12 @@ impl ContactBatch {
     #[inline(always)]
     pub fn kinematics(&mut self, with_radius: bool) {
         for l in 0..LANES {
-            let dist = self.dist2[l].sqrt();
+            let d = [self.d[0][l], self.d[1][l], self.d[2][l]];
+            let dist = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
             let (ra, rb) = (self.radius_a[l], self.radius_b[l]);
-            let n = [
-                self.d[0][l] / dist,
-                self.d[1][l] / dist,
-                self.d[2][l] / dist,
-            ];
+            // one division for the three components
+            let per_dist = 1.0 / dist;
+            let n = [d[0] * per_dist, d[1] * per_dist, d[2] * per_dist];
             // (ω_a r_a + ω_b r_b) × n̂
             let w = [
                 self.omega_a[0][l] * ra + self.omega_b[0][l] * rb,
