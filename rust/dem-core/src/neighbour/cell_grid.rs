@@ -120,13 +120,17 @@ impl CellGrid {
     /// The pair list's runs: for every particle i in index order, the
     /// particles j of its own and the 26 adjacent cells with a higher id
     /// whose centres are closer than r_i + r_j + `skin`, in increasing j.
-    /// The list comes out sorted by (i, j), so no sort of the whole list is
-    /// needed. The candidates are read from a copy of the particles in cell
-    /// order (centre, radius, id, index side by side), so each row of cells
-    /// is one contiguous run of memory. In threads by fixed chunks of `chunk`
-    /// particles, joined in chunk order: the same list for any number of
-    /// threads. Returns the pairs and the start of each particle's run (one
-    /// more entry than particles).
+    ///
+    /// Each pair of particles is tested once, from the one that comes first
+    /// in cell order: against the rest of its cell and the 13 cells of the
+    /// forward half of its neighbourhood (five runs of memory: the rest of its
+    /// row, and four rows of three cells), read from a copy of the particles
+    /// in cell order (centre, radius, id, index side by side). The pairs
+    /// found go, by a counting sort, to the run of their particle of lower
+    /// id, and each run (a handful of pairs) is sorted by partner. The tests
+    /// run in threads by fixed chunks of `chunk` particles, joined in chunk
+    /// order: the same list for any number of threads. Returns the pairs and
+    /// the start of each particle's run (one more entry than particles).
     pub fn pairs_within(
         &mut self,
         chunk: usize,
@@ -147,77 +151,96 @@ impl CellGrid {
         }));
         self.members = members;
         let this = &*self;
-        let parts: Vec<(Vec<[u32; 2]>, Vec<u32>)> = (0..n.div_ceil(chunk.max(1)))
+        let found: Vec<Vec<[u32; 2]>> = (0..n.div_ceil(chunk.max(1)))
             .into_par_iter()
             .map(|c| {
                 let lo = c * chunk;
                 let hi = (lo + chunk).min(n);
                 let mut pairs = Vec::new();
-                let mut run_len = Vec::with_capacity(hi - lo);
                 let mut run: Vec<[u32; 2]> = Vec::new();
-                for i in lo..hi {
-                    let rows = this.near_rows(this.cell_of[i]);
-                    run.resize(rows.iter().map(|r| r.1 - r.0).sum(), [0; 2]);
-                    let (pos_i, reach_i, id_i) = (pos[i], radius[i] + skin, ids[i]);
+                for at in lo..hi {
+                    let home = &this.members[at];
+                    let ranges = this.forward_ranges(at, this.cell_of[home.index as usize]);
+                    run.resize(ranges.iter().map(|r| r.1 - r.0).sum(), [0; 2]);
                     // every candidate written, the count advanced only for
-                    // those kept: no branch on the test, whose outcome (the
-                    // ids' order, the distance) is a coin toss
+                    // those kept: no branch on the distance, a coin toss;
+                    // the pair as (lower id, higher id), its reach summed in
+                    // that order (r_a + skin + r_b, as the old full stencil)
                     let mut kept = 0;
-                    for &(a, b) in &rows {
+                    for &(a, b) in &ranges {
                         for m in &this.members[a..b] {
-                            let reach = reach_i + m.radius;
-                            let keep =
-                                (id_i < m.id) & ((pos_i - m.pos).norm_squared() < reach * reach);
-                            run[kept] = [i as u32, m.index];
+                            let home_first = home.id < m.id;
+                            let (first, second) = if home_first { (home, m) } else { (m, home) };
+                            let reach = (first.radius + skin) + second.radius;
+                            let keep = (first.pos - second.pos).norm_squared() < reach * reach;
+                            run[kept] = [first.index, second.index];
                             kept += usize::from(keep);
                         }
                     }
-                    let run = &mut run[..kept];
-                    // a handful of pairs: insertion sort by partner
-                    for k in 1..run.len() {
-                        let mut m = k;
-                        while m > 0 && run[m - 1][1] > run[m][1] {
-                            run.swap(m - 1, m);
-                            m -= 1;
-                        }
-                    }
-                    pairs.extend_from_slice(run);
-                    run_len.push(kept as u32);
+                    pairs.extend_from_slice(&run[..kept]);
                 }
-                (pairs, run_len)
+                pairs
             })
             .collect();
-        let mut pairs = Vec::with_capacity(parts.iter().map(|p| p.0.len()).sum());
-        let mut run_start = Vec::with_capacity(n + 1);
-        run_start.push(0u32);
-        for (part, run_len) in parts {
-            pairs.extend_from_slice(&part);
-            for len in run_len {
-                let last = *run_start.last().unwrap_or(&0);
-                run_start.push(last + len);
+        // the counting sort: run lengths, their starts, then each pair to its
+        // run's next place
+        let mut run_start = vec![0u32; n + 1];
+        for &[a, _] in found.iter().flatten() {
+            run_start[a as usize + 1] += 1;
+        }
+        for a in 0..n {
+            run_start[a + 1] += run_start[a];
+        }
+        let mut next = run_start.clone();
+        let mut pairs = vec![[0u32; 2]; run_start[n] as usize];
+        for &pair in found.iter().flatten() {
+            let place = &mut next[pair[0] as usize];
+            pairs[*place as usize] = pair;
+            *place += 1;
+        }
+        // each run by partner: a handful of pairs, insertion sort
+        for a in 0..n {
+            let run = &mut pairs[run_start[a] as usize..run_start[a + 1] as usize];
+            for k in 1..run.len() {
+                let mut m = k;
+                while m > 0 && run[m - 1][1] > run[m][1] {
+                    run.swap(m - 1, m);
+                    m -= 1;
+                }
             }
         }
         (pairs, run_start)
     }
 
-    /// The ranges of `sorted` (and `members`) of the rows of three cells in
-    /// x around cell `home`, nine at most (empty ones where the grid ends):
-    /// the cells of one row are adjacent in the CSR, so a row is one range.
+    /// The ranges of `members` that hold the candidates of the particle at
+    /// `at` in cell order, in cell `home`: the rest of its cell with the next
+    /// cell along x (one run of memory), then the four rows of three cells
+    /// of the forward half of its neighbourhood (empty where the grid ends).
+    /// Every other neighbour comes before it in cell order and tests it.
     #[inline]
-    fn near_rows(&self, home: usize) -> [(usize, usize); 9] {
+    fn forward_ranges(&self, at: usize, home: usize) -> [(usize, usize); 5] {
         let [nx, ny, nz] = self.dims;
         let (cx, cy, cz) = (home % nx, (home / nx) % ny, home / (nx * ny));
         let (x0, x1) = (cx.saturating_sub(1), (cx + 2).min(nx));
-        let mut rows = [(0, 0); 9];
-        let mut k = 0;
-        for z in cz.saturating_sub(1)..(cz + 2).min(nz) {
+        let mut ranges = [(0, 0); 5];
+        let row = self.cell_index([0, cy, cz]);
+        ranges[0] = (at + 1, self.cell_start[row + x1]);
+        // rows (y + 1, z), then (y - 1 .. y + 1, z + 1)
+        let mut k = 1;
+        let mut push = |y: usize, z: usize| {
+            let row = self.cell_index([0, y, z]);
+            ranges[k] = (self.cell_start[row + x0], self.cell_start[row + x1]);
+            k += 1;
+        };
+        if cy + 1 < ny {
+            push(cy + 1, cz);
+        }
+        if cz + 1 < nz {
             for y in cy.saturating_sub(1)..(cy + 2).min(ny) {
-                let row = self.cell_index([0, y, z]);
-                rows[k] = (self.cell_start[row + x0], self.cell_start[row + x1]);
-                k += 1;
+                push(y, cz + 1);
             }
         }
-        rows
+        ranges
     }
 
     /// The candidate pairs whose first cell is in layer `cz` (every pair of
