@@ -9,7 +9,7 @@ own loop times (set-up excluded). The engines take turns, round after round
 (--repeats rounds), so that a machine whose speed drifts (a shared virtual
 machine's can swing by half within minutes) slows them alike; the ratios are
 of the best of each engine's runs (the run least slowed by others), with the
-median beside. Prints
+medians beside, and the median of the ratios within each round. Prints
 particle-steps per second and ratios, and the final statistics of the
 settling run side by side: particle-particle contacts, mean overlap / d,
 kinetic energy; ours must agree with LAMMPS within a few per cent. Then the
@@ -151,6 +151,13 @@ for name, s, d, _, sm, dm in table:
 print("%-32s %45s %9s %9s" % ("(ratios of the medians)", "", "", ""))
 for name, _, _, _, sm, dm in table[1:]:
     print("%-32s %45s %9.2fx %9.2fx" % (name, "", sm / ref[4], dm / ref[5]))
+# each round's ratio, of runs minutes apart: the least touched by a drift
+# of the machine's speed over the whole run
+lam_runs = runs[table[0][0]]
+print("%-32s %45s %9s %9s" % ("(median of each round's ratio)", "", "", ""))
+for name, _ in engines[1:]:
+    per_round = [statistics.median(l[0] / o[0] for l, o in zip(lam_runs[k], runs[name][k])) for k in (0, 1)]
+    print("%-32s %45s %9.2fx %9.2fx" % (name, "", per_round[0], per_round[1]))
 ours_rows = [r for r in table if r[0].startswith("ours") and "face box" not in r[0]]
 if len(ours_rows) >= 2:
     print("ours: %s vs 1 thread: settle %.2fx, dense %.2fx (best); %.2fx, %.2fx (medians)" % (
