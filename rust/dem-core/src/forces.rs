@@ -54,7 +54,9 @@ const MIN_PAIR_BLOCK: usize = 512;
 /// Particles per block of the pair pass for `n` particles: about
 /// [`PAIR_BLOCK`], in a number of blocks that is a multiple of four, so that
 /// two or four threads share them evenly (1e4 particles in blocks of 2048
-/// were five blocks, three for one thread and two for the other).
+/// were five blocks, three for one thread and two for the other). Beyond
+/// about 4e6 particles the rounding of the block size may leave a block or
+/// two fewer; among thousands of blocks that is no matter.
 pub fn pair_block_size(n: usize) -> usize {
     let fours = ((n + 2 * PAIR_BLOCK) / (4 * PAIR_BLOCK)).max(1);
     n.div_ceil(4 * fours).max(MIN_PAIR_BLOCK)
@@ -903,5 +905,35 @@ pub fn wall_forces<L: ContactLaw + ?Sized>(
     springs.clear();
     for c in out.contacts() {
         springs.push(c.particle, c.normal, c.xi);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The blocks cover every particle, hold at least the fewest allowed,
+    /// come in fours from 2048 particles on (up to 1e6 tried) and are about
+    /// 2048 from 16384 on; 1e4 particles make four blocks of 2500.
+    #[test]
+    fn pair_blocks_come_in_fours() {
+        assert_eq!(pair_block_size(10_000), 2500);
+        for n in [
+            1, 100, 511, 512, 2047, 3000, 8191, 10_000, 65_537, 1_000_000,
+        ] {
+            let block = pair_block_size(n);
+            let blocks = n.div_ceil(block);
+            assert!(block * blocks >= n && block * (blocks - 1) < n, "n {n}");
+            assert!(block >= MIN_PAIR_BLOCK, "n {n}: block {block}");
+            if n >= 4 * MIN_PAIR_BLOCK {
+                assert_eq!(blocks % 4, 0, "n {n}: {blocks} blocks of {block}");
+            }
+            if n >= 8 * PAIR_BLOCK {
+                assert!(
+                    block.abs_diff(PAIR_BLOCK) * 4 < PAIR_BLOCK,
+                    "n {n}: block {block}"
+                );
+            }
+        }
     }
 }

@@ -128,8 +128,8 @@ impl CellGrid {
     /// in cell order (centre, radius, id, index side by side). The pairs
     /// found go, by a counting sort, to the run of their particle of lower
     /// id, and each run (a handful of pairs) is sorted by partner. The tests
-    /// run in threads by fixed chunks of `chunk` particles, joined in chunk
-    /// order: the same list for any number of threads. Returns the pairs and
+    /// run in threads by fixed chunks of `chunk` particles in cell order,
+    /// joined in chunk order: the same list for any number of threads. Returns the pairs and
     /// the start of each particle's run (one more entry than particles).
     pub fn pairs_within(
         &mut self,
