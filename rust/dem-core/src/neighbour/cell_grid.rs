@@ -165,7 +165,8 @@ impl CellGrid {
                     // every candidate written, the count advanced only for
                     // those kept: no branch on the distance, a coin toss;
                     // the pair as (lower id, higher id), its reach summed in
-                    // that order (r_a + skin + r_b, as the old full stencil)
+                    // that order (r_a + skin + r_b), so that whether a pair is
+                    // listed does not hang on which of the two tests it
                     let mut kept = 0;
                     for &(a, b) in &ranges {
                         for m in &this.members[a..b] {
