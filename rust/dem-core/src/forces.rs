@@ -8,7 +8,7 @@
 use crate::contact::batch::{self, ContactBatch, LANES};
 use crate::contact::{effective, rolling, ContactLaw};
 use crate::math::{Real, Vec3};
-use crate::neighbour::PairList;
+use crate::neighbour::{PairBlocks, PairList};
 use crate::particles::ParticleStore;
 use crate::wall::{ContactPlane, WallContact, WallMotion};
 use rayon::prelude::*;
@@ -39,27 +39,6 @@ struct PairStore<'a> {
     radius: &'a [Real],
     mass: &'a [Real],
     inertia: &'a [Real],
-}
-
-/// About how many particles a block of the pair pass takes. The blocks are
-/// fixed by the number of particles alone, so that the order in which each
-/// particle's forces are summed, and so the result to the last bit, does not
-/// depend on the number of threads. (Blocks of n/16 or n/8 particles for 1e4
-/// particles: more pairs cross blocks, 12 % and 6 % slower on one thread.)
-pub const PAIR_BLOCK: usize = 2048;
-
-/// The fewest particles a block takes when there are several.
-const MIN_PAIR_BLOCK: usize = 512;
-
-/// Particles per block of the pair pass for `n` particles: about
-/// [`PAIR_BLOCK`], in a number of blocks that is a multiple of four, so that
-/// two or four threads share them evenly (1e4 particles in blocks of 2048
-/// were five blocks, three for one thread and two for the other). Beyond
-/// about 4e6 particles the rounding of the block size may leave a block or
-/// two fewer; among thousands of blocks that is no matter.
-pub fn pair_block_size(n: usize) -> usize {
-    let fours = ((n + 2 * PAIR_BLOCK) / (4 * PAIR_BLOCK)).max(1);
-    n.div_ceil(4 * fours).max(MIN_PAIR_BLOCK)
 }
 
 /// What the pair pass counts beside the forces: its totals are read after a
@@ -120,8 +99,8 @@ struct HeldPair {
 struct BlockSums<'a> {
     /// First particle of the block.
     lo: usize,
-    /// Particles per block.
-    block: usize,
+    /// The blocks of the pass.
+    blocks: &'a PairBlocks,
     /// Force on each particle of the block [N].
     force: &'a mut [Vec3],
     /// Sum of n̂ × f over each particle's contacts [N] (torque arms).
@@ -186,7 +165,7 @@ impl BlockSums<'_> {
                 self.force[b - self.lo] -= force;
                 self.torque[b - self.lo] += arm_b;
             } else {
-                self.owed.to_block[b / self.block].push(DeferredForce {
+                self.owed.to_block[self.blocks.of(b)].push(DeferredForce {
                     particle: b as u32,
                     force: -force,
                     arm: arm_b,
@@ -209,9 +188,9 @@ impl BlockSums<'_> {
 
 /// Gravity plus every listed pair's contact force and torque onto the particles.
 ///
-/// Particles are split in fixed blocks of [`pair_block_size`] indices; pairs are
-/// sorted by their first particle, so each block owns a contiguous run of
-/// pairs. Blocks run in parallel and add each force onto both particles when
+/// Particles are split in the list's blocks of consecutive indices (see
+/// [`PairBlocks`]); pairs are sorted by their first particle, so each block
+/// owns a contiguous run of pairs. Blocks run in parallel and add each force onto both particles when
 /// both are theirs; a force owed to another block's particle is deferred and
 /// added afterwards, block by block. The additions happen in the same order
 /// for any number of threads.
@@ -271,16 +250,22 @@ fn pair_forces_with<
     deferred: &mut Vec<OwedForces>,
 ) -> PairTotals {
     let n = p.len();
-    let block = pair_block_size(n);
-    let n_blocks = n.div_ceil(block).max(1);
-    deferred.resize_with(n_blocks, OwedForces::default);
-    let (pairs, run_start, history) = list.runs_and_history_mut();
+    let (pairs, run_start, list_blocks, history) = list.runs_and_history_mut();
     // before the first build there are no runs (and no pairs)
-    let listed = run_start.len() == n + 1;
+    let listed = run_start.len() == n + 1 && list_blocks.covers(n);
     debug_assert!(listed || pairs.is_empty());
+    let equal_blocks;
+    let blocks = if listed {
+        list_blocks
+    } else {
+        equal_blocks = PairBlocks::equal(n);
+        &equal_blocks
+    };
+    let n_blocks = blocks.len();
+    deferred.resize_with(n_blocks, OwedForces::default);
     let run_of = |a: usize| -> usize {
         if listed {
-            run_start[a.min(n)] as usize
+            run_start[a] as usize
         } else {
             0
         }
@@ -289,7 +274,8 @@ fn pair_forces_with<
     let mut runs = Vec::with_capacity(n_blocks);
     let mut rest: &mut [Vec3] = history;
     for blk in 0..n_blocks {
-        let (first, end) = (run_of(blk * block), run_of((blk + 1) * block));
+        let range = blocks.range(blk);
+        let (first, end) = (run_of(range.start), run_of(range.end));
         let (mine, tail) = std::mem::take(&mut rest).split_at_mut(end - first);
         runs.push((first, mine));
         rest = tail;
@@ -304,17 +290,18 @@ fn pair_forces_with<
         inertia: &p.inertia,
     };
     let (force, torque) = (&mut p.force, &mut p.torque);
-    let block_totals: Vec<PairTotals> = force
-        .par_chunks_mut(block)
-        .zip(torque.par_chunks_mut(block))
+    let block_totals: Vec<PairTotals> = blocks
+        .split_mut(force)
+        .into_par_iter()
+        .zip(blocks.split_mut(torque))
         .zip(runs.into_par_iter())
         .zip(deferred.par_iter_mut())
         .enumerate()
         .map(|(blk, (((force, torque), (first, xis)), owed))| {
             owed.clear(n_blocks);
             let mut sums = BlockSums {
-                lo: blk * block,
-                block,
+                lo: blocks.range(blk).start,
+                blocks,
                 force,
                 torque,
                 owed,
@@ -336,12 +323,13 @@ fn pair_forces_with<
     // list for it in block order: each particle receives them in the same
     // order for any number of threads; then the arms become torques
     let deferred = &*deferred;
-    force
-        .par_chunks_mut(block)
-        .zip(torque.par_chunks_mut(block))
+    blocks
+        .split_mut(force)
+        .into_par_iter()
+        .zip(blocks.split_mut(torque))
         .enumerate()
         .for_each(|(blk, (f, t))| {
-            let lo = blk * block;
+            let lo = blocks.range(blk).start;
             for owed in deferred {
                 for d in &owed.to_block[blk] {
                     f[d.particle as usize - lo] += d.force;
@@ -905,35 +893,5 @@ pub fn wall_forces<L: ContactLaw + ?Sized>(
     springs.clear();
     for c in out.contacts() {
         springs.push(c.particle, c.normal, c.xi);
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// The blocks cover every particle, hold at least the fewest allowed,
-    /// come in fours from 2048 particles on (up to 1e6 tried) and are about
-    /// 2048 from 16384 on; 1e4 particles make four blocks of 2500.
-    #[test]
-    fn pair_blocks_come_in_fours() {
-        assert_eq!(pair_block_size(10_000), 2500);
-        for n in [
-            1, 100, 511, 512, 2047, 3000, 8191, 10_000, 65_537, 1_000_000,
-        ] {
-            let block = pair_block_size(n);
-            let blocks = n.div_ceil(block);
-            assert!(block * blocks >= n && block * (blocks - 1) < n, "n {n}");
-            assert!(block >= MIN_PAIR_BLOCK, "n {n}: block {block}");
-            if n >= 4 * MIN_PAIR_BLOCK {
-                assert_eq!(blocks % 4, 0, "n {n}: {blocks} blocks of {block}");
-            }
-            if n >= 8 * PAIR_BLOCK {
-                assert!(
-                    block.abs_diff(PAIR_BLOCK) * 4 < PAIR_BLOCK,
-                    "n {n}: block {block}"
-                );
-            }
-        }
     }
 }

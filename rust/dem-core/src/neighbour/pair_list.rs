@@ -7,7 +7,7 @@
 //! with the smaller global id. History is keyed by the two global ids, so it
 //! survives rebuilds, reordering and removal of other particles.
 
-use super::CellGrid;
+use super::{CellGrid, PairBlocks};
 use crate::math::{Real, Vec3};
 use rayon::prelude::*;
 
@@ -31,6 +31,9 @@ pub struct PairList {
     /// is; length particles + 1): the pairs of a are
     /// `run_start[a]..run_start[a + 1]`.
     run_start: Vec<u32>,
+    /// The blocks of particles the pair pass shares among threads, cut at
+    /// the build (none before the first).
+    blocks: PairBlocks,
     /// Positions when the list was built [m].
     ref_pos: Vec<Vec3>,
     /// History kept by id pair while the list is invalid (after removals).
@@ -82,6 +85,7 @@ impl PairList {
         self.pairs.clear();
         self.history.clear();
         self.run_start.clear();
+        self.blocks = PairBlocks::default();
         self.ref_pos.clear();
     }
 
@@ -105,6 +109,8 @@ impl PairList {
         self.pairs = renumbered.iter().map(|(p, _)| *p).collect();
         self.history = renumbered.iter().map(|(_, xi)| *xi).collect();
         self.index_runs(order.len());
+        // (the next step rebuilds the list, and cuts the blocks)
+        self.blocks = PairBlocks::default();
         self.ref_pos.clear();
     }
 
@@ -122,6 +128,7 @@ impl PairList {
         self.pairs.clear();
         self.history.clear();
         self.run_start.clear();
+        self.blocks = PairBlocks::default();
         self.ref_pos.clear();
         self.detached = Some(keyed);
     }
@@ -153,6 +160,7 @@ impl PairList {
         let (pairs, run_start) = grid.pairs_within(BUILD_CHUNK, pos, radius, ids, self.skin);
         self.pairs = pairs;
         self.run_start = run_start;
+        self.blocks = PairBlocks::for_list(&self.pairs, &self.run_start, pos, radius);
         // in threads by fixed chunks of the new list: the same for any threads
         let pairs = &self.pairs;
         self.history.clear();
@@ -204,10 +212,16 @@ impl PairList {
     }
 
     /// The pairs, the start of each particle's run of them (one more entry
-    /// than particles; empty before the first build) and their (mutable)
+    /// than particles; empty before the first build), the blocks of the
+    /// pair pass (none before the first build) and the pairs' (mutable)
     /// history, borrowed together.
-    pub fn runs_and_history_mut(&mut self) -> (&[[u32; 2]], &[u32], &mut [Vec3]) {
-        (&self.pairs, &self.run_start, &mut self.history)
+    pub fn runs_and_history_mut(&mut self) -> (&[[u32; 2]], &[u32], &PairBlocks, &mut [Vec3]) {
+        (
+            &self.pairs,
+            &self.run_start,
+            &self.blocks,
+            &mut self.history,
+        )
     }
 }
 
