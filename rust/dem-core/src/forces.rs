@@ -416,20 +416,81 @@ fn pair_block<
         &store.vel[..n],
         &store.omega[..n],
     );
-    let mut screened = Screened::default();
+    let mut touching = TouchingQueue::default();
     let mut batch = ContactBatch::default();
     let mut held = [HeldPair::default(); LANES];
+    let gather = Gather {
+        pairs,
+        pos: store.pos,
+        radius,
+        mass,
+        vel,
+        omega,
+    };
     for start in (0..pairs.len()).step_by(SCREEN) {
         let chunk = start..(start + SCREEN).min(pairs.len());
         // which listed pairs touch: a short loop without branches over every
         // pair, so that the rest of the gather is done for those alone
-        screened.screen(store, &pairs[chunk.clone()], &mut xis[chunk]);
-        for s in 0..screened.len {
-            let slot = start + usize::from(screened.at[s]);
+        touching.screen(store, start, &pairs[chunk.clone()], &mut xis[chunk]);
+        // then whole batches of them, each gathered in a loop of a fixed
+        // count: no branch on whether a batch is full
+        let mut taken = 0;
+        while touching.len - taken >= LANES {
+            let slots: [u32; LANES] = std::array::from_fn(|l| touching.slot[taken + l]);
+            gather.pairs_into(&slots, &mut batch, &mut held, xis);
+            sums.add::<L, TALLY, ENERGY, ROLLING>(
+                &mut batch,
+                &held,
+                xis,
+                store,
+                law,
+                dt,
+                rolling_friction,
+            );
+            taken += LANES;
+        }
+        touching.slot.copy_within(taken..touching.len, 0);
+        touching.len -= taken;
+    }
+    let rest = touching.len;
+    gather.pairs_into(&touching.slot[..rest], &mut batch, &mut held, xis);
+    sums.add::<L, TALLY, ENERGY, ROLLING>(&mut batch, &held, xis, store, law, dt, rolling_friction);
+}
+
+/// What the gather of touching pairs into a batch reads.
+struct Gather<'a> {
+    pairs: &'a [[u32; 2]],
+    pos: &'a [Vec3],
+    radius: &'a [Real],
+    mass: &'a [Real],
+    vel: &'a [Vec3],
+    omega: &'a [Vec3],
+}
+
+impl Gather<'_> {
+    /// The pairs at `slots` of the block's pairs, with their springs from
+    /// `xis`, into the lanes of `batch` (which lane holds which pair into
+    /// `held`).
+    #[inline(always)]
+    fn pairs_into(
+        &self,
+        slots: &[u32],
+        batch: &mut ContactBatch,
+        held: &mut [HeldPair; LANES],
+        xis: &[Vec3],
+    ) {
+        let Self {
+            pairs,
+            pos,
+            radius,
+            mass,
+            vel,
+            omega,
+        } = *self;
+        for (l, &slot) in slots.iter().enumerate() {
+            let slot = slot as usize;
             let [a, b] = pairs[slot].map(|i| i as usize);
-            let d = store.pos[a] - store.pos[b];
-            let l = batch.len;
-            batch::set(&mut batch.d, l, &d);
+            batch::set(&mut batch.d, l, &(pos[a] - pos[b]));
             batch.radius_a[l] = radius[a];
             batch.radius_b[l] = radius[b];
             batch.mass_a[l] = mass[a];
@@ -443,54 +504,50 @@ fn pair_block<
                 b: b as u32,
                 slot: slot as u32,
             };
-            batch.len += 1;
-            if batch.is_full() {
-                sums.add::<L, TALLY, ENERGY, ROLLING>(
-                    &mut batch,
-                    &held,
-                    xis,
-                    store,
-                    law,
-                    dt,
-                    rolling_friction,
-                );
-            }
         }
+        batch.len = slots.len();
     }
-    sums.add::<L, TALLY, ENERGY, ROLLING>(&mut batch, &held, xis, store, law, dt, rolling_friction);
 }
 
 /// Listed pairs screened at a time for contact.
 const SCREEN: usize = 64;
-// (the places of the screened pairs are held in bytes)
-const _: () = assert!(SCREEN <= 256);
 
-/// The touching pairs among [`SCREEN`] listed ones, in list order.
-struct Screened {
-    /// How many touch.
+/// Room in the queue: a screen's pairs after fewer than a batch left over.
+const QUEUED: usize = 128;
+const _: () = assert!(SCREEN + LANES <= QUEUED && QUEUED.is_power_of_two());
+
+/// The touching pairs screened and not yet gathered, in list order.
+struct TouchingQueue {
+    /// How many.
     len: usize,
-    /// Place of each among the screened pairs.
-    at: [u8; SCREEN],
+    /// Place of each in the block's pairs.
+    slot: [u32; QUEUED],
 }
 
-impl Default for Screened {
+impl Default for TouchingQueue {
     fn default() -> Self {
         Self {
             len: 0,
-            at: [0; SCREEN],
+            slot: [0; QUEUED],
         }
     }
 }
 
-impl Screened {
-    /// Keep the places of the touching pairs of `pairs` (at most
-    /// [`SCREEN`]), and clear the springs `xis` of the others: a spring left
-    /// by a contact that ended is gone.
+impl TouchingQueue {
+    /// Queue the places of the touching pairs among `pairs` (at most
+    /// [`SCREEN`], the first at place `start`), and clear the springs `xis`
+    /// of the others: a spring left by a contact that ended is gone.
     #[inline(always)]
-    fn screen(&mut self, store: &PairStore<'_>, pairs: &[[u32; 2]], xis: &mut [Vec3]) {
+    fn screen(
+        &mut self,
+        store: &PairStore<'_>,
+        start: usize,
+        pairs: &[[u32; 2]],
+        xis: &mut [Vec3],
+    ) {
         // (slices of one length: one bounds check serves both)
         let (pos, radius) = (store.pos, &store.radius[..store.pos.len()]);
-        let mut len = 0;
+        let mut len = self.len;
         for (k, (pair, xi)) in pairs.iter().zip(xis.iter_mut()).enumerate() {
             let (a, b) = (pair[0] as usize, pair[1] as usize);
             let reach = radius[a] + radius[b];
@@ -499,8 +556,7 @@ impl Screened {
             // written in any case, kept by counting it (the few that touch
             // work out their centre distance again); the spring scaled by 1
             // or 0, so that no branch on a coin toss picks which to clear
-            let s = len % SCREEN;
-            self.at[s] = k as u8;
+            self.slot[len % QUEUED] = (start + k) as u32;
             *xi *= Real::from(u8::from(touching));
             len += usize::from(touching);
         }
