@@ -8,8 +8,9 @@
 use crate::contact::batch::{self, ContactBatch, LANES};
 use crate::contact::{effective, rolling, ContactLaw};
 use crate::math::{Real, Vec3};
+use crate::neighbour::pair_list::ListParts;
 use crate::neighbour::{PairBlocks, PairList};
-use crate::particles::ParticleStore;
+use crate::particles::{ParticleRun, ParticleStore};
 use crate::wall::{ContactPlane, WallContact, WallMotion};
 use rayon::prelude::*;
 
@@ -186,50 +187,58 @@ impl BlockSums<'_> {
     }
 }
 
-/// Gravity plus every listed pair's contact force and torque onto the particles.
+/// What closes a block of particles once its forces are summed (the wall
+/// and gas forces added, the kicks): given the block's particles, it
+/// returns the largest squared displacement of one since the pair list was
+/// built [m²] (zero when they do not move).
+pub type CloseRun<'a> = &'a (dyn Fn(&mut ParticleRun<'_>) -> Real + Sync);
+
+/// The settings of a step's pair pass, and what it keeps and calls.
+pub struct PairStep<'a> {
+    /// Time step over which the springs advance [s].
+    pub dt: Real,
+    /// Gravity [m/s²].
+    pub gravity: Vec3,
+    /// What to count beside the forces.
+    pub tally: PairTally,
+    /// Rolling friction μ_r [-] (0: none).
+    pub rolling_friction: Real,
+    /// The forces blocks owe each other, kept from step to step.
+    pub deferred: &'a mut Vec<OwedForces>,
+    /// What closes each block.
+    pub close: CloseRun<'a>,
+}
+
+/// Gravity plus every listed pair's contact force and torque onto the
+/// particles, then each block of them closed by `step.close` while its data
+/// is still in its core's cache. Returns the pass's totals and the largest
+/// of what the closing returned.
 ///
 /// Particles are split in the list's blocks of consecutive indices (see
 /// [`PairBlocks`]); pairs are sorted by their first particle, so each block
-/// owns a contiguous run of pairs. Blocks run in parallel and add each force onto both particles when
-/// both are theirs; a force owed to another block's particle is deferred and
-/// added afterwards, block by block. The additions happen in the same order
-/// for any number of threads.
+/// owns a contiguous run of pairs. Blocks run in parallel and add each force
+/// onto both particles when both are theirs; a force owed to another block's
+/// particle is deferred and added afterwards, block by block, before the
+/// block is closed. The additions happen in the same order for any number of
+/// threads.
 ///
 /// Generic over the law so that each law's pass is compiled with its force
 /// inlined; [`ContactLaw::pair_pass`] is the one dynamic call per step.
-#[allow(clippy::too_many_arguments)]
 pub fn pair_forces<L: ContactLaw + ?Sized>(
     list: &mut PairList,
     p: &mut ParticleStore,
     law: &L,
-    dt: Real,
-    gravity: Vec3,
-    tally: PairTally,
-    rolling_friction: Real,
-    deferred: &mut Vec<OwedForces>,
-) -> PairTotals {
+    step: PairStep<'_>,
+) -> (PairTotals, Real) {
     // the options compiled in, so that a scene pays for none it does not use
-    let r = rolling_friction;
     use PairTally::*;
-    match (tally, rolling_friction > 0.0) {
-        (Nothing, false) => {
-            pair_forces_with::<L, false, false, false>(list, p, law, dt, gravity, r, deferred)
-        }
-        (Contacts, false) => {
-            pair_forces_with::<L, true, false, false>(list, p, law, dt, gravity, r, deferred)
-        }
-        (ContactsAndEnergy, false) => {
-            pair_forces_with::<L, true, true, false>(list, p, law, dt, gravity, r, deferred)
-        }
-        (Nothing, true) => {
-            pair_forces_with::<L, false, false, true>(list, p, law, dt, gravity, r, deferred)
-        }
-        (Contacts, true) => {
-            pair_forces_with::<L, true, false, true>(list, p, law, dt, gravity, r, deferred)
-        }
-        (ContactsAndEnergy, true) => {
-            pair_forces_with::<L, true, true, true>(list, p, law, dt, gravity, r, deferred)
-        }
+    match (step.tally, step.rolling_friction > 0.0) {
+        (Nothing, false) => pair_forces_with::<L, false, false, false>(list, p, law, step),
+        (Contacts, false) => pair_forces_with::<L, true, false, false>(list, p, law, step),
+        (ContactsAndEnergy, false) => pair_forces_with::<L, true, true, false>(list, p, law, step),
+        (Nothing, true) => pair_forces_with::<L, false, false, true>(list, p, law, step),
+        (Contacts, true) => pair_forces_with::<L, true, false, true>(list, p, law, step),
+        (ContactsAndEnergy, true) => pair_forces_with::<L, true, true, true>(list, p, law, step),
     }
 }
 
@@ -244,13 +253,24 @@ fn pair_forces_with<
     list: &mut PairList,
     p: &mut ParticleStore,
     law: &L,
-    dt: Real,
-    gravity: Vec3,
-    rolling_friction: Real,
-    deferred: &mut Vec<OwedForces>,
-) -> PairTotals {
+    step: PairStep<'_>,
+) -> (PairTotals, Real) {
+    let PairStep {
+        dt,
+        gravity,
+        rolling_friction,
+        deferred,
+        close,
+        ..
+    } = step;
     let n = p.len();
-    let (pairs, run_start, list_blocks, history) = list.runs_and_history_mut();
+    let ListParts {
+        pairs,
+        run_start,
+        blocks: list_blocks,
+        reference,
+        history,
+    } = list.parts_mut();
     // before the first build there are no runs (and no pairs)
     let listed = run_start.len() == n + 1 && list_blocks.covers(n);
     debug_assert!(listed || pairs.is_empty());
@@ -321,25 +341,28 @@ fn pair_forces_with<
         .collect();
     // the forces owed, block by block in parallel, each from every block's
     // list for it in block order: each particle receives them in the same
-    // order for any number of threads; then the arms become torques
+    // order for any number of threads; then the arms become torques, and
+    // the block is closed
     let deferred = &*deferred;
-    blocks
-        .split_mut(force)
+    let lengths = (0..n_blocks).map(|blk| blocks.range(blk).len());
+    let moved = p
+        .runs_mut(lengths, reference)
         .into_par_iter()
-        .zip(blocks.split_mut(torque))
         .enumerate()
-        .for_each(|(blk, (f, t))| {
-            let lo = blocks.range(blk).start;
+        .map(|(blk, mut run)| {
+            let lo = run.lo;
             for owed in deferred {
                 for d in &owed.to_block[blk] {
-                    f[d.particle as usize - lo] += d.force;
-                    t[d.particle as usize - lo] += d.arm;
+                    run.force[d.particle as usize - lo] += d.force;
+                    run.torque[d.particle as usize - lo] += d.arm;
                 }
             }
-            for (t, r) in t.iter_mut().zip(&store.radius[lo..]) {
+            for (t, r) in run.torque.iter_mut().zip(run.radius) {
                 *t = -*t * *r;
             }
-        });
+            close(&mut run)
+        })
+        .reduce(|| 0.0, Real::max);
     let mut totals = PairTotals::default();
     for b in &block_totals {
         totals.contacts += b.contacts;
@@ -347,7 +370,7 @@ fn pair_forces_with<
         totals.overlap_max = totals.overlap_max.max(b.overlap_max);
         totals.energy += b.energy;
     }
-    totals
+    (totals, moved)
 }
 
 /// What every block of the pair pass reads.
@@ -628,6 +651,21 @@ impl WallOutput {
     pub fn n_contacts(&self) -> usize {
         self.parts.iter().map(|part| part.contacts.len()).sum()
     }
+
+    /// Add the wall forces and torques summed for the particles of `run`
+    /// near walls (`candidates`, as in the pass) onto theirs.
+    pub fn add_onto(&self, candidates: &WallCandidates, run: &mut ParticleRun<'_>) {
+        let (lo, hi) = (run.lo, run.lo + run.force.len());
+        let active = &candidates.active;
+        let from = active.partition_point(|&i| (i as usize) < lo);
+        let to = from + active[from..].partition_point(|&i| (i as usize) < hi);
+        for (&i, sum) in active[from..to].iter().zip(&self.sums[from..to]) {
+            if sum.touching {
+                run.force[i as usize - lo] += sum.force;
+                run.torque[i as usize - lo] += sum.torque;
+            }
+        }
+    }
 }
 
 /// The particles near a wall and their wall faces, listed when the pair list
@@ -817,7 +855,9 @@ impl<L: ContactLaw + ?Sized> WallContactForces<'_, L> {
 /// the listed faces near it, into the vector (RIGID, or face interiors only).
 pub type WallDetector<'a> = &'a (dyn Fn(&[u32], &Vec3, Real, &mut Vec<WallContact>) + Sync);
 
-/// Wall forces added onto the particles near walls; the contacts in `out`.
+/// The wall forces and torques on the particles near walls, summed for each
+/// into `out` (to be added onto theirs by [`WallOutput::add_onto`]), with
+/// the contacts; the particles' wall springs renewed.
 #[allow(clippy::too_many_arguments)]
 pub fn wall_forces<L: ContactLaw + ?Sized>(
     p: &mut ParticleStore,
@@ -938,12 +978,6 @@ pub fn wall_forces<L: ContactLaw + ?Sized>(
             }
             forces.add(&mut batch, sums, found);
         });
-    for (&i, sum) in candidates.active.iter().zip(&out.sums) {
-        if sum.touching {
-            p.force[i as usize] += sum.force;
-            p.torque[i as usize] += sum.torque;
-        }
-    }
     // the springs of this step's contacts replace the old
     let springs = &mut p.wall_springs;
     springs.clear();

@@ -5,10 +5,8 @@
 //! `fix nve/sphere`. The scheme is symplectic and second order for
 //! conservative forces.
 
-use crate::coupling::GasState;
 use crate::math::{as_flat, as_flat_mut, Real, Vec3};
-use crate::particles::ParticleStore;
-use rayon::iter::Either;
+use crate::particles::{ParticleRun, ParticleStore};
 use rayon::prelude::*;
 
 /// Particles per parallel task. Each particle's update is its own, so the
@@ -44,15 +42,23 @@ impl HalfKicks {
     }
 }
 
-/// Each task's gas records (`None` without gas), alongside its particles.
-fn gas_chunks(
-    gas: &mut [GasState],
-    particles: usize,
-) -> impl IndexedParallelIterator<Item = Option<&mut [GasState]>> {
-    if gas.is_empty() {
-        Either::Left((0..particles.div_ceil(CHUNK)).into_par_iter().map(|_| None))
-    } else {
-        Either::Right(gas.par_chunks_mut(CHUNK).map(Some))
+/// The half kicks (and the drift) that follow the forces of an instant.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum AfterForces {
+    /// The closing half kick of a step and the opening half kick and drift
+    /// of the next.
+    KickKickDrift,
+    /// The closing half kick of the last step of a run.
+    Kick,
+}
+
+/// The kicks `then` on the particles of `run` with their forces (see
+/// [`kicks_and_drift`]). Returns the largest squared distance of a drifted
+/// particle from its reference [m²] (zero without a drift or reference).
+pub fn kick_run(run: &mut ParticleRun<'_>, kicks: &HalfKicks, h: Real, then: AfterForces) -> Real {
+    match then {
+        AfterForces::KickKickDrift => kick_run_with::<2, true>(run, kicks, h),
+        AfterForces::Kick => kick_run_with::<1, false>(run, kicks, h),
     }
 }
 
@@ -61,58 +67,54 @@ fn gas_chunks(
 /// with the current forces, then the drift if `DRIFT`. With gas, the drag
 /// in those forces is counted into each particle's impulse for each half
 /// step in the same loop. Returns the largest squared distance of a drifted
-/// particle from `reference` [m²] (the pair list's build positions; zero
-/// without), so that the rebuild check needs no pass of its own.
+/// particle from its reference (the pair list's build positions) [m²], zero
+/// without, so that the rebuild check needs no pass of its own.
+fn kick_run_with<const HALF_KICKS: usize, const DRIFT: bool>(
+    run: &mut ParticleRun<'_>,
+    kicks: &HalfKicks,
+    h: Real,
+) -> Real {
+    let (lo, hi) = (run.lo, run.lo + run.pos.len());
+    for g in run.gas.iter_mut() {
+        for _ in 0..HALF_KICKS {
+            g.drag_impulse += g.drag_force * (0.5 * h);
+        }
+    }
+    let (fx, tx) = (as_flat(run.force), as_flat(run.torque));
+    let (kv, kw) = (
+        &kicks.per_mass[3 * lo..3 * hi],
+        &kicks.per_inertia[3 * lo..3 * hi],
+    );
+    let (xs, vs, ws) = (
+        as_flat_mut(run.pos),
+        as_flat_mut(run.vel),
+        as_flat_mut(run.omega),
+    );
+    kick_components::<HALF_KICKS, DRIFT>(xs, vs, ws, [fx, tx, kv, kw], h);
+    let mut moved: Real = 0.0;
+    if let (true, Some(r)) = (DRIFT, run.reference) {
+        for (x, r) in run.pos.iter().zip(r) {
+            // (no NaN to pass over: a plain comparison)
+            let d2 = (x - r).norm_squared();
+            moved = if d2 > moved { d2 } else { moved };
+        }
+    }
+    moved
+}
+
+/// [`kick_run_with`] over all particles, in parallel tasks of [`CHUNK`].
 fn kicks_and_drift<const HALF_KICKS: usize, const DRIFT: bool>(
     p: &mut ParticleStore,
     kicks: &HalfKicks,
     h: Real,
     reference: Option<&[Vec3]>,
 ) -> Real {
-    let ParticleStore {
-        pos,
-        vel,
-        omega,
-        force,
-        torque,
-        gas,
-        ..
-    } = p;
-    let n = pos.len();
+    let n = p.len();
     assert_eq!(kicks.per_mass.len(), 3 * n, "half kicks of other particles");
-    let reference = reference.filter(|r| r.len() == n);
-    pos.par_chunks_mut(CHUNK)
-        .zip(vel.par_chunks_mut(CHUNK))
-        .zip(omega.par_chunks_mut(CHUNK))
-        .zip(gas_chunks(gas, n))
-        .enumerate()
-        .map(|(c, (((x, v), w), g))| {
-            let lo = c * CHUNK;
-            let hi = lo + x.len();
-            if let Some(g) = g {
-                for g in g {
-                    for _ in 0..HALF_KICKS {
-                        g.drag_impulse += g.drag_force * (0.5 * h);
-                    }
-                }
-            }
-            let (fx, tx) = (as_flat(&force[lo..hi]), as_flat(&torque[lo..hi]));
-            let (kv, kw) = (
-                &kicks.per_mass[3 * lo..3 * hi],
-                &kicks.per_inertia[3 * lo..3 * hi],
-            );
-            let (xs, vs, ws) = (as_flat_mut(x), as_flat_mut(v), as_flat_mut(w));
-            kick_components::<HALF_KICKS, DRIFT>(xs, vs, ws, [fx, tx, kv, kw], h);
-            let mut moved: Real = 0.0;
-            if let (true, Some(r)) = (DRIFT, reference) {
-                for (x, r) in x.iter().zip(&r[lo..hi]) {
-                    // (no NaN to pass over: a plain comparison)
-                    let d2 = (x - r).norm_squared();
-                    moved = if d2 > moved { d2 } else { moved };
-                }
-            }
-            moved
-        })
+    let lengths = (0..n).step_by(CHUNK).map(|lo| CHUNK.min(n - lo));
+    p.runs_mut(lengths, reference)
+        .into_par_iter()
+        .map(|mut run| kick_run_with::<HALF_KICKS, DRIFT>(&mut run, kicks, h))
         .reduce(|| 0.0, Real::max)
 }
 
@@ -157,18 +159,6 @@ pub fn kick_drift(
     reference: Option<&[Vec3]>,
 ) -> Real {
     kicks_and_drift::<1, true>(p, kicks, h, reference)
-}
-
-/// The second half of one step and the first half of the next in one pass
-/// (bitwise the same as [`kick`] then [`kick_drift`]: both use the forces of
-/// this instant). Returns the largest squared displacement from `reference`.
-pub fn kick_kick_drift(
-    p: &mut ParticleStore,
-    kicks: &HalfKicks,
-    h: Real,
-    reference: Option<&[Vec3]>,
-) -> Real {
-    kicks_and_drift::<2, true>(p, kicks, h, reference)
 }
 
 /// Second half of a step: half kick with the new forces.

@@ -9,12 +9,12 @@
 use crate::config::{ConfigError, ConfigErrorKind, DemProperties, DictSource, Injector};
 use crate::contact::{effective, rolling, select_contact_law, ContactLaw, ContactSide};
 use crate::coupling::{self, GasCoupling, GasMomentum, GasProperties};
-use crate::forces::{OwedForces, PairTally, WallCandidates, WallOutput};
-use crate::integrate;
+use crate::forces::{OwedForces, PairStep, PairTally, WallCandidates, WallOutput};
+use crate::integrate::{self, AfterForces};
 use crate::math::{Real, Vec3};
 use crate::neighbour::{CellGrid, PairList};
 use crate::particles::injection::{fill_box, read_positions_file};
-use crate::particles::{InitialParticle, Origin, ParticleStore};
+use crate::particles::{InitialParticle, Origin, ParticleRun, ParticleStore};
 use crate::wall::{
     face_interior_contacts, near_faces, ContactPlane, FaceBins, GluedSpheres, GluedSpheresSettings,
     RigidSurface, WallContact, WallMotion, WallSet,
@@ -162,11 +162,12 @@ pub struct PassTimes {
     pub neighbour: Duration,
     /// The part of `neighbour` that lists the wall faces near each particle.
     pub wall_listing: Duration,
-    /// Pair contacts.
+    /// Pair contacts, and the closing of each block of particles after them:
+    /// the wall and gas forces added, the half kicks and the drift.
     pub pair: Duration,
-    /// Wall contacts.
+    /// Wall contacts (their detection and forces).
     pub wall: Duration,
-    /// Integration and gas forces.
+    /// The opening half kick of a run of steps, and the totals of each step.
     pub integrate: Duration,
     /// DEM steps taken.
     pub steps: u64,
@@ -589,7 +590,7 @@ impl Scene {
         self.pairs
             .set_history_by_ids(restored.history_by_ids(&self.particles.id));
         let pool = Arc::clone(&self.pool);
-        pool.install(|| self.compute_forces(0.0, 0.0, true));
+        pool.install(|| self.compute_forces(0.0, 0.0, true, None));
         self.ready = true;
         Ok(())
     }
@@ -750,8 +751,9 @@ impl Scene {
 
     /// `n` velocity-Verlet steps of length `h` [s]. The closing half kick of
     /// each step and the opening half kick and drift of the next are one pass
-    /// over the particles (the same sums as two), and the drift measures how
-    /// far the particles have moved since the pair list was built.
+    /// over the particles (the same sums as two), done block by block at the
+    /// end of the pair pass, and the drift measures how far the particles
+    /// have moved since the pair list was built.
     fn steps(&mut self, n: usize, h: Real) {
         let start = Instant::now();
         let mut kicks = integrate::HalfKicks::default();
@@ -765,28 +767,16 @@ impl Scene {
             for (imp, f) in self.patch_impulse.iter_mut().zip(&self.patch_now) {
                 *imp += f * (0.5 * h);
             }
+            let then = if s + 1 < n {
+                AfterForces::KickKickDrift
+            } else {
+                AfterForces::Kick
+            };
             // (the totals are read after the last step only)
-            let builds = self.pairs.builds;
-            self.compute_forces(h, moved, s + 1 == n);
-            let start = Instant::now();
-            if self.pairs.builds != builds {
-                // a build may have put the particles in another order
-                kicks.set(&self.particles, h);
-            }
+            moved = self.compute_forces(h, moved, s + 1 == n, Some((&mut kicks, then)));
             for (imp, f) in self.patch_impulse.iter_mut().zip(&self.patch_now) {
                 *imp += f * (0.5 * h);
             }
-            if s + 1 < n {
-                moved = integrate::kick_kick_drift(
-                    &mut self.particles,
-                    &kicks,
-                    h,
-                    self.pairs.reference(),
-                );
-            } else {
-                integrate::kick(&mut self.particles, &kicks, h);
-            }
-            self.times.integrate += start.elapsed();
             self.time += h;
         }
         self.times.steps += n as u64;
@@ -797,29 +787,31 @@ impl Scene {
     /// Leaves the per-patch load of this instant in `patch_now`. `moved` is
     /// the largest squared displacement since the pair list was built [m²].
     /// The pair contacts are counted into the step's statistics if `tally`.
-    fn compute_forces(&mut self, h: Real, moved: Real, tally: bool) {
+    /// With `kick`, the half kicks (`kicks`, for steps of `h`) follow the
+    /// forces block by block; returns the largest squared displacement since
+    /// the pair list was built after them [m²] (zero without a drift).
+    fn compute_forces(
+        &mut self,
+        h: Real,
+        moved: Real,
+        tally: bool,
+        kick: Option<(&mut integrate::HalfKicks, AfterForces)>,
+    ) -> Real {
         let check = Instant::now();
+        let builds = self.pairs.builds;
         if self.pairs.needs_rebuild(self.particles.len(), moved) {
             self.rebuild_pairs();
         }
+        let kick = kick.map(|(kicks, then)| {
+            if self.pairs.builds != builds {
+                // a build may have put the particles in another order
+                kicks.set(&self.particles, h);
+            }
+            (&*kicks, then)
+        });
         let start = Instant::now();
         self.times.neighbour += start - check;
         let p = &mut self.particles;
-        let totals = self.pair_law.pair_pass(
-            &mut self.pairs,
-            p,
-            h,
-            self.gravity,
-            match (tally, self.track_energy) {
-                (false, _) => PairTally::Nothing,
-                (true, false) => PairTally::Contacts,
-                (true, true) => PairTally::ContactsAndEnergy,
-            },
-            self.rolling_friction[0],
-            &mut self.pair_deferred,
-        );
-        let pair_done = Instant::now();
-        self.times.pair += pair_done - start;
         let (walls, rigid, glued) = (&self.walls, self.rigid.as_ref(), self.glued.as_ref());
         let detect = |faces: &[u32], c: &Vec3, r: Real, out: &mut Vec<WallContact>| {
             detect_wall_contacts(walls, rigid, glued, faces, c, r, out)
@@ -835,10 +827,37 @@ impl Scene {
             &mut self.wall_out,
         );
         let wall_done = Instant::now();
-        self.times.wall += wall_done - pair_done;
-        if p.has_gas() {
-            coupling::add_gas_forces(&mut p.gas, &p.vel, &mut p.force);
-        }
+        self.times.wall += wall_done - start;
+        // each block of particles closed once its pair forces are summed:
+        // the wall and gas forces added, in this order, then the kicks
+        let (candidates, wall_out) = (&self.wall_candidates, &self.wall_out);
+        let close = |run: &mut ParticleRun<'_>| -> Real {
+            wall_out.add_onto(candidates, run);
+            if !run.gas.is_empty() {
+                coupling::add_gas_forces(run.gas, run.vel, run.force);
+            }
+            kick.map_or(0.0, |(kicks, then)| {
+                integrate::kick_run(run, kicks, h, then)
+            })
+        };
+        let (totals, moved) = self.pair_law.pair_pass(
+            &mut self.pairs,
+            p,
+            PairStep {
+                dt: h,
+                gravity: self.gravity,
+                tally: match (tally, self.track_energy) {
+                    (false, _) => PairTally::Nothing,
+                    (true, false) => PairTally::Contacts,
+                    (true, true) => PairTally::ContactsAndEnergy,
+                },
+                rolling_friction: self.rolling_friction[0],
+                deferred: &mut self.pair_deferred,
+                close: &close,
+            },
+        );
+        let pair_done = Instant::now();
+        self.times.pair += pair_done - wall_done;
         // totals, serially in index order
         let mut stats = StepStats {
             steps: self.stats.steps,
@@ -864,7 +883,8 @@ impl Scene {
         }
         stats.wall_contacts = self.wall_out.n_contacts();
         self.stats = stats;
-        self.times.integrate += wall_done.elapsed();
+        self.times.integrate += pair_done.elapsed();
+        moved
     }
 
     /// Rebuild the pair list; every [`REORDER_EVERY`]th time, first put the

@@ -18,7 +18,6 @@ pub use drag::{DragModel, GasProperties, DRAG_MODELS};
 
 use crate::config::{ConfigError, ConfigErrorKind, DictSource};
 use crate::math::{Real, Vec3};
-use rayon::prelude::*;
 use serde::Deserialize;
 
 /// The `gas` dictionary of `constant/demProperties`: its presence switches
@@ -224,17 +223,11 @@ pub struct GasMomentum {
 }
 
 /// Add each particle's drag (with the slip at the current velocity) and
-/// pressure-gradient force to `force`, remembering the drag part (in threads
-/// by the integration's chunks of particles).
+/// pressure-gradient force to `force`, remembering the drag part (for a run
+/// of particles: the pair pass closes its blocks with it).
 pub fn add_gas_forces(gas: &mut [GasState], vel: &[Vec3], force: &mut [Vec3]) {
-    use crate::integrate::CHUNK;
-    gas.par_chunks_mut(CHUNK)
-        .zip(vel.par_chunks(CHUNK))
-        .zip(force.par_chunks_mut(CHUNK))
-        .for_each(|((gas, vel), force)| {
-            for ((g, v), f) in gas.iter_mut().zip(vel).zip(force.iter_mut()) {
-                g.drag_force = (g.gas_velocity - v) * g.drag_coefficient;
-                *f += g.drag_force + g.pressure_force;
-            }
-        });
+    for ((g, v), f) in gas.iter_mut().zip(vel).zip(force.iter_mut()) {
+        g.drag_force = (g.gas_velocity - v) * g.drag_coefficient;
+        *f += g.drag_force + g.pressure_force;
+    }
 }

@@ -211,18 +211,32 @@ impl PairList {
         }
     }
 
-    /// The pairs, the start of each particle's run of them (one more entry
-    /// than particles; empty before the first build), the blocks of the
-    /// pair pass (none before the first build) and the pairs' (mutable)
-    /// history, borrowed together.
-    pub fn runs_and_history_mut(&mut self) -> (&[[u32; 2]], &[u32], &PairBlocks, &mut [Vec3]) {
-        (
-            &self.pairs,
-            &self.run_start,
-            &self.blocks,
-            &mut self.history,
-        )
+    /// What the pair pass reads of the list, with the history it updates.
+    pub fn parts_mut(&mut self) -> ListParts<'_> {
+        ListParts {
+            pairs: &self.pairs,
+            run_start: &self.run_start,
+            blocks: &self.blocks,
+            // (as Self::reference, borrowing the field alone)
+            reference: (!self.ref_pos.is_empty()).then_some(self.ref_pos.as_slice()),
+            history: &mut self.history,
+        }
     }
+}
+
+/// The parts of a [`PairList`] the pair pass works with, borrowed together.
+pub struct ListParts<'a> {
+    /// The pairs, sorted by index pair.
+    pub pairs: &'a [[u32; 2]],
+    /// Start of each particle's run of pairs (one more entry than particles;
+    /// empty before the first build).
+    pub run_start: &'a [u32],
+    /// The blocks of the pair pass (none before the first build).
+    pub blocks: &'a PairBlocks,
+    /// The positions at the build (see [`PairList::reference`]).
+    pub reference: Option<&'a [Vec3]>,
+    /// The tangential spring of each pair [m].
+    pub history: &'a mut [Vec3],
 }
 
 #[cfg(test)]

@@ -5,5 +5,5 @@ pub mod store;
 pub mod wall_springs;
 
 pub use injection::{InitialParticle, Origin};
-pub use store::ParticleStore;
+pub use store::{ParticleRun, ParticleStore};
 pub use wall_springs::WallSprings;

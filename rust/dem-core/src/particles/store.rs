@@ -9,6 +9,30 @@ use crate::coupling::GasState;
 use crate::math::{Real, Vec3};
 use std::f64::consts::PI;
 
+/// The motion and forces of a run of consecutive particles, for the work
+/// that closes a step run by run (see [`crate::forces::pair_forces`]).
+#[derive(Debug)]
+pub struct ParticleRun<'a> {
+    /// Index of the first particle.
+    pub lo: usize,
+    /// Centres [m].
+    pub pos: &'a mut [Vec3],
+    /// Velocities [m/s].
+    pub vel: &'a mut [Vec3],
+    /// Angular velocities [rad/s].
+    pub omega: &'a mut [Vec3],
+    /// Forces [N].
+    pub force: &'a mut [Vec3],
+    /// Torques [N m].
+    pub torque: &'a mut [Vec3],
+    /// Radii [m].
+    pub radius: &'a [Real],
+    /// Gas states (empty without gas).
+    pub gas: &'a mut [GasState],
+    /// Centres when the pair list was built [m] (none before a build).
+    pub reference: Option<&'a [Vec3]>,
+}
+
 /// State of all particles on this engine.
 #[derive(Clone, Debug, Default)]
 pub struct ParticleStore {
@@ -40,6 +64,53 @@ pub struct ParticleStore {
 }
 
 impl ParticleStore {
+    /// The particles cut into runs of the lengths `lengths` (which add up to
+    /// the number of particles), each with its part of `reference` (the
+    /// centres at the pair list's build, one for each particle, if any).
+    pub fn runs_mut<'a>(
+        &'a mut self,
+        lengths: impl Iterator<Item = usize>,
+        reference: Option<&'a [Vec3]>,
+    ) -> Vec<ParticleRun<'a>> {
+        let n = self.len();
+        let reference = reference.filter(|r| r.len() == n);
+        let with_gas = !self.gas.is_empty();
+        let (mut pos, mut vel, mut omega) =
+            (&mut self.pos[..], &mut self.vel[..], &mut self.omega[..]);
+        let (mut force, mut torque) = (&mut self.force[..], &mut self.torque[..]);
+        let (mut radius, mut gas) = (&self.radius[..], &mut self.gas[..]);
+        let mut runs = Vec::new();
+        let mut lo = 0;
+        for len in lengths {
+            // each array's run taken off its front
+            fn front<'s, T>(rest: &mut &'s mut [T], len: usize) -> &'s mut [T] {
+                let (run, tail) = std::mem::take(rest).split_at_mut(len);
+                *rest = tail;
+                run
+            }
+            let (run_radius, tail) = radius.split_at(len);
+            radius = tail;
+            runs.push(ParticleRun {
+                lo,
+                pos: front(&mut pos, len),
+                vel: front(&mut vel, len),
+                omega: front(&mut omega, len),
+                force: front(&mut force, len),
+                torque: front(&mut torque, len),
+                radius: run_radius,
+                gas: if with_gas {
+                    front(&mut gas, len)
+                } else {
+                    &mut []
+                },
+                reference: reference.map(|r| &r[lo..lo + len]),
+            });
+            lo += len;
+        }
+        debug_assert_eq!(lo, n);
+        runs
+    }
+
     /// Number of particles.
     pub fn len(&self) -> usize {
         self.id.len()

@@ -11,9 +11,7 @@ pub mod linear_spring_dashpot;
 use super::batch::{self, ContactBatch};
 use super::ContactKinematics;
 use crate::config::{ConfigError, ConfigErrorKind, DictSource};
-use crate::forces::{
-    self, OwedForces, PairTally, PairTotals, WallCandidates, WallDetector, WallOutput,
-};
+use crate::forces::{self, PairStep, PairTotals, WallCandidates, WallDetector, WallOutput};
 use crate::math::{Real, Vec3};
 use crate::neighbour::PairList;
 use crate::particles::ParticleStore;
@@ -68,30 +66,17 @@ pub trait ContactLaw: Send + Sync + std::fmt::Debug {
         }
     }
 
-    /// The pair pass of a step with this law (see [`crate::forces::pair_forces`]).
+    /// The pair pass of a step with this law, each block of particles
+    /// closed by `step.close` (see [`crate::forces::pair_forces`]).
     // NOTE: a default method is compiled for each law's concrete type, so the
     // per-contact force calls inside are static and inlined.
-    #[allow(clippy::too_many_arguments)]
     fn pair_pass(
         &self,
         list: &mut PairList,
         p: &mut ParticleStore,
-        dt: Real,
-        gravity: Vec3,
-        tally: PairTally,
-        rolling_friction: Real,
-        deferred: &mut Vec<OwedForces>,
-    ) -> PairTotals {
-        forces::pair_forces(
-            list,
-            p,
-            self,
-            dt,
-            gravity,
-            tally,
-            rolling_friction,
-            deferred,
-        )
+        step: PairStep<'_>,
+    ) -> (PairTotals, Real) {
+        forces::pair_forces(list, p, self, step)
     }
 
     /// The wall pass of a step with this law (see [`crate::forces::wall_forces`]).
