@@ -115,14 +115,14 @@ struct BlockSums<'a> {
 impl BlockSums<'_> {
     /// Compute the forces of the pairs in `batch` and add them onto both
     /// particles of each, in the batch's order (the list's order), then empty
-    /// the batch; the springs go back to `xis`.
+    /// the batch; the springs go back to `springs`.
     #[allow(clippy::too_many_arguments)]
     #[inline(always)]
     fn add<L: ContactLaw + ?Sized, const TALLY: bool, const ENERGY: bool, const ROLLING: bool>(
         &mut self,
         batch: &mut ContactBatch,
         held: &[HeldPair; LANES],
-        xis: &mut [Vec3],
+        springs: &mut BlockSprings<'_>,
         store: &PairStore<'_>,
         law: &L,
         dt: Real,
@@ -140,7 +140,8 @@ impl BlockSums<'_> {
         let block = self.lo..self.lo + self.force.len();
         for (l, h) in held[..batch.len].iter().enumerate() {
             let (a, b) = (h.a as usize, h.b as usize);
-            xis[h.slot as usize] = batch::get(&batch.xi, l);
+            springs.xi[h.slot as usize] = batch::get(&batch.xi, l);
+            springs.touched[h.slot as usize] = springs.pass;
             let force = batch::get(&batch.force, l);
             let arm = batch::get(&batch.arm, l);
             // the torques are summed as arms, turned into torques by −r at
@@ -270,7 +271,10 @@ fn pair_forces_with<
         blocks: list_blocks,
         reference,
         history,
-    } = list.parts_mut();
+        touched,
+        pass,
+        previous,
+    } = list.begin_pass();
     // before the first build there are no runs (and no pairs)
     let listed = run_start.len() == n + 1 && list_blocks.covers(n);
     debug_assert!(listed || pairs.is_empty());
@@ -292,13 +296,22 @@ fn pair_forces_with<
     };
     // each block's pairs: the runs of its particles, contiguous
     let mut runs = Vec::with_capacity(n_blocks);
-    let mut rest: &mut [Vec3] = history;
+    let (mut xis, mut marks) = (history, touched);
     for blk in 0..n_blocks {
         let range = blocks.range(blk);
         let (first, end) = (run_of(range.start), run_of(range.end));
-        let (mine, tail) = std::mem::take(&mut rest).split_at_mut(end - first);
-        runs.push((first, mine));
-        rest = tail;
+        let (xi, xi_tail) = std::mem::take(&mut xis).split_at_mut(end - first);
+        let (touched, touched_tail) = std::mem::take(&mut marks).split_at_mut(end - first);
+        runs.push((
+            first,
+            BlockSprings {
+                xi,
+                touched,
+                pass,
+                previous,
+            },
+        ));
+        (xis, marks) = (xi_tail, touched_tail);
     }
     // what the pass reads, beside the forces and torques it writes
     let store = PairStore {
@@ -317,7 +330,7 @@ fn pair_forces_with<
         .zip(runs.into_par_iter())
         .zip(deferred.par_iter_mut())
         .enumerate()
-        .map(|(blk, (((force, torque), (first, xis)), owed))| {
+        .map(|(blk, (((force, torque), (first, mut springs)), owed))| {
             owed.clear(n_blocks);
             let mut sums = BlockSums {
                 lo: blocks.range(blk).start,
@@ -335,7 +348,7 @@ fn pair_forces_with<
                 gravity,
                 rolling_friction,
             };
-            pair_block::<L, TALLY, ENERGY, ROLLING>(&pass, &mut sums, first, xis);
+            pair_block::<L, TALLY, ENERGY, ROLLING>(&pass, &mut sums, first, &mut springs);
             sums.totals
         })
         .collect();
@@ -392,7 +405,7 @@ impl<L: ?Sized> Clone for PairPass<'_, L> {
 impl<L: ?Sized> Copy for PairPass<'_, L> {}
 
 /// Gravity and the pair forces onto one block's particles (`sums`), the
-/// pairs of the block starting at `first` in the list, with springs `xis`.
+/// pairs of the block starting at `first` in the list, with `springs`.
 ///
 /// Compiled a second time for processors with AVX2, chosen at run time: the
 /// lanes of the batches then go four to an instruction instead of two. The
@@ -407,7 +420,7 @@ fn pair_block<
     pass: &PairPass<'_, L>,
     sums: &mut BlockSums<'_>,
     first: usize,
-    xis: &mut [Vec3],
+    springs: &mut BlockSprings<'_>,
 ) {
     let PairPass {
         pairs,
@@ -427,10 +440,10 @@ fn pair_block<
         *fi = gravity * store.mass[lo + k];
         *ti = Vec3::zeros();
     }
-    if xis.is_empty() {
+    if springs.xi.is_empty() {
         return;
     }
-    let pairs = &pairs[first..first + xis.len()];
+    let pairs = &pairs[first..first + springs.xi.len()];
     // (slices of one length: one bounds check serves them all)
     let n = store.pos.len();
     let (radius, mass, vel, omega) = (
@@ -454,17 +467,17 @@ fn pair_block<
         let chunk = start..(start + SCREEN).min(pairs.len());
         // which listed pairs touch: a short loop without branches over every
         // pair, so that the rest of the gather is done for those alone
-        touching.screen(store, start, &pairs[chunk.clone()], &mut xis[chunk]);
+        touching.screen(store, start, &pairs[chunk]);
         // then whole batches of them, each gathered in a loop of a fixed
         // count: no branch on whether a batch is full
         let mut taken = 0;
         while touching.len - taken >= LANES {
             let slots: [u32; LANES] = std::array::from_fn(|l| touching.slot[taken + l]);
-            gather.pairs_into(&slots, &mut batch, &mut held, xis);
+            gather.pairs_into(&slots, &mut batch, &mut held, springs);
             sums.add::<L, TALLY, ENERGY, ROLLING>(
                 &mut batch,
                 &held,
-                xis,
+                springs,
                 store,
                 law,
                 dt,
@@ -476,8 +489,16 @@ fn pair_block<
         touching.len -= taken;
     }
     let rest = touching.len;
-    gather.pairs_into(&touching.slot[..rest], &mut batch, &mut held, xis);
-    sums.add::<L, TALLY, ENERGY, ROLLING>(&mut batch, &held, xis, store, law, dt, rolling_friction);
+    gather.pairs_into(&touching.slot[..rest], &mut batch, &mut held, springs);
+    sums.add::<L, TALLY, ENERGY, ROLLING>(
+        &mut batch,
+        &held,
+        springs,
+        store,
+        law,
+        dt,
+        rolling_friction,
+    );
 }
 
 /// What the gather of touching pairs into a batch reads.
@@ -491,16 +512,16 @@ struct Gather<'a> {
 }
 
 impl Gather<'_> {
-    /// The pairs at `slots` of the block's pairs, with their springs from
-    /// `xis`, into the lanes of `batch` (which lane holds which pair into
-    /// `held`).
+    /// The pairs at `slots` of the block's pairs, with their springs (zero
+    /// for a contact that is new), into the lanes of `batch` (which lane
+    /// holds which pair into `held`).
     #[inline(always)]
     fn pairs_into(
         &self,
         slots: &[u32],
         batch: &mut ContactBatch,
         held: &mut [HeldPair; LANES],
-        xis: &[Vec3],
+        springs: &BlockSprings<'_>,
     ) {
         let Self {
             pairs,
@@ -521,7 +542,10 @@ impl Gather<'_> {
             batch::set(&mut batch.dv, l, &(vel[a] - vel[b]));
             batch::set(&mut batch.omega_a, l, &omega[a]);
             batch::set(&mut batch.omega_b, l, &omega[b]);
-            batch::set(&mut batch.xi, l, &xis[slot]);
+            // (a select, not a branch: the spring or zero)
+            let xi = springs.xi[slot];
+            let kept = Real::from(u8::from(springs.touched[slot] == springs.previous));
+            batch::set(&mut batch.xi, l, &(xi * kept));
             held[l] = HeldPair {
                 a: a as u32,
                 b: b as u32,
@@ -558,33 +582,37 @@ impl Default for TouchingQueue {
 
 impl TouchingQueue {
     /// Queue the places of the touching pairs among `pairs` (at most
-    /// [`SCREEN`], the first at place `start`), and clear the springs `xis`
-    /// of the others: a spring left by a contact that ended is gone.
+    /// [`SCREEN`], the first at place `start`).
     #[inline(always)]
-    fn screen(
-        &mut self,
-        store: &PairStore<'_>,
-        start: usize,
-        pairs: &[[u32; 2]],
-        xis: &mut [Vec3],
-    ) {
+    fn screen(&mut self, store: &PairStore<'_>, start: usize, pairs: &[[u32; 2]]) {
         // (slices of one length: one bounds check serves both)
         let (pos, radius) = (store.pos, &store.radius[..store.pos.len()]);
         let mut len = self.len;
-        for (k, (pair, xi)) in pairs.iter().zip(xis.iter_mut()).enumerate() {
+        for (k, pair) in pairs.iter().enumerate() {
             let (a, b) = (pair[0] as usize, pair[1] as usize);
             let reach = radius[a] + radius[b];
             let dist2 = (pos[a] - pos[b]).norm_squared();
             let touching = dist2 < reach * reach && dist2 != 0.0;
             // written in any case, kept by counting it (the few that touch
-            // work out their centre distance again); the spring scaled by 1
-            // or 0, so that no branch on a coin toss picks which to clear
+            // work out their centre distance again): no branch on a coin toss
             self.slot[len % QUEUED] = (start + k) as u32;
-            *xi *= Real::from(u8::from(touching));
             len += usize::from(touching);
         }
         self.len = len;
     }
+}
+
+/// The springs of one block's pairs, and the marks of the passes in which
+/// they last touched (see [`PairList`]).
+struct BlockSprings<'a> {
+    /// Tangential spring of each pair [m].
+    xi: &'a mut [Vec3],
+    /// The last pass in which each pair touched.
+    touched: &'a mut [u32],
+    /// This pass.
+    pass: u32,
+    /// The pass before: a pair that touched in it carries its spring.
+    previous: u32,
 }
 
 /// One wall contact of the last step, for the per-patch loads and the
@@ -983,5 +1011,80 @@ pub fn wall_forces<L: ContactLaw + ?Sized>(
     springs.clear();
     for c in out.contacts() {
         springs.push(c.particle, c.normal, c.xi);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::config::DictSource;
+    use crate::contact::laws::linear_spring_dashpot::{
+        LinearSpringDashpot, LinearSpringDashpotCoeffs,
+    };
+    use crate::neighbour::CellGrid;
+
+    /// A contact that ends leaves no spring behind: two spheres touch while
+    /// sliding (the spring stretches), part while still listed, and touch
+    /// again without sliding: the new contact has no tangential force, and
+    /// while apart no spring is kept for a restart.
+    #[test]
+    fn spring_ends_with_its_contact() {
+        let src = DictSource::unnamed("test");
+        let law = LinearSpringDashpot::from_coeffs(
+            &LinearSpringDashpotCoeffs {
+                stiffness: 1e3,
+                restitution: 0.5,
+                friction: 0.5,
+                tangential_stiffness: None,
+                tangential_damping: 0.5,
+            },
+            "c",
+            &src,
+        )
+        .expect("valid coefficients");
+        let r = 1e-3;
+        let mut p = ParticleStore::default();
+        p.push(1, Vec3::zeros(), r, Vec3::zeros(), Vec3::zeros(), 2500.0);
+        p.push(
+            2,
+            Vec3::new(1.9 * r, 0.0, 0.0),
+            r,
+            Vec3::zeros(),
+            Vec3::zeros(),
+            2500.0,
+        );
+        let mut list = PairList::new(0.5 * r);
+        let mut grid = CellGrid::default();
+        list.rebuild(&mut grid, &p.pos, &p.radius, &p.id);
+        assert_eq!(list.pairs.len(), 1);
+        let mut deferred = Vec::new();
+        let mut pass = |p: &mut ParticleStore, list: &mut PairList| {
+            let step = PairStep {
+                dt: 1e-5,
+                gravity: Vec3::zeros(),
+                tally: PairTally::Contacts,
+                rolling_friction: 0.0,
+                deferred: &mut deferred,
+                close: &|_: &mut ParticleRun<'_>| 0.0,
+            };
+            pair_forces(list, p, &law, step).0.contacts
+        };
+        // touching and sliding along y: a tangential force
+        p.vel[1] = Vec3::new(0.0, 0.1, 0.0);
+        for _ in 0..3 {
+            assert_eq!(pass(&mut p, &mut list), 1);
+        }
+        assert!(p.force[0].y.abs() > 0.0);
+        // apart, still listed: no contact, no spring kept
+        p.pos[1].x = 2.2 * r;
+        assert_eq!(pass(&mut p, &mut list), 0);
+        assert!(list.history_by_ids(&p.id).is_empty());
+        // together again without sliding: a normal force alone
+        p.pos[1].x = 1.9 * r;
+        p.vel[1] = Vec3::zeros();
+        assert_eq!(pass(&mut p, &mut list), 1);
+        assert!(p.force[0].x < 0.0);
+        assert_eq!(p.force[0].y, 0.0, "{:?}", p.force[0]);
+        assert_eq!(list.builds, 1);
     }
 }

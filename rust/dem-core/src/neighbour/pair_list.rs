@@ -6,6 +6,13 @@
 //! tangential spring ξ of its contact, oriented as the force on the particle
 //! with the smaller global id. History is keyed by the two global ids, so it
 //! survives rebuilds, reordering and removal of other particles.
+//!
+//! A spring is the contact's only while the pair touches: each pair carries
+//! the number of the last pair pass in which it touched, and a pass takes
+//! a pair's spring only if it touched in the pass before (otherwise the
+//! contact is new, and its spring starts at zero). So the pass never sweeps
+//! the springs of the listed pairs that do not touch (about half of them)
+//! to clear those of contacts that ended.
 
 use super::{CellGrid, PairBlocks};
 use crate::math::{Real, Vec3};
@@ -25,8 +32,15 @@ fn pair_key(p: &[u32; 2]) -> u64 {
 pub struct PairList {
     /// Particle indices [a, b] of each pair, with id[a] < id[b].
     pub pairs: Vec<[u32; 2]>,
-    /// Tangential spring of each pair [m], oriented as the force on a.
+    /// Tangential spring of each pair [m], oriented as the force on a: its
+    /// contact's if the pair touched in the last pass (see `touched`), left
+    /// over from an ended contact otherwise.
     pub history: Vec<Vec3>,
+    /// The number of the last pass in which each pair touched (or, when it
+    /// was built or carried over, the pass before the build).
+    touched: Vec<u32>,
+    /// Pair passes so far (wrapping: only equality with the last is asked).
+    passes: u32,
     /// Start of each particle's run of pairs (those whose first particle it
     /// is; length particles + 1): the pairs of a are
     /// `run_start[a]..run_start[a + 1]`.
@@ -84,6 +98,7 @@ impl PairList {
         }
         self.pairs.clear();
         self.history.clear();
+        self.touched.clear();
         self.run_start.clear();
         self.blocks = PairBlocks::default();
         self.ref_pos.clear();
@@ -102,12 +117,13 @@ impl PairList {
         let mut renumbered: Vec<([u32; 2], Vec3)> = self
             .pairs
             .iter()
-            .zip(&self.history)
-            .map(|(&[a, b], xi)| ([new_index[a as usize], new_index[b as usize]], *xi))
+            .zip(self.springs())
+            .map(|(&[a, b], xi)| ([new_index[a as usize], new_index[b as usize]], xi))
             .collect();
         renumbered.sort_unstable_by_key(|(p, _)| pair_key(p));
         self.pairs = renumbered.iter().map(|(p, _)| *p).collect();
         self.history = renumbered.iter().map(|(_, xi)| *xi).collect();
+        self.touched = vec![self.passes; self.pairs.len()];
         self.index_runs(order.len());
         // (the next step rebuilds the list, and cuts the blocks)
         self.blocks = PairBlocks::default();
@@ -127,19 +143,32 @@ impl PairList {
         keyed.sort_unstable_by_key(|x| x.0);
         self.pairs.clear();
         self.history.clear();
+        self.touched.clear();
         self.run_start.clear();
         self.blocks = PairBlocks::default();
         self.ref_pos.clear();
         self.detached = Some(keyed);
     }
 
+    /// The spring of each pair's contact, zero for a pair that did not
+    /// touch in the last pass.
+    fn springs(&self) -> impl Iterator<Item = Vec3> + '_ {
+        self.history.iter().zip(&self.touched).map(|(xi, &t)| {
+            if t == self.passes {
+                *xi
+            } else {
+                Vec3::zeros()
+            }
+        })
+    }
+
     fn keyed_history(&self, ids: &[i64]) -> Vec<((i64, i64), Vec3)> {
         let mut keyed: Vec<((i64, i64), Vec3)> = self
             .pairs
             .iter()
-            .zip(&self.history)
-            .filter(|(_, xi)| **xi != Vec3::zeros())
-            .map(|(&[a, b], xi)| ((ids[a as usize], ids[b as usize]), *xi))
+            .zip(self.springs())
+            .filter(|(_, xi)| *xi != Vec3::zeros())
+            .map(|(&[a, b], xi)| ((ids[a as usize], ids[b as usize]), xi))
             .collect();
         keyed.sort_unstable_by_key(|x| x.0);
         keyed
@@ -151,6 +180,8 @@ impl PairList {
         // the old list (sorted by index pair), for the history
         let old_pairs = std::mem::take(&mut self.pairs);
         let old_history = std::mem::take(&mut self.history);
+        let old_touched = std::mem::take(&mut self.touched);
+        let last = self.passes;
         let r_max = radius.iter().copied().fold(0.0, Real::max);
         grid.rebuild(pos, 2.0 * r_max + self.skin);
         // each particle's pairs with the partners of higher id, in index
@@ -187,12 +218,18 @@ impl PairList {
                     while k < old_pairs.len() && pair_key(&old_pairs[k]) < key {
                         k += 1;
                     }
-                    if k < old_pairs.len() && pair_key(&old_pairs[k]) == key {
+                    if k < old_pairs.len()
+                        && pair_key(&old_pairs[k]) == key
+                        && old_touched[k] == last
+                    {
                         *xi = old_history[k];
                     }
                 }
             }),
         }
+        // every spring carried over (or zero) is the next pass's to take
+        self.touched.clear();
+        self.touched.resize(self.pairs.len(), self.passes);
         self.ref_pos.clear();
         self.ref_pos.extend_from_slice(pos);
         self.builds += 1;
@@ -211,8 +248,11 @@ impl PairList {
         }
     }
 
-    /// What the pair pass reads of the list, with the history it updates.
-    pub fn parts_mut(&mut self) -> ListParts<'_> {
+    /// Start a pair pass: what it reads of the list, with the springs and
+    /// touch marks it updates.
+    pub fn begin_pass(&mut self) -> ListParts<'_> {
+        let previous = self.passes;
+        self.passes = self.passes.wrapping_add(1);
         ListParts {
             pairs: &self.pairs,
             run_start: &self.run_start,
@@ -220,6 +260,9 @@ impl PairList {
             // (as Self::reference, borrowing the field alone)
             reference: (!self.ref_pos.is_empty()).then_some(self.ref_pos.as_slice()),
             history: &mut self.history,
+            touched: &mut self.touched,
+            pass: self.passes,
+            previous,
         }
     }
 }
@@ -237,6 +280,13 @@ pub struct ListParts<'a> {
     pub reference: Option<&'a [Vec3]>,
     /// The tangential spring of each pair [m].
     pub history: &'a mut [Vec3],
+    /// The last pass in which each pair touched: a spring is the contact's
+    /// if it touched in the `previous` pass.
+    pub touched: &'a mut [u32],
+    /// The number of this pass, to mark the pairs touching in it.
+    pub pass: u32,
+    /// The number of the pass before.
+    pub previous: u32,
 }
 
 #[cfg(test)]
