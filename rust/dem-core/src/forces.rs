@@ -7,7 +7,7 @@
 
 use crate::contact::batch::{self, ContactBatch, LANES};
 use crate::contact::{effective, rolling, ContactLaw};
-use crate::math::{Real, Vec3};
+use crate::math::{as_flat_mut, Real, Vec3};
 use crate::neighbour::pair_list::ListParts;
 use crate::neighbour::{PairBlocks, PairList};
 use crate::particles::{ParticleRun, ParticleStore};
@@ -137,11 +137,15 @@ impl BlockSums<'_> {
         if TALLY {
             batch.overlap_fractions();
         }
-        let block = self.lo..self.lo + self.force.len();
+        // (slices of one length: one bounds check serves each pair of them)
+        let (force_sums, lo) = (&mut *self.force, self.lo);
+        let torque_sums = &mut self.torque[..force_sums.len()];
+        let listed = springs.xi.len();
+        let (xis, touched) = (&mut *springs.xi, &mut springs.touched[..listed]);
         for (l, h) in held[..batch.len].iter().enumerate() {
             let (a, b) = (h.a as usize, h.b as usize);
-            springs.xi[h.slot as usize] = batch::get(&batch.xi, l);
-            springs.touched[h.slot as usize] = springs.pass;
+            xis[h.slot as usize] = batch::get(&batch.xi, l);
+            touched[h.slot as usize] = springs.pass;
             let force = batch::get(&batch.force, l);
             let arm = batch::get(&batch.arm, l);
             // the torques are summed as arms, turned into torques by −r at
@@ -161,11 +165,13 @@ impl BlockSums<'_> {
             } else {
                 (arm, arm)
             };
-            self.force[a - self.lo] += force;
-            self.torque[a - self.lo] += arm_a;
-            if block.contains(&b) {
-                self.force[b - self.lo] -= force;
-                self.torque[b - self.lo] += arm_b;
+            force_sums[a - lo] += force;
+            torque_sums[a - lo] += arm_a;
+            // (below the block, b - lo wraps round to beyond it)
+            let kb = b.wrapping_sub(lo);
+            if kb < force_sums.len() {
+                force_sums[kb] -= force;
+                torque_sums[kb] += arm_b;
             } else {
                 self.owed.to_block[self.blocks.of(b)].push(DeferredForce {
                     particle: b as u32,
@@ -370,8 +376,10 @@ fn pair_forces_with<
                     run.torque[d.particle as usize - lo] += d.arm;
                 }
             }
-            for (t, r) in run.torque.iter_mut().zip(run.radius) {
-                *t = -*t * *r;
+            for (t, r) in as_flat_mut(run.torque).chunks_exact_mut(3).zip(run.radius) {
+                for c in t {
+                    *c = -*c * *r;
+                }
             }
             close(&mut run)
         })
@@ -531,6 +539,8 @@ impl Gather<'_> {
             vel,
             omega,
         } = *self;
+        // (slices of one length: one bounds check serves them all)
+        let (xis, touched) = (&springs.xi[..pairs.len()], &springs.touched[..pairs.len()]);
         for (l, &slot) in slots.iter().enumerate() {
             let slot = slot as usize;
             let [a, b] = pairs[slot].map(|i| i as usize);
@@ -543,8 +553,8 @@ impl Gather<'_> {
             batch::set(&mut batch.omega_a, l, &omega[a]);
             batch::set(&mut batch.omega_b, l, &omega[b]);
             // (a select, not a branch: the spring or zero)
-            let xi = springs.xi[slot];
-            let kept = Real::from(u8::from(springs.touched[slot] == springs.previous));
+            let xi = xis[slot];
+            let kept = Real::from(u8::from(touched[slot] == springs.previous));
             batch::set(&mut batch.xi, l, &(xi * kept));
             held[l] = HeldPair {
                 a: a as u32,
