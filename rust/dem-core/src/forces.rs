@@ -37,7 +37,6 @@ struct PairStore<'a> {
     pos: &'a [Vec3],
     vel: &'a [Vec3],
     omega: &'a [Vec3],
-    radius: &'a [Real],
     mass: &'a [Real],
     inertia: &'a [Real],
 }
@@ -210,6 +209,9 @@ pub struct PairStep<'a> {
     pub tally: PairTally,
     /// Rolling friction μ_r [-] (0: none).
     pub rolling_friction: Real,
+    /// The radius [m] and mass [kg] of every particle when they are all
+    /// alike (see [`ParticleStore::uniform_sizes`]).
+    pub uniform: Option<(Real, Real)>,
     /// The forces blocks owe each other, kept from step to step.
     pub deferred: &'a mut Vec<OwedForces>,
     /// What closes each block.
@@ -266,6 +268,7 @@ fn pair_forces_with<
         dt,
         gravity,
         rolling_friction,
+        uniform,
         deferred,
         close,
         ..
@@ -324,11 +327,11 @@ fn pair_forces_with<
         pos: &p.pos,
         vel: &p.vel,
         omega: &p.omega,
-        radius: &p.radius,
         mass: &p.mass,
         inertia: &p.inertia,
     };
     let (force, torque) = (&mut p.force, &mut p.torque);
+    let (p_radius, p_mass) = (&p.radius, &p.mass);
     let block_totals: Vec<PairTotals> = blocks
         .split_mut(force)
         .into_par_iter()
@@ -354,7 +357,25 @@ fn pair_forces_with<
                 gravity,
                 rolling_friction,
             };
-            pair_block::<L, TALLY, ENERGY, ROLLING>(&pass, &mut sums, first, &mut springs);
+            match uniform {
+                Some((radius, mass)) => pair_block::<L, AllAlike, TALLY, ENERGY, ROLLING>(
+                    &pass,
+                    AllAlike { radius, mass },
+                    &mut sums,
+                    first,
+                    &mut springs,
+                ),
+                None => pair_block::<L, EachParticle<'_>, TALLY, ENERGY, ROLLING>(
+                    &pass,
+                    EachParticle {
+                        radius: &p_radius[..n],
+                        mass: &p_mass[..n],
+                    },
+                    &mut sums,
+                    first,
+                    &mut springs,
+                ),
+            }
             sums.totals
         })
         .collect();
@@ -421,11 +442,13 @@ impl<L: ?Sized> Copy for PairPass<'_, L> {}
 #[multiversion::multiversion(targets("x86_64+avx+avx2"))]
 fn pair_block<
     L: ContactLaw + ?Sized,
+    S: Sizes,
     const TALLY: bool,
     const ENERGY: bool,
     const ROLLING: bool,
 >(
     pass: &PairPass<'_, L>,
+    sizes: S,
     sums: &mut BlockSums<'_>,
     first: usize,
     springs: &mut BlockSprings<'_>,
@@ -454,20 +477,21 @@ fn pair_block<
     let pairs = &pairs[first..first + springs.xi.len()];
     // (slices of one length: one bounds check serves them all)
     let n = store.pos.len();
-    let (radius, mass, vel, omega) = (
-        &store.radius[..n],
-        &store.mass[..n],
-        &store.vel[..n],
-        &store.omega[..n],
-    );
+    let (vel, omega) = (&store.vel[..n], &store.omega[..n]);
     let mut touching = TouchingQueue::default();
     let mut batch = ContactBatch::default();
+    if let Some((radius, mass)) = sizes.alike() {
+        // the lanes filled once: the gather leaves them
+        batch.radius_a = [radius; LANES];
+        batch.radius_b = [radius; LANES];
+        batch.mass_a = [mass; LANES];
+        batch.mass_b = [mass; LANES];
+    }
     let mut held = [HeldPair::default(); LANES];
     let gather = Gather {
         pairs,
         pos: store.pos,
-        radius,
-        mass,
+        sizes,
         vel,
         omega,
     };
@@ -475,7 +499,7 @@ fn pair_block<
         let chunk = start..(start + SCREEN).min(pairs.len());
         // which listed pairs touch: a short loop without branches over every
         // pair, so that the rest of the gather is done for those alone
-        touching.screen(store, start, &pairs[chunk]);
+        touching.screen(store.pos, sizes, start, &pairs[chunk]);
         // then whole batches of them, each gathered in a loop of a fixed
         // count: no branch on whether a batch is full
         let mut taken = 0;
@@ -510,16 +534,15 @@ fn pair_block<
 }
 
 /// What the gather of touching pairs into a batch reads.
-struct Gather<'a> {
+struct Gather<'a, S> {
     pairs: &'a [[u32; 2]],
     pos: &'a [Vec3],
-    radius: &'a [Real],
-    mass: &'a [Real],
+    sizes: S,
     vel: &'a [Vec3],
     omega: &'a [Vec3],
 }
 
-impl Gather<'_> {
+impl<S: Sizes> Gather<'_, S> {
     /// The pairs at `slots` of the block's pairs, with their springs (zero
     /// for a contact that is new), into the lanes of `batch` (which lane
     /// holds which pair into `held`).
@@ -534,8 +557,7 @@ impl Gather<'_> {
         let Self {
             pairs,
             pos,
-            radius,
-            mass,
+            sizes,
             vel,
             omega,
         } = *self;
@@ -545,10 +567,12 @@ impl Gather<'_> {
             let slot = slot as usize;
             let [a, b] = pairs[slot].map(|i| i as usize);
             batch::set(&mut batch.d, l, &(pos[a] - pos[b]));
-            batch.radius_a[l] = radius[a];
-            batch.radius_b[l] = radius[b];
-            batch.mass_a[l] = mass[a];
-            batch.mass_b[l] = mass[b];
+            if !S::ALIKE {
+                batch.radius_a[l] = sizes.radius(a);
+                batch.radius_b[l] = sizes.radius(b);
+                batch.mass_a[l] = sizes.mass(a);
+                batch.mass_b[l] = sizes.mass(b);
+            }
             batch::set(&mut batch.dv, l, &(vel[a] - vel[b]));
             batch::set(&mut batch.omega_a, l, &omega[a]);
             batch::set(&mut batch.omega_b, l, &omega[b]);
@@ -563,6 +587,64 @@ impl Gather<'_> {
             };
         }
         batch.len = slots.len();
+    }
+}
+
+/// The radii and masses the pair pass reads.
+trait Sizes: Copy {
+    /// Whether every particle has the same.
+    const ALIKE: bool;
+    /// Radius of particle `i` [m].
+    fn radius(&self, i: usize) -> Real;
+    /// Mass of particle `i` [kg].
+    fn mass(&self, i: usize) -> Real;
+    /// The radius and mass of all, if alike.
+    fn alike(&self) -> Option<(Real, Real)>;
+}
+
+/// Each particle's radius and mass (slices as long as the positions).
+#[derive(Clone, Copy)]
+struct EachParticle<'a> {
+    radius: &'a [Real],
+    mass: &'a [Real],
+}
+
+impl Sizes for EachParticle<'_> {
+    const ALIKE: bool = false;
+    #[inline(always)]
+    fn radius(&self, i: usize) -> Real {
+        self.radius[i]
+    }
+    #[inline(always)]
+    fn mass(&self, i: usize) -> Real {
+        self.mass[i]
+    }
+    fn alike(&self) -> Option<(Real, Real)> {
+        None
+    }
+}
+
+/// One radius and mass for all particles (a monodisperse packing): the
+/// screen reads no radii and the gather fills no lanes with them, and the
+/// sums are the very same.
+#[derive(Clone, Copy)]
+struct AllAlike {
+    radius: Real,
+    mass: Real,
+}
+
+impl Sizes for AllAlike {
+    const ALIKE: bool = true;
+    #[inline(always)]
+    fn radius(&self, _: usize) -> Real {
+        self.radius
+    }
+    #[inline(always)]
+    fn mass(&self, _: usize) -> Real {
+        self.mass
+    }
+    fn alike(&self) -> Option<(Real, Real)> {
+        Some((self.radius, self.mass))
     }
 }
 
@@ -594,13 +676,11 @@ impl TouchingQueue {
     /// Queue the places of the touching pairs among `pairs` (at most
     /// [`SCREEN`], the first at place `start`).
     #[inline(always)]
-    fn screen(&mut self, store: &PairStore<'_>, start: usize, pairs: &[[u32; 2]]) {
-        // (slices of one length: one bounds check serves both)
-        let (pos, radius) = (store.pos, &store.radius[..store.pos.len()]);
+    fn screen<S: Sizes>(&mut self, pos: &[Vec3], sizes: S, start: usize, pairs: &[[u32; 2]]) {
         let mut len = self.len;
         for (k, pair) in pairs.iter().enumerate() {
             let (a, b) = (pair[0] as usize, pair[1] as usize);
-            let reach = radius[a] + radius[b];
+            let reach = sizes.radius(a) + sizes.radius(b);
             let dist2 = (pos[a] - pos[b]).norm_squared();
             let touching = dist2 < reach * reach && dist2 != 0.0;
             // written in any case, kept by counting it (the few that touch
@@ -1074,6 +1154,7 @@ mod tests {
                 gravity: Vec3::zeros(),
                 tally: PairTally::Contacts,
                 rolling_friction: 0.0,
+                uniform: p.uniform_sizes(),
                 deferred: &mut deferred,
                 close: &|_: &mut ParticleRun<'_>| 0.0,
             };
@@ -1096,5 +1177,64 @@ mod tests {
         assert!(p.force[0].x < 0.0);
         assert_eq!(p.force[0].y, 0.0, "{:?}", p.force[0]);
         assert_eq!(list.builds, 1);
+    }
+
+    /// The pass for particles all alike (no radius or mass read from the
+    /// arrays) gives the very forces and torques of the general pass, on a
+    /// random packing with many contacts.
+    #[test]
+    fn alike_particles_give_the_same_bits() {
+        let src = DictSource::unnamed("test");
+        let law = LinearSpringDashpot::from_coeffs(
+            &LinearSpringDashpotCoeffs {
+                stiffness: 1e3,
+                restitution: 0.5,
+                friction: 0.3,
+                tangential_stiffness: None,
+                tangential_damping: 0.5,
+            },
+            "c",
+            &src,
+        )
+        .expect("valid coefficients");
+        let mut rng = crate::math::SplitMix64::new(11);
+        let mut u = |s: Real| s * (2.0 * rng.next_unit() - 1.0);
+        let r = 1e-3;
+        let mut p = ParticleStore::default();
+        for id in 0..3000 {
+            let x = Vec3::new(u(0.02), u(0.02), u(0.02));
+            let v = Vec3::new(u(0.1), u(0.1), u(0.1));
+            p.push(id, x, r, v, Vec3::new(u(10.0), u(10.0), u(10.0)), 2500.0);
+        }
+        let alike = p.uniform_sizes();
+        assert_eq!(alike, Some((r, p.mass[0])));
+        let mut results = Vec::new();
+        for uniform in [alike, None] {
+            let mut p = p.clone();
+            let mut list = PairList::new(0.1 * r);
+            list.rebuild(&mut CellGrid::default(), &p.pos, &p.radius, &p.id);
+            let mut deferred = Vec::new();
+            let mut contacts = 0;
+            for _ in 0..3 {
+                let step = PairStep {
+                    dt: 1e-5,
+                    gravity: Vec3::new(0.0, 0.0, -9.81),
+                    tally: PairTally::Contacts,
+                    rolling_friction: 0.0,
+                    uniform,
+                    deferred: &mut deferred,
+                    close: &|_: &mut ParticleRun<'_>| 0.0,
+                };
+                contacts = pair_forces(&mut list, &mut p, &law, step).0.contacts;
+            }
+            assert!(contacts > 500, "{contacts} contacts");
+            let bits = |v: &[Vec3]| -> Vec<u64> {
+                v.iter()
+                    .flat_map(|x| x.iter().map(|c| c.to_bits()))
+                    .collect()
+            };
+            results.push((bits(&p.force), bits(&p.torque), bits(&list.history)));
+        }
+        assert!(results[0] == results[1]);
     }
 }

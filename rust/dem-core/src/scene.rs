@@ -210,6 +210,9 @@ pub struct Scene {
     pairs: PairList,
     /// Pair forces owed across blocks, per block (scratch of the pair pass).
     pair_deferred: Vec<OwedForces>,
+    /// The radius and mass of every particle when all are alike, found at
+    /// each pair-list build (the pair pass then reads them from no array).
+    uniform_sizes: Option<(Real, Real)>,
     /// Centre of each particle when its wall faces were last listed, and the
     /// pair-list build then (empty when none are).
     wall_listed_from: Vec<(Vec3, u32)>,
@@ -426,6 +429,7 @@ impl Scene {
             grid: CellGrid::default(),
             pairs: PairList::default(),
             pair_deferred: Vec::new(),
+            uniform_sizes: None,
             wall_listed_from: Vec::new(),
             wall_out: WallOutput::default(),
             wall_candidates: WallCandidates::new(),
@@ -852,6 +856,7 @@ impl Scene {
                     (true, true) => PairTally::ContactsAndEnergy,
                 },
                 rolling_friction: self.rolling_friction[0],
+                uniform: self.uniform_sizes,
                 deferred: &mut self.pair_deferred,
                 close: &close,
             },
@@ -911,6 +916,8 @@ impl Scene {
             }
         }
         self.pairs.rebuild(&mut self.grid, &p.pos, &p.radius, &p.id);
+        // (particles come and go only with a build)
+        self.uniform_sizes = p.uniform_sizes();
         self.list_wall_faces();
     }
 

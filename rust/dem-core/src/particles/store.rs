@@ -111,6 +111,16 @@ impl ParticleStore {
         runs
     }
 
+    /// The radius [m] and mass [kg] of every particle, when all are alike
+    /// to the last bit (a monodisperse packing of one material); `None`
+    /// otherwise, or without particles.
+    pub fn uniform_sizes(&self) -> Option<(Real, Real)> {
+        let (&r, &m) = (self.radius.first()?, self.mass.first()?);
+        let alike = self.radius.iter().all(|x| x.to_bits() == r.to_bits())
+            && self.mass.iter().all(|x| x.to_bits() == m.to_bits());
+        alike.then_some((r, m))
+    }
+
     /// Number of particles.
     pub fn len(&self) -> usize {
         self.id.len()

@@ -56,6 +56,20 @@ pub fn total_energy(s: &Scene) -> Real {
 
 /// Lattice of `n` spheres of diameter `d` in the box with random velocities up to `speed`.
 pub fn add_gas(s: &mut Scene, n: usize, d: Real, l: Real, speed: Real, seed: u64) {
+    add_sized_gas(s, n, d, 0.0, l, speed, seed);
+}
+
+/// [`add_gas`] with diameters drawn between `d` (1 - `spread`) and `d` (a
+/// polydisperse packing when `spread` > 0).
+pub fn add_sized_gas(
+    s: &mut Scene,
+    n: usize,
+    d: Real,
+    spread: Real,
+    l: Real,
+    speed: Real,
+    seed: u64,
+) {
     let mut rng = dem_core::math::SplitMix64::new(seed);
     let per_row = ((l - 1.5 * d) / (1.5 * d)).floor() as usize + 1;
     for i in 0..n {
@@ -74,7 +88,11 @@ pub fn add_gas(s: &mut Scene, n: usize, d: Real, l: Real, speed: Real, seed: u64
         s.add_particle(
             i as i64,
             pos,
-            d,
+            if spread > 0.0 {
+                d * (1.0 - spread * rng.next_unit())
+            } else {
+                d
+            },
             vel,
             Vec3::zeros(),
             dem_core::particles::Origin::Box {
