@@ -434,7 +434,8 @@ impl<L: ?Sized> Clone for PairPass<'_, L> {
 impl<L: ?Sized> Copy for PairPass<'_, L> {}
 
 /// Gravity and the pair forces onto one block's particles (`sums`), the
-/// pairs of the block starting at `first` in the list, with `springs`.
+/// pairs of the block starting at `first` in the list, with `springs`, the
+/// radii and masses read through `sizes`.
 ///
 /// Compiled a second time for processors with AVX2, chosen at run time: the
 /// lanes of the batches then go four to an instruction instead of two. The

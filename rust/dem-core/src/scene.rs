@@ -802,13 +802,10 @@ impl Scene {
         kick: Option<(&mut integrate::HalfKicks, AfterForces)>,
     ) -> Real {
         let check = Instant::now();
-        let builds = self.pairs.builds;
-        if self.pairs.needs_rebuild(self.particles.len(), moved) {
-            self.rebuild_pairs();
-        }
+        let reordered =
+            self.pairs.needs_rebuild(self.particles.len(), moved) && self.rebuild_pairs();
         let kick = kick.map(|(kicks, then)| {
-            if self.pairs.builds != builds {
-                // a build may have put the particles in another order
+            if reordered {
                 kicks.set(&self.particles, h);
             }
             (&*kicks, then)
@@ -896,7 +893,8 @@ impl Scene {
     /// particles in cell order so that neighbours sit close in memory
     /// (history then follows the ids; otherwise it is merged by index). Then
     /// renew the wall faces listed near the particles that need it.
-    fn rebuild_pairs(&mut self) {
+    /// Returns whether the particles were put in another order.
+    fn rebuild_pairs(&mut self) -> bool {
         let p = &mut self.particles;
         // particles added or removed: indices mean other particles now
         let renumbered = self.pairs.is_detached();
@@ -919,6 +917,7 @@ impl Scene {
         // (particles come and go only with a build)
         self.uniform_sizes = p.uniform_sizes();
         self.list_wall_faces();
+        reorder
     }
 
     /// List the wall faces near each particle that needs it; the others keep
