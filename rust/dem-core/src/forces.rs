@@ -115,18 +115,21 @@ impl BlockSums<'_> {
     /// Compute the forces of the pairs in `batch` and add them onto both
     /// particles of each, in the batch's order (the list's order), then empty
     /// the batch; the springs go back to `springs`.
-    #[allow(clippy::too_many_arguments)]
     #[inline(always)]
     fn add<L: ContactLaw + ?Sized, const TALLY: bool, const ENERGY: bool, const ROLLING: bool>(
         &mut self,
         batch: &mut ContactBatch,
         held: &[HeldPair; LANES],
         springs: &mut BlockSprings<'_>,
-        store: &PairStore<'_>,
-        law: &L,
-        dt: Real,
-        rolling_friction: Real,
+        pass: &PairPass<'_, L>,
     ) {
+        let PairPass {
+            store,
+            law,
+            dt,
+            rolling_friction,
+            ..
+        } = *pass;
         if batch.len == 0 {
             return;
         }
@@ -457,10 +460,8 @@ fn pair_block<
     let PairPass {
         pairs,
         store,
-        law,
-        dt,
         gravity,
-        rolling_friction,
+        ..
     } = *pass;
     let lo = sums.lo;
     for (k, (fi, ti)) in sums
@@ -507,15 +508,7 @@ fn pair_block<
         while touching.len - taken >= LANES {
             let slots: [u32; LANES] = std::array::from_fn(|l| touching.slot[taken + l]);
             gather.pairs_into(&slots, &mut batch, &mut held, springs);
-            sums.add::<L, TALLY, ENERGY, ROLLING>(
-                &mut batch,
-                &held,
-                springs,
-                store,
-                law,
-                dt,
-                rolling_friction,
-            );
+            sums.add::<L, TALLY, ENERGY, ROLLING>(&mut batch, &held, springs, pass);
             taken += LANES;
         }
         touching.slot.copy_within(taken..touching.len, 0);
@@ -523,15 +516,7 @@ fn pair_block<
     }
     let rest = touching.len;
     gather.pairs_into(&touching.slot[..rest], &mut batch, &mut held, springs);
-    sums.add::<L, TALLY, ENERGY, ROLLING>(
-        &mut batch,
-        &held,
-        springs,
-        store,
-        law,
-        dt,
-        rolling_friction,
-    );
+    sums.add::<L, TALLY, ENERGY, ROLLING>(&mut batch, &held, springs, pass);
 }
 
 /// What the gather of touching pairs into a batch reads.
@@ -1114,25 +1099,26 @@ mod tests {
     };
     use crate::neighbour::CellGrid;
 
+    /// A frictional linear law of stiffness 1e3 N/m and restitution 0.5.
+    fn frictional_law(friction: Real) -> LinearSpringDashpot {
+        let coefficients = LinearSpringDashpotCoeffs {
+            stiffness: 1e3,
+            restitution: 0.5,
+            friction,
+            tangential_stiffness: None,
+            tangential_damping: 0.5,
+        };
+        LinearSpringDashpot::from_coeffs(&coefficients, "c", &DictSource::unnamed("test"))
+            .expect("valid coefficients")
+    }
+
     /// A contact that ends leaves no spring behind: two spheres touch while
     /// sliding (the spring stretches), part while still listed, and touch
     /// again without sliding: the new contact has no tangential force, and
     /// while apart no spring is kept for a restart.
     #[test]
     fn spring_ends_with_its_contact() {
-        let src = DictSource::unnamed("test");
-        let law = LinearSpringDashpot::from_coeffs(
-            &LinearSpringDashpotCoeffs {
-                stiffness: 1e3,
-                restitution: 0.5,
-                friction: 0.5,
-                tangential_stiffness: None,
-                tangential_damping: 0.5,
-            },
-            "c",
-            &src,
-        )
-        .expect("valid coefficients");
+        let law = frictional_law(0.5);
         let r = 1e-3;
         let mut p = ParticleStore::default();
         p.push(1, Vec3::zeros(), r, Vec3::zeros(), Vec3::zeros(), 2500.0);
@@ -1185,19 +1171,7 @@ mod tests {
     /// random packing with many contacts.
     #[test]
     fn alike_particles_give_the_same_bits() {
-        let src = DictSource::unnamed("test");
-        let law = LinearSpringDashpot::from_coeffs(
-            &LinearSpringDashpotCoeffs {
-                stiffness: 1e3,
-                restitution: 0.5,
-                friction: 0.3,
-                tangential_stiffness: None,
-                tangential_damping: 0.5,
-            },
-            "c",
-            &src,
-        )
-        .expect("valid coefficients");
+        let law = frictional_law(0.3);
         let mut rng = crate::math::SplitMix64::new(11);
         let mut u = |s: Real| s * (2.0 * rng.next_unit() - 1.0);
         let r = 1e-3;
