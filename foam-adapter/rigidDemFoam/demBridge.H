@@ -197,8 +197,8 @@ public:
             //- Total momentum of the particles [kg m/s]
             vector momentum() const;
 
-            //- Run time of the DEM passes [s]: neighbour lists, pairs,
-            //  walls, integration
+            //- Run time of the DEM passes [s]: neighbour lists, pairs
+            //  (with the kicks), walls, the step totals
             List<scalar> passTimes() const;
 
             //- DEM steps taken so far, and neighbour-list builds among them

@@ -20,8 +20,8 @@
         << " DEM neighbour lists " << 100*dem[0]/t << " %"
         << " (" << counts.second() << " builds in " << counts.first()
         << " steps),"
-        << " DEM pairs " << 100*dem[1]/t << " %,"
+        << " DEM pairs with the kicks " << 100*dem[1]/t << " %,"
         << " DEM walls " << 100*dem[2]/t << " %,"
-        << " DEM integration " << 100*dem[3]/t << " %,"
+        << " DEM step totals " << 100*dem[3]/t << " %,"
         << " other " << 100*max(total - known, 0)/t << " %" << endl;
 }

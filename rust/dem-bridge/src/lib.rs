@@ -133,7 +133,8 @@ mod ffi {
         fn gas_momentum_n_s(self: &Engine) -> Vec<f64>;
         /// Total momentum of the particles [kg m/s] (3).
         fn momentum_kg_m_per_s(self: &Engine) -> Vec<f64>;
-        /// Run time of the DEM passes so far [s]: neighbour lists, pairs, walls, integration.
+        /// Run time of the DEM passes so far [s]: neighbour lists, pairs (with
+        /// the kicks), walls, the step totals.
         fn pass_times_s(self: &Engine) -> Vec<f64>;
         /// DEM steps taken so far, and neighbour-list builds among them.
         fn step_counts(self: &Engine) -> Vec<u64>;
