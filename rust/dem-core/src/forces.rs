@@ -1082,12 +1082,34 @@ pub fn wall_forces<L: ContactLaw + ?Sized>(
             }
             forces.add(&mut batch, sums, found);
         });
-    // the springs of this step's contacts replace the old
+    // the springs of this step's contacts replace the old, each task's
+    // contacts into their own stretch of the list
     let springs = &mut p.wall_springs;
-    springs.clear();
-    for c in out.contacts() {
-        springs.push(c.particle, c.normal, c.xi);
+    let n = out.n_contacts();
+    springs.particle.resize(n, 0);
+    springs.normal.resize(n, Vec3::zeros());
+    springs.xi.resize(n, Vec3::zeros());
+    let (mut particle, mut normal, mut xi) = (
+        &mut springs.particle[..],
+        &mut springs.normal[..],
+        &mut springs.xi[..],
+    );
+    let mut stretches = Vec::with_capacity(out.parts.len());
+    for part in &out.parts {
+        let k = part.contacts.len();
+        let (p_here, p_rest) = std::mem::take(&mut particle).split_at_mut(k);
+        let (n_here, n_rest) = std::mem::take(&mut normal).split_at_mut(k);
+        let (x_here, x_rest) = std::mem::take(&mut xi).split_at_mut(k);
+        stretches.push((&part.contacts, p_here, n_here, x_here));
+        (particle, normal, xi) = (p_rest, n_rest, x_rest);
     }
+    stretches
+        .into_par_iter()
+        .for_each(|(contacts, particle, normal, xi)| {
+            for (k, c) in contacts.iter().enumerate() {
+                (particle[k], normal[k], xi[k]) = (c.particle, c.normal, c.xi);
+            }
+        });
 }
 
 #[cfg(test)]
