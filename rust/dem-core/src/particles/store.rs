@@ -79,15 +79,15 @@ impl ParticleStore {
             (&mut self.pos[..], &mut self.vel[..], &mut self.omega[..]);
         let (mut force, mut torque) = (&mut self.force[..], &mut self.torque[..]);
         let (mut radius, mut gas) = (&self.radius[..], &mut self.gas[..]);
+        // each array's run taken off its front
+        fn front<'s, T>(rest: &mut &'s mut [T], len: usize) -> &'s mut [T] {
+            let (run, tail) = std::mem::take(rest).split_at_mut(len);
+            *rest = tail;
+            run
+        }
         let mut runs = Vec::new();
         let mut lo = 0;
         for len in lengths {
-            // each array's run taken off its front
-            fn front<'s, T>(rest: &mut &'s mut [T], len: usize) -> &'s mut [T] {
-                let (run, tail) = std::mem::take(rest).split_at_mut(len);
-                *rest = tail;
-                run
-            }
             let (run_radius, tail) = radius.split_at(len);
             radius = tail;
             runs.push(ParticleRun {
