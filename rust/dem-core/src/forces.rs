@@ -285,7 +285,6 @@ fn pair_forces_with<
         history,
         touched,
         pass,
-        previous,
     } = list.begin_pass();
     // before the first build there are no runs (and no pairs)
     let listed = run_start.len() == n + 1 && list_blocks.covers(n);
@@ -314,15 +313,7 @@ fn pair_forces_with<
         let (first, end) = (run_of(range.start), run_of(range.end));
         let (xi, xi_tail) = std::mem::take(&mut xis).split_at_mut(end - first);
         let (touched, touched_tail) = std::mem::take(&mut marks).split_at_mut(end - first);
-        runs.push((
-            first,
-            BlockSprings {
-                xi,
-                touched,
-                pass,
-                previous,
-            },
-        ));
+        runs.push((first, BlockSprings { xi, touched, pass }));
         (xis, marks) = (xi_tail, touched_tail);
     }
     // what the pass reads, beside the forces and torques it writes
@@ -463,14 +454,14 @@ fn pair_block<
         gravity,
         ..
     } = *pass;
-    let lo = sums.lo;
-    for (k, (fi, ti)) in sums
+    let block_mass = &store.mass[sums.lo..sums.lo + sums.force.len()];
+    for ((fi, ti), m) in sums
         .force
         .iter_mut()
         .zip(sums.torque.iter_mut())
-        .enumerate()
+        .zip(block_mass)
     {
-        *fi = gravity * store.mass[lo + k];
+        *fi = gravity * *m;
         *ti = Vec3::zeros();
     }
     if springs.xi.is_empty() {
@@ -549,6 +540,7 @@ impl<S: Sizes> Gather<'_, S> {
         } = *self;
         // (slices of one length: one bounds check serves them all)
         let (xis, touched) = (&springs.xi[..pairs.len()], &springs.touched[..pairs.len()]);
+        let previous = springs.pass.wrapping_sub(1);
         for (l, &slot) in slots.iter().enumerate() {
             let slot = slot as usize;
             let [a, b] = pairs[slot].map(|i| i as usize);
@@ -564,7 +556,7 @@ impl<S: Sizes> Gather<'_, S> {
             batch::set(&mut batch.omega_b, l, &omega[b]);
             // (a select, not a branch: the spring or zero)
             let xi = xis[slot];
-            let kept = Real::from(u8::from(touched[slot] == springs.previous));
+            let kept = Real::from(u8::from(touched[slot] == previous));
             batch::set(&mut batch.xi, l, &(xi * kept));
             held[l] = HeldPair {
                 a: a as u32,
@@ -685,10 +677,8 @@ struct BlockSprings<'a> {
     xi: &'a mut [Vec3],
     /// The last pass in which each pair touched.
     touched: &'a mut [u32],
-    /// This pass.
+    /// This pass: a pair that touched in the pass before carries its spring.
     pass: u32,
-    /// The pass before: a pair that touched in it carries its spring.
-    previous: u32,
 }
 
 /// One wall contact of the last step, for the per-patch loads and the

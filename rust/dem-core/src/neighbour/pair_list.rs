@@ -251,7 +251,6 @@ impl PairList {
     /// Start a pair pass: what it reads of the list, with the springs and
     /// touch marks it updates.
     pub fn begin_pass(&mut self) -> ListParts<'_> {
-        let previous = self.passes;
         self.passes = self.passes.wrapping_add(1);
         ListParts {
             pairs: &self.pairs,
@@ -262,7 +261,6 @@ impl PairList {
             history: &mut self.history,
             touched: &mut self.touched,
             pass: self.passes,
-            previous,
         }
     }
 }
@@ -281,12 +279,10 @@ pub struct ListParts<'a> {
     /// The tangential spring of each pair [m].
     pub history: &'a mut [Vec3],
     /// The last pass in which each pair touched: a spring is the contact's
-    /// if it touched in the `previous` pass.
+    /// if it touched in the pass before this one.
     pub touched: &'a mut [u32],
     /// The number of this pass, to mark the pairs touching in it.
     pub pass: u32,
-    /// The number of the pass before.
-    pub previous: u32,
 }
 
 #[cfg(test)]
