@@ -383,7 +383,7 @@ fn pair_forces_with<
         .runs_mut(lengths, reference)
         .into_par_iter()
         .enumerate()
-        .map(|(blk, mut run)| {
+        .map(|(blk, run)| {
             let lo = run.lo;
             for owed in deferred {
                 for d in &owed.to_block[blk] {
@@ -391,12 +391,7 @@ fn pair_forces_with<
                     run.torque[d.particle as usize - lo] += d.arm;
                 }
             }
-            for (t, r) in as_flat_mut(run.torque).chunks_exact_mut(3).zip(run.radius) {
-                for c in t {
-                    *c = -*c * *r;
-                }
-            }
-            close(&mut run)
+            close_in_pieces(run, close)
         })
         .reduce(|| 0.0, Real::max);
     let mut totals = PairTotals::default();
@@ -407,6 +402,34 @@ fn pair_forces_with<
         totals.energy += b.energy;
     }
     (totals, moved)
+}
+
+/// Most particles closed in one task. The blocks are cut for equal pair
+/// work, not equal numbers of particles (at the free surface of a bed a
+/// block may hold twice the particles of another), and the closing's work
+/// goes with the particles: each block's is shared out in pieces.
+const CLOSE_PIECE: usize = 1024;
+
+/// The run's sums of n̂ × f over its contacts turned into their
+/// torques, then the run closed by `close`, in parallel halves down to
+/// [`CLOSE_PIECE`] particles; returns the largest of what `close` returned.
+/// Each particle's closing is its own: the same bits for any pieces.
+fn close_in_pieces(mut run: ParticleRun<'_>, close: CloseRun<'_>) -> Real {
+    if run.len() > CLOSE_PIECE {
+        let half = run.len() / 2;
+        let (head, tail) = run.split_at(half);
+        let (a, b) = rayon::join(
+            || close_in_pieces(head, close),
+            || close_in_pieces(tail, close),
+        );
+        return a.max(b);
+    }
+    for (t, r) in as_flat_mut(run.torque).chunks_exact_mut(3).zip(run.radius) {
+        for c in t {
+            *c = -*c * *r;
+        }
+    }
+    close(&mut run)
 }
 
 /// What every block of the pair pass reads.
@@ -964,7 +987,7 @@ pub fn wall_forces<L: ContactLaw + ?Sized>(
     rolling_friction: Real,
     out: &mut WallOutput,
 ) {
-    out.sums.clear();
+    // (each task clears its own sums)
     out.sums.resize(candidates.active.len(), WallSum::default());
     out.parts.resize_with(
         candidates.active.len().div_ceil(WALL_TASK),
@@ -1007,6 +1030,7 @@ pub fn wall_forces<L: ContactLaw + ?Sized>(
                 motions,
             };
             for (a, &i) in active.iter().enumerate() {
+                sums[a] = WallSum::default();
                 let k = chunk * WALL_TASK + a;
                 while s < springs.len() && springs.particle[s] < i {
                     s += 1;

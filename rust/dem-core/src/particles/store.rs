@@ -33,6 +33,57 @@ pub struct ParticleRun<'a> {
     pub reference: Option<&'a [Vec3]>,
 }
 
+impl<'a> ParticleRun<'a> {
+    /// Number of particles in the run.
+    pub fn len(&self) -> usize {
+        self.pos.len()
+    }
+
+    /// Whether it has none.
+    pub fn is_empty(&self) -> bool {
+        self.pos.is_empty()
+    }
+
+    /// The run's first `mid` particles and the rest, as two runs.
+    pub fn split_at(self, mid: usize) -> (Self, Self) {
+        let (pos, pos_tail) = self.pos.split_at_mut(mid);
+        let (vel, vel_tail) = self.vel.split_at_mut(mid);
+        let (omega, omega_tail) = self.omega.split_at_mut(mid);
+        let (force, force_tail) = self.force.split_at_mut(mid);
+        let (torque, torque_tail) = self.torque.split_at_mut(mid);
+        let (radius, radius_tail) = self.radius.split_at(mid);
+        // (no gas: empty in both)
+        let (gas, gas_tail) = self.gas.split_at_mut(mid.min(self.gas.len()));
+        let (reference, reference_tail) = match self.reference.map(|r| r.split_at(mid)) {
+            Some((head, tail)) => (Some(head), Some(tail)),
+            None => (None, None),
+        };
+        let head = Self {
+            lo: self.lo,
+            pos,
+            vel,
+            omega,
+            force,
+            torque,
+            radius,
+            gas,
+            reference,
+        };
+        let tail = Self {
+            lo: self.lo + mid,
+            pos: pos_tail,
+            vel: vel_tail,
+            omega: omega_tail,
+            force: force_tail,
+            torque: torque_tail,
+            radius: radius_tail,
+            gas: gas_tail,
+            reference: reference_tail,
+        };
+        (head, tail)
+    }
+}
+
 /// State of all particles on this engine.
 #[derive(Clone, Debug, Default)]
 pub struct ParticleStore {
