@@ -756,6 +756,34 @@ struct WallPart {
     contacts: Vec<WallContactOutput>,
     /// The detected contacts of its particle at hand.
     detected: Vec<WallContact>,
+    /// What its contacts load each patch with, 6 a patch: the force on the
+    /// wall [N] and its moment about the origin [N m].
+    loads: Vec<Real>,
+    /// The elastic energy in its contacts [J] (zero unless asked for).
+    energy: Real,
+    /// The largest overlap over the diameter among its contacts [-].
+    overlap_max: Real,
+}
+
+impl WallPart {
+    /// The loads, energy and largest overlap of the part's contacts, for
+    /// `patches` patches, summed in contact order.
+    fn tally(&mut self, patches: usize) {
+        self.loads.clear();
+        self.loads.resize(6 * patches, 0.0);
+        (self.energy, self.overlap_max) = (0.0, 0.0);
+        for c in &self.contacts {
+            let load = &mut self.loads[6 * c.patch as usize..6 * c.patch as usize + 6];
+            let f_wall = -c.force;
+            let moment = c.point.cross(&f_wall);
+            for a in 0..3 {
+                load[a] += f_wall[a];
+                load[3 + a] += moment[a];
+            }
+            self.energy += c.energy;
+            self.overlap_max = self.overlap_max.max(c.overlap_fraction);
+        }
+    }
 }
 
 impl WallOutput {
@@ -767,6 +795,31 @@ impl WallOutput {
     /// How many contacts there are.
     pub fn n_contacts(&self) -> usize {
         self.parts.iter().map(|part| part.contacts.len()).sum()
+    }
+
+    /// What the contacts load each patch with, 6 a patch (the force on the
+    /// wall [N] and its moment about the origin [N m]), into `loads`; each
+    /// task's sums added in task order.
+    pub fn patch_loads_into(&self, loads: &mut [Real]) {
+        loads.iter_mut().for_each(|x| *x = 0.0);
+        for part in &self.parts {
+            for (sum, x) in loads.iter_mut().zip(&part.loads) {
+                *sum += x;
+            }
+        }
+    }
+
+    /// The elastic energy in the contacts [J] (zero unless asked for).
+    pub fn energy(&self) -> Real {
+        self.parts.iter().map(|part| part.energy).sum()
+    }
+
+    /// The largest overlap over the diameter among the contacts [-].
+    pub fn overlap_max(&self) -> Real {
+        self.parts
+            .iter()
+            .map(|part| part.overlap_max)
+            .fold(0.0, Real::max)
     }
 
     /// Add the wall forces and torques summed for the particles of `run`
@@ -1004,11 +1057,12 @@ pub fn wall_forces<L: ContactLaw + ?Sized>(
         .zip(out.parts.par_iter_mut())
         .enumerate()
         .for_each(|(chunk, ((active, sums), part))| {
+            part.contacts.clear();
             let WallPart {
                 contacts: found,
                 detected: contacts,
-            } = part;
-            found.clear();
+                ..
+            } = &mut *part;
             let (pos, vel, omega, radius, mass, inertia) = (
                 &store.pos,
                 &store.vel,
@@ -1095,6 +1149,7 @@ pub fn wall_forces<L: ContactLaw + ?Sized>(
                 }
             }
             forces.add(&mut batch, sums, found);
+            part.tally(motions.len());
         });
     // the springs of this step's contacts replace the old, each task's
     // contacts into their own stretch of the list

@@ -871,18 +871,9 @@ impl Scene {
         if totals.contacts > 0 {
             stats.mean_pair_overlap_fraction = totals.overlap_sum / totals.contacts as Real;
         }
-        self.patch_now.iter_mut().for_each(|x| *x = 0.0);
-        for c in self.wall_out.contacts() {
-            let load = &mut self.patch_now[6 * c.patch as usize..6 * c.patch as usize + 6];
-            let f_wall = -c.force;
-            let moment = c.point.cross(&f_wall);
-            for a in 0..3 {
-                load[a] += f_wall[a];
-                load[3 + a] += moment[a];
-            }
-            stats.elastic_energy += c.energy;
-            stats.max_overlap_fraction = stats.max_overlap_fraction.max(c.overlap_fraction);
-        }
+        self.wall_out.patch_loads_into(&mut self.patch_now);
+        stats.elastic_energy += self.wall_out.energy();
+        stats.max_overlap_fraction = stats.max_overlap_fraction.max(self.wall_out.overlap_max());
         stats.wall_contacts = self.wall_out.n_contacts();
         self.stats = stats;
         self.times.integrate += pair_done.elapsed();

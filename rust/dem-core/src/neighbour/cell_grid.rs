@@ -8,6 +8,9 @@
 use crate::math::{Real, Vec3};
 use rayon::prelude::*;
 
+/// Fewest particles a task of the grid's cell finding takes.
+const CELL_CHUNK: usize = 2048;
+
 /// Cells and the particles in them.
 #[derive(Clone, Debug, Default)]
 pub struct CellGrid {
@@ -70,8 +73,10 @@ impl CellGrid {
         }
         let n_cells = self.dims[0] * self.dims[1] * self.dims[2];
         let mut cell_of = std::mem::take(&mut self.cell_of);
-        cell_of.clear();
-        cell_of.extend(pos.iter().map(|p| self.cell_index(self.coords(p))));
+        pos.par_iter()
+            .with_min_len(CELL_CHUNK)
+            .map(|p| self.cell_index(self.coords(p)))
+            .collect_into_vec(&mut cell_of);
         self.cell_of = cell_of;
         self.cell_start.clear();
         self.cell_start.resize(n_cells + 1, 0);

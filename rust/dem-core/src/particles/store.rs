@@ -7,7 +7,11 @@
 use super::WallSprings;
 use crate::coupling::GasState;
 use crate::math::{Real, Vec3};
+use rayon::prelude::*;
 use std::f64::consts::PI;
+
+/// Fewest particles a task of the reordering gathers.
+const PERMUTE_CHUNK: usize = 2048;
 
 /// The motion and forces of a run of consecutive particles, for the work
 /// that closes a step run by run (see [`crate::forces::pair_forces`]).
@@ -297,8 +301,14 @@ fn retain<T: Copy>(v: &mut Vec<T>, keep: &[bool]) {
     v.retain(|_| *k.next().unwrap_or(&false));
 }
 
-fn permute<T: Copy>(v: &mut Vec<T>, order: &[usize]) {
-    let reordered: Vec<T> = order.iter().map(|&i| v[i]).collect();
+/// `v` in the order `order` (an index of `v` for each place), gathered in
+/// parallel chunks.
+fn permute<T: Copy + Send + Sync>(v: &mut Vec<T>, order: &[usize]) {
+    let reordered: Vec<T> = order
+        .par_iter()
+        .with_min_len(PERMUTE_CHUNK)
+        .map(|&i| v[i])
+        .collect();
     *v = reordered;
 }
 
