@@ -17,7 +17,10 @@ share of the step that wall contact takes: ours from its own pass timers (the
 wall pass and the listing of the faces near each particle at the neighbour
 builds), for the box of 5 faces and of 19,845; LIGGGHTS's "Other" share, where
 its wall fixes run together with its integration and gravity, for flat and STL
-walls.
+walls. Last, the thread scaling: one thread and the most threads asked for
+take turns on short dense runs (500 steps, --scaling-rounds rounds, default
+10), so that each pair of runs is seconds apart; it prints the ratio of the
+best runs and the median and quartiles of each round's ratio.
 """
 import argparse
 import hashlib
@@ -35,6 +38,8 @@ ap.add_argument("--work", required=True)
 ap.add_argument("--repeats", type=int, help="rounds (default 3; 1 with --quick)")
 ap.add_argument("--quick", action="store_true", help="skip LIGGGHTS; one round unless --repeats")
 ap.add_argument("--threads", default="1,2")
+ap.add_argument("--scaling-rounds", type=int, default=10,
+                help="rounds of the thread-scaling runs (one thread, then the most, on 500 dense steps)")
 args = ap.parse_args()
 repeats = args.repeats or (1 if args.quick else 3)
 
@@ -179,3 +184,16 @@ for name, _, _, st, _, _ in table:
     if st.get("wall_share") is not None and ("face box" in name or name.startswith("LIGGGHTS") or name == "ours, 1 thread"):
         label = name + (" (Other)" if name.startswith("LIGGGHTS") else ", 5-face box" if name == "ours, 1 thread" else "")
         print("%-32s %10.1f %10.1f" % (label, st["wall_share"], st["dense_wall_share"]))
+
+# thread scaling: runs seconds apart, one thread then the most, round after round
+threads = [int(t) for t in args.threads.split(",")]
+if 1 in threads and max(threads) > 1 and args.scaling_rounds > 0:
+    steps, most = NDENSE // 4, max(threads)
+    turns = [(ours("dense.N10k.data", steps, 1)[0], ours("dense.N10k.data", steps, most)[0])
+             for _ in range(args.scaling_rounds)]
+    ratios = sorted(one / many for one, many in turns)
+    quartiles = statistics.quantiles(ratios, n=4) if len(ratios) > 1 else ratios * 3
+    print("\nthread scaling, dense %d steps, %d rounds: %d threads vs 1 thread" % (steps, len(turns), most))
+    print("  best runs %.2fx (%.3e vs %.3e particle-steps/s); each round's ratio: median %.2fx, quartiles %.2fx-%.2fx" % (
+        min(t for t, _ in turns) / min(t for _, t in turns), N * steps / min(t for _, t in turns),
+        N * steps / min(t for t, _ in turns), statistics.median(ratios), quartiles[0], quartiles[-1]))
