@@ -120,7 +120,7 @@ impl PairList {
             .zip(self.springs())
             .map(|(&[a, b], xi)| ([new_index[a as usize], new_index[b as usize]], xi))
             .collect();
-        renumbered.sort_unstable_by_key(|(p, _)| pair_key(p));
+        renumbered.par_sort_unstable_by_key(|(p, _)| pair_key(p));
         self.pairs = renumbered.iter().map(|(p, _)| *p).collect();
         self.history = renumbered.iter().map(|(_, xi)| *xi).collect();
         self.touched = vec![self.passes; self.pairs.len()];
@@ -170,7 +170,7 @@ impl PairList {
             .filter(|(_, xi)| *xi != Vec3::zeros())
             .map(|(&[a, b], xi)| ((ids[a as usize], ids[b as usize]), xi))
             .collect();
-        keyed.sort_unstable_by_key(|x| x.0);
+        keyed.par_sort_unstable_by_key(|x| x.0);
         keyed
     }
 
