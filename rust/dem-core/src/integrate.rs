@@ -20,25 +20,40 @@ pub(crate) const CHUNK: usize = 512;
 /// once for a run of steps (and again whenever the particles are put in
 /// another order), not twice a step. Each is held three times over, once
 /// for each component of the velocity it scales, so that the kicks run over
-/// flat arrays of components in packed arithmetic.
+/// flat arrays of components in packed arithmetic; when every particle has
+/// the same mass and radius, the two factors are held once for all (no
+/// array read a step).
 #[derive(Clone, Debug, Default)]
 pub struct HalfKicks {
-    /// h / 2m for each velocity component [s/kg].
+    /// h / 2m for each velocity component [s/kg] (empty when alike).
     per_mass: Vec<Real>,
-    /// h / 2I for each angular velocity component [s/(kg m²)].
+    /// h / 2I for each angular velocity component [s/(kg m²)] (empty when
+    /// alike).
     per_inertia: Vec<Real>,
+    /// h / 2m and h / 2I of every particle, when they are all alike.
+    alike: Option<(Real, Real)>,
 }
 
 impl HalfKicks {
     /// The factors of the particles of `p` for steps of length `h` [s].
     pub fn set(&mut self, p: &ParticleStore, h: Real) {
-        let thrice = |x: Real| [x; 3];
         self.per_mass.clear();
-        self.per_mass
-            .extend(p.mass.iter().flat_map(|m| thrice(0.5 * h / m)));
         self.per_inertia.clear();
-        self.per_inertia
-            .extend(p.inertia.iter().flat_map(|j| thrice(0.5 * h / j)));
+        self.alike = p
+            .uniform_sizes()
+            .map(|_| (0.5 * h / p.mass[0], 0.5 * h / p.inertia[0]));
+        if self.alike.is_none() {
+            let thrice = |x: Real| [x; 3];
+            self.per_mass
+                .extend(p.mass.iter().flat_map(|m| thrice(0.5 * h / m)));
+            self.per_inertia
+                .extend(p.inertia.iter().flat_map(|j| thrice(0.5 * h / j)));
+        }
+    }
+
+    /// Whether they are the factors of `n` particles.
+    fn serve(&self, n: usize) -> bool {
+        self.alike.is_some() || self.per_mass.len() == 3 * n
     }
 }
 
@@ -81,16 +96,28 @@ fn kick_run_with<const HALF_KICKS: usize, const DRIFT: bool>(
         }
     }
     let (fx, tx) = (as_flat(run.force), as_flat(run.torque));
-    let (kv, kw) = (
-        &kicks.per_mass[3 * lo..3 * hi],
-        &kicks.per_inertia[3 * lo..3 * hi],
-    );
     let (xs, vs, ws) = (
         as_flat_mut(run.pos),
         as_flat_mut(run.vel),
         as_flat_mut(run.omega),
     );
-    kick_components::<HALF_KICKS, DRIFT>(xs, vs, ws, [fx, tx, kv, kw], h);
+    match kicks.alike {
+        Some((kv, kw)) => kick_components::<HALF_KICKS, DRIFT, AllAlike>(
+            [xs, vs, ws],
+            [fx, tx],
+            [AllAlike(kv), AllAlike(kw)],
+            h,
+        ),
+        None => kick_components::<HALF_KICKS, DRIFT, &[Real]>(
+            [xs, vs, ws],
+            [fx, tx],
+            [
+                &kicks.per_mass[3 * lo..3 * hi],
+                &kicks.per_inertia[3 * lo..3 * hi],
+            ],
+            h,
+        ),
+    }
     let mut moved: Real = 0.0;
     if let (true, Some(r)) = (DRIFT, run.reference) {
         for (x, r) in run.pos.iter().zip(r) {
@@ -110,7 +137,7 @@ fn kicks_and_drift<const HALF_KICKS: usize, const DRIFT: bool>(
     reference: Option<&[Vec3]>,
 ) -> Real {
     let n = p.len();
-    assert_eq!(kicks.per_mass.len(), 3 * n, "half kicks of other particles");
+    assert!(kicks.serve(n), "half kicks of other particles");
     let lengths = (0..n).step_by(CHUNK).map(|lo| CHUNK.min(n - lo));
     p.runs_mut(lengths, reference)
         .into_par_iter()
@@ -118,31 +145,69 @@ fn kicks_and_drift<const HALF_KICKS: usize, const DRIFT: bool>(
         .reduce(|| 0.0, Real::max)
 }
 
+/// The half-kick factor of each component of a run's velocities.
+trait ComponentFactors: Copy {
+    /// Those of the first `m` components.
+    fn first(self, m: usize) -> Self;
+    /// That of component `k`.
+    fn at(self, k: usize) -> Real;
+}
+
+/// One factor for each component.
+impl ComponentFactors for &[Real] {
+    #[inline(always)]
+    fn first(self, m: usize) -> Self {
+        &self[..m]
+    }
+
+    #[inline(always)]
+    fn at(self, k: usize) -> Real {
+        self[k]
+    }
+}
+
+/// The same factor for every component: particles all alike.
+#[derive(Clone, Copy)]
+struct AllAlike(Real);
+
+impl ComponentFactors for AllAlike {
+    #[inline(always)]
+    fn first(self, _: usize) -> Self {
+        self
+    }
+
+    #[inline(always)]
+    fn at(self, _: usize) -> Real {
+        self.0
+    }
+}
+
 /// The kicks and drift of [`kicks_and_drift`] component by component: the
-/// very sums of a particle's vectors, in a loop the compiler packs.
-/// `per` holds the force and torque components and the half-kick factors
-/// of each (h/2m, h/2I).
+/// very sums of a particle's vectors, in a loop the compiler packs. The
+/// centres, velocities and angular velocities are updated in place from the
+/// force and torque components with the half-kick factors of each (h/2m,
+/// h/2I); the same bits whichever way the factors are held.
 ///
 /// Compiled a second time for processors with AVX2, chosen at run time (four
 /// components to an instruction instead of two; no fused multiply–add, so
 /// the same bits).
 #[multiversion::multiversion(targets("x86_64+avx+avx2"))]
-fn kick_components<const HALF_KICKS: usize, const DRIFT: bool>(
-    xs: &mut [Real],
-    vs: &mut [Real],
-    ws: &mut [Real],
-    per: [&[Real]; 4],
+fn kick_components<const HALF_KICKS: usize, const DRIFT: bool, K: ComponentFactors>(
+    [xs, vs, ws]: [&mut [Real]; 3],
+    [fx, tx]: [&[Real]; 2],
+    [kv, kw]: [K; 2],
     h: Real,
 ) {
     // slices of one length: one bounds check serves them all
     let m = vs.len();
     let (xs, ws) = (&mut xs[..m], &mut ws[..m]);
-    let [fx, tx, kv, kw] = per.map(|a| &a[..m]);
+    let (fx, tx) = (&fx[..m], &tx[..m]);
+    let (kv, kw) = (kv.first(m), kw.first(m));
     for k in 0..m {
         // (each half kick on its own: the same sums as two passes)
         for _ in 0..HALF_KICKS {
-            vs[k] += fx[k] * kv[k];
-            ws[k] += tx[k] * kw[k];
+            vs[k] += fx[k] * kv.at(k);
+            ws[k] += tx[k] * kw.at(k);
         }
         if DRIFT {
             xs[k] += vs[k] * h;
