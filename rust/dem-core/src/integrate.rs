@@ -102,10 +102,10 @@ fn kick_run_with<const HALF_KICKS: usize, const DRIFT: bool>(
         as_flat_mut(run.omega),
     );
     match kicks.alike {
-        Some((kv, kw)) => kick_components::<HALF_KICKS, DRIFT, AllAlike>(
+        Some((kv, kw)) => kick_components::<HALF_KICKS, DRIFT, SameFactor>(
             [xs, vs, ws],
             [fx, tx],
-            [AllAlike(kv), AllAlike(kw)],
+            [SameFactor(kv), SameFactor(kw)],
             h,
         ),
         None => kick_components::<HALF_KICKS, DRIFT, &[Real]>(
@@ -168,9 +168,9 @@ impl ComponentFactors for &[Real] {
 
 /// The same factor for every component: particles all alike.
 #[derive(Clone, Copy)]
-struct AllAlike(Real);
+struct SameFactor(Real);
 
-impl ComponentFactors for AllAlike {
+impl ComponentFactors for SameFactor {
     #[inline(always)]
     fn first(self, _: usize) -> Self {
         self

@@ -56,7 +56,7 @@ impl<'a> ParticleRun<'a> {
         let (force, force_tail) = self.force.split_at_mut(mid);
         let (torque, torque_tail) = self.torque.split_at_mut(mid);
         let (radius, radius_tail) = self.radius.split_at(mid);
-        // (no gas: empty in both)
+        // (without gas, both halves empty)
         let (gas, gas_tail) = self.gas.split_at_mut(mid.min(self.gas.len()));
         let (reference, reference_tail) = match self.reference.map(|r| r.split_at(mid)) {
             Some((head, tail)) => (Some(head), Some(tail)),
