@@ -496,8 +496,9 @@ fn pair_block<
     let (vel, omega) = (&store.vel[..n], &store.omega[..n]);
     let mut touching = TouchingQueue::default();
     let mut batch = ContactBatch::default();
-    if let Some((radius, mass)) = sizes.alike() {
+    if S::ALIKE {
         // the lanes filled once: the gather leaves them
+        let (radius, mass) = (sizes.radius(0), sizes.mass(0));
         batch.radius_a = [radius; LANES];
         batch.radius_b = [radius; LANES];
         batch.mass_a = [mass; LANES];
@@ -599,8 +600,6 @@ trait Sizes: Copy {
     fn radius(&self, i: usize) -> Real;
     /// Mass of particle `i` [kg].
     fn mass(&self, i: usize) -> Real;
-    /// The radius and mass of all, if alike.
-    fn alike(&self) -> Option<(Real, Real)>;
 }
 
 /// Each particle's radius and mass (slices as long as the positions).
@@ -619,9 +618,6 @@ impl Sizes for EachParticle<'_> {
     #[inline(always)]
     fn mass(&self, i: usize) -> Real {
         self.mass[i]
-    }
-    fn alike(&self) -> Option<(Real, Real)> {
-        None
     }
 }
 
@@ -643,9 +639,6 @@ impl Sizes for AllAlike {
     #[inline(always)]
     fn mass(&self, _: usize) -> Real {
         self.mass
-    }
-    fn alike(&self) -> Option<(Real, Real)> {
-        Some((self.radius, self.mass))
     }
 }
 

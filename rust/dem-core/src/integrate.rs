@@ -39,9 +39,10 @@ impl HalfKicks {
     pub fn set(&mut self, p: &ParticleStore, h: Real) {
         self.per_mass.clear();
         self.per_inertia.clear();
+        // (the inertia follows from the radius and mass, alike too)
         self.alike = p
             .uniform_sizes()
-            .map(|_| (0.5 * h / p.mass[0], 0.5 * h / p.inertia[0]));
+            .map(|(_, m)| (0.5 * h / m, 0.5 * h / p.inertia[0]));
         if self.alike.is_none() {
             let thrice = |x: Real| [x; 3];
             self.per_mass
