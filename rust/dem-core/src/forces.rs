@@ -10,7 +10,7 @@ use crate::contact::{effective, rolling, ContactLaw};
 use crate::math::{as_flat_mut, Real, Vec3};
 use crate::neighbour::pair_list::ListParts;
 use crate::neighbour::{PairBlocks, PairList};
-use crate::particles::{ParticleRun, ParticleStore};
+use crate::particles::{ParticleRun, ParticleStore, WallSprings};
 use crate::wall::{ContactPlane, WallContact, WallMotion};
 use rayon::prelude::*;
 
@@ -733,6 +733,14 @@ struct WallSum {
 /// What the wall pass gives the particles near walls: for each of them the
 /// sum of its wall forces and torques (most have none: a particle is listed
 /// while within a skin of a wall), and every contact, in particle order.
+///
+/// The springs of the contacts stay with the tasks that found them: while
+/// the particles near walls are the same, each task of the next pass reads
+/// the springs its chunk left in the pass before, and only when the list of
+/// those particles is made anew (at a pair-list build) or the step's work is
+/// done are they put in the particles' list ([`Self::store_springs`]). Every
+/// step used to copy them there, a parallel pass of its own that cost as
+/// much as a tenth of the wall pass on two threads.
 #[derive(Clone, Debug, Default)]
 pub struct WallOutput {
     /// One for each entry of [`WallCandidates::active`].
@@ -740,12 +748,17 @@ pub struct WallOutput {
     /// What each task found for its chunk of the active particles, kept from
     /// step to step so that no step allocates.
     parts: Vec<WallPart>,
+    /// Those of the pass before.
+    last_parts: Vec<WallPart>,
+    /// Whether the springs of the last pass are in `parts` alone, not yet
+    /// in the particles' list.
+    springs_in_parts: bool,
 }
 
 /// The contacts of one chunk of the particles near walls.
 #[derive(Clone, Debug, Default)]
 struct WallPart {
-    /// Its contacts with their forces, in particle order.
+    /// Its contacts with their forces and springs, in particle order.
     contacts: Vec<WallContactOutput>,
     /// The detected contacts of its particle at hand.
     detected: Vec<WallContact>,
@@ -780,6 +793,21 @@ impl WallPart {
 }
 
 impl WallOutput {
+    /// Put the springs of the last pass into `springs` (the particles'
+    /// list), task by task in particle order, if they are not there yet.
+    /// Call before the particles near walls are listed anew or the
+    /// particles are renumbered, and when a run of steps ends.
+    pub fn store_springs(&mut self, springs: &mut WallSprings) {
+        if !self.springs_in_parts {
+            return;
+        }
+        springs.clear();
+        for c in self.contacts() {
+            springs.push(c.particle, c.normal, c.xi);
+        }
+        self.springs_in_parts = false;
+    }
+
     /// Every contact, in particle order.
     pub fn contacts(&self) -> impl Iterator<Item = &WallContactOutput> + '_ {
         self.parts.iter().flat_map(|part| &part.contacts)
@@ -1014,6 +1042,57 @@ impl<L: ContactLaw + ?Sized> WallContactForces<'_, L> {
     }
 }
 
+/// Where a task of the wall pass finds the springs of the last step: what
+/// its chunk found in the pass before, or the particles' list.
+#[derive(Clone, Copy)]
+enum LastSprings<'a> {
+    Found(&'a [WallContactOutput]),
+    Stored(&'a WallSprings),
+}
+
+impl LastSprings<'_> {
+    #[inline]
+    fn len(&self) -> usize {
+        match self {
+            Self::Found(c) => c.len(),
+            Self::Stored(s) => s.len(),
+        }
+    }
+
+    /// The position of the first spring of a particle of index `i` or higher.
+    #[inline]
+    fn first_at(&self, i: u32) -> usize {
+        match self {
+            Self::Found(c) => c.partition_point(|c| c.particle < i),
+            Self::Stored(s) => s.first_at(i),
+        }
+    }
+
+    #[inline]
+    fn particle(&self, k: usize) -> u32 {
+        match self {
+            Self::Found(c) => c[k].particle,
+            Self::Stored(s) => s.particle[k],
+        }
+    }
+
+    #[inline]
+    fn normal(&self, k: usize) -> Vec3 {
+        match self {
+            Self::Found(c) => c[k].normal,
+            Self::Stored(s) => s.normal[k],
+        }
+    }
+
+    #[inline]
+    fn xi(&self, k: usize) -> Vec3 {
+        match self {
+            Self::Found(c) => c[k].xi,
+            Self::Stored(s) => s.xi[k],
+        }
+    }
+}
+
 /// A wall contact detector: the contacts of a sphere (centre, radius) with
 /// the listed faces near it, into the vector (RIGID, or face interiors only).
 pub type WallDetector<'a> = &'a (dyn Fn(&[u32], &Vec3, Real, &mut Vec<WallContact>) + Sync);
@@ -1035,14 +1114,17 @@ pub fn wall_forces<L: ContactLaw + ?Sized>(
 ) {
     // (each task clears its own sums)
     out.sums.resize(candidates.active.len(), WallSum::default());
-    out.parts.resize_with(
-        candidates.active.len().div_ceil(WALL_TASK),
-        WallPart::default,
-    );
+    let tasks = candidates.active.len().div_ceil(WALL_TASK);
+    // the springs of the last step: each task's chunk's in its part of the
+    // last pass, or all in the particles' list
+    std::mem::swap(&mut out.parts, &mut out.last_parts);
+    let springs_in_parts = out.springs_in_parts;
+    debug_assert!(!springs_in_parts || out.last_parts.len() == tasks);
+    out.parts.resize_with(tasks, WallPart::default);
     // in tasks of fixed chunks of the active particles, each with its own
     // list of contacts, read in order: the same for any number of threads
     let store = &*p;
-    let springs = &store.wall_springs;
+    let last_parts = &out.last_parts;
     candidates
         .active
         .par_chunks(WALL_TASK)
@@ -1050,6 +1132,11 @@ pub fn wall_forces<L: ContactLaw + ?Sized>(
         .zip(out.parts.par_iter_mut())
         .enumerate()
         .for_each(|(chunk, ((active, sums), part))| {
+            let springs = if springs_in_parts {
+                LastSprings::Found(&last_parts[chunk].contacts)
+            } else {
+                LastSprings::Stored(&store.wall_springs)
+            };
             part.contacts.clear();
             let WallPart {
                 contacts: found,
@@ -1079,11 +1166,11 @@ pub fn wall_forces<L: ContactLaw + ?Sized>(
             for (a, &i) in active.iter().enumerate() {
                 sums[a] = WallSum::default();
                 let k = chunk * WALL_TASK + a;
-                while s < springs.len() && springs.particle[s] < i {
+                while s < springs.len() && springs.particle(s) < i {
                     s += 1;
                 }
                 let old_start = s;
-                while s < springs.len() && springs.particle[s] == i {
+                while s < springs.len() && springs.particle(s) == i {
                     s += 1;
                 }
                 // (a contact takes at most one old spring: at most 64 looked at)
@@ -1107,7 +1194,7 @@ pub fn wall_forces<L: ContactLaw + ?Sized>(
                     let mut best = 0.8;
                     let mut pick = None;
                     for m in old.clone() {
-                        let cos = springs.normal[m].dot(&c.normal);
+                        let cos = springs.normal(m).dot(&c.normal);
                         if taken & (1 << (m - old.start)) == 0 && cos > best {
                             best = cos;
                             pick = Some(m);
@@ -1115,7 +1202,7 @@ pub fn wall_forces<L: ContactLaw + ?Sized>(
                     }
                     if let Some(m) = pick {
                         taken |= 1 << (m - old.start);
-                        xi = springs.xi[m];
+                        xi = springs.xi(m);
                     }
                     // the particle's surface relative to the wall's, at the contact point
                     let rel_vel = vel[i]
@@ -1144,34 +1231,7 @@ pub fn wall_forces<L: ContactLaw + ?Sized>(
             forces.add(&mut batch, sums, found);
             part.tally(motions.len());
         });
-    // the springs of this step's contacts replace the old, each task's
-    // contacts into their own stretch of the list
-    let springs = &mut p.wall_springs;
-    let n = out.n_contacts();
-    springs.particle.resize(n, 0);
-    springs.normal.resize(n, Vec3::zeros());
-    springs.xi.resize(n, Vec3::zeros());
-    let (mut particle, mut normal, mut xi) = (
-        &mut springs.particle[..],
-        &mut springs.normal[..],
-        &mut springs.xi[..],
-    );
-    let mut stretches = Vec::with_capacity(out.parts.len());
-    for part in &out.parts {
-        let k = part.contacts.len();
-        let (p_here, p_rest) = std::mem::take(&mut particle).split_at_mut(k);
-        let (n_here, n_rest) = std::mem::take(&mut normal).split_at_mut(k);
-        let (x_here, x_rest) = std::mem::take(&mut xi).split_at_mut(k);
-        stretches.push((&part.contacts, p_here, n_here, x_here));
-        (particle, normal, xi) = (p_rest, n_rest, x_rest);
-    }
-    stretches
-        .into_par_iter()
-        .for_each(|(contacts, particle, normal, xi)| {
-            for (k, c) in contacts.iter().enumerate() {
-                (particle[k], normal[k], xi[k]) = (c.particle, c.normal, c.xi);
-            }
-        });
+    out.springs_in_parts = true;
 }
 
 #[cfg(test)]

@@ -595,6 +595,8 @@ impl Scene {
             .set_history_by_ids(restored.history_by_ids(&self.particles.id));
         let pool = Arc::clone(&self.pool);
         pool.install(|| self.compute_forces(0.0, 0.0, true, None));
+        self.wall_out
+            .store_springs(&mut self.particles.wall_springs);
         self.ready = true;
         Ok(())
     }
@@ -783,6 +785,9 @@ impl Scene {
             }
             self.time += h;
         }
+        // (between runs of steps the particles' list holds them)
+        self.wall_out
+            .store_springs(&mut self.particles.wall_springs);
         self.times.steps += n as u64;
     }
 
@@ -886,6 +891,9 @@ impl Scene {
     /// renew the wall faces listed near the particles that need it.
     /// Returns whether the particles were put in another order.
     fn rebuild_pairs(&mut self) -> bool {
+        // (the particles near walls are listed anew, and may be renumbered)
+        self.wall_out
+            .store_springs(&mut self.particles.wall_springs);
         let p = &mut self.particles;
         // particles added or removed: indices mean other particles now
         let renumbered = self.pairs.is_detached();
@@ -1374,8 +1382,10 @@ mod tests {
     /// a hot granular gas under gravity in a box of fine faces, hitting its
     /// sides, edges and corners at all speeds; then with half of them
     /// removed, then none.
-    #[test]
-    fn listed_wall_contacts_are_those_of_every_face() {
+    /// 125 spheres of a hot granular gas of 1 mm (ids 0 to 124) under
+    /// gravity in a frictional box of 8 mm meshed as 20 × 20 quads a side,
+    /// finalised.
+    fn hot_gas_in_box() -> Scene {
         let law = json!({"contactModel": "linearSpringDashpot",
             "linearSpringDashpotCoeffs": {"stiffness": 200.0, "restitution": 0.3, "friction": 0.3}});
         let settings = json!({"solution": {"timeStepFraction": 0.05}, "particles": {"density": 2500.0},
@@ -1405,6 +1415,13 @@ mod tests {
             }
         }
         s.finalise().expect("valid scene");
+        s
+    }
+
+    #[test]
+    fn listed_wall_contacts_are_those_of_every_face() {
+        let mut s = hot_gas_in_box();
+        let id = 125;
         let (mut touching, mut kept) = (0, 0);
         for _ in 0..1500 {
             s.evolve(5.0 * s.dt).expect("stable");
@@ -1425,5 +1442,36 @@ mod tests {
         assert_eq!(s.wall_out.n_contacts(), 0);
         // every step has wall contacts, and most particles keep their listing
         assert!(touching > 30_000 && kept > 125 * 1000, "{touching} {kept}");
+    }
+
+    /// The wall springs a run of steps carries from step to step in the
+    /// wall pass's tasks are those it would find in the particles' list,
+    /// which a run of one step reads: 2000 steps at once and 2000 runs of a
+    /// step give the same particles and wall springs to the last bit.
+    #[test]
+    fn wall_springs_carried_by_the_tasks_are_those_stored() {
+        let (mut at_once, mut one_by_one) = (hot_gas_in_box(), hot_gas_in_box());
+        let dt = at_once.dt;
+        at_once.evolve(2000.0 * dt).expect("stable");
+        for _ in 0..2000 {
+            one_by_one.evolve(dt).expect("stable");
+        }
+        assert_eq!(at_once.times.steps, one_by_one.times.steps);
+        let bits = |s: &Scene| -> Vec<u64> {
+            let p = &s.particles;
+            p.pos
+                .iter()
+                .chain(&p.vel)
+                .chain(&p.omega)
+                .flat_map(|x| x.iter().map(|c| c.to_bits()))
+                .collect()
+        };
+        assert!(bits(&at_once) == bits(&one_by_one));
+        let (walls_at_once, walls_one_by_one) =
+            (at_once.contact_history().1, one_by_one.contact_history().1);
+        // (frictional contacts at the end, with springs that slid)
+        let sliding = walls_at_once.iter().filter(|w| w.2.norm() > 0.0).count();
+        assert!(sliding >= 5, "{sliding} wall springs");
+        assert_eq!(walls_at_once, walls_one_by_one);
     }
 }
