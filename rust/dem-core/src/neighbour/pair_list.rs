@@ -18,8 +18,13 @@ use super::{CellGrid, PairBlocks};
 use crate::math::{Real, Vec3};
 use rayon::prelude::*;
 
-/// Particles per task of the list build.
+/// Pairs (or particles) per task of the list build.
 const BUILD_CHUNK: usize = 1024;
+
+/// Particles per task of the search for pairs: their costs differ (fewer
+/// neighbours at a free surface or a wall), and tasks of 1024 particles of
+/// 1e4 left two threads 1.4-1.6 times as fast as one; of 256, 1.7-1.8.
+const SEARCH_CHUNK: usize = 256;
 
 /// The order of the list: by first index, then second.
 #[inline]
@@ -194,7 +199,7 @@ impl PairList {
         // order: the list sorted by (a, b), so each particle's pairs are
         // contiguous in memory and the history is carried over by one merge
         // with the old sorted list
-        let (pairs, run_start) = grid.pairs_within(BUILD_CHUNK, pos, radius, ids, self.skin);
+        let (pairs, run_start) = grid.pairs_within(SEARCH_CHUNK, pos, radius, ids, self.skin);
         self.pairs = pairs;
         self.run_start = run_start;
         self.blocks = PairBlocks::for_list(&self.pairs, &self.run_start, pos, radius);
