@@ -20,7 +20,11 @@ its wall fixes run together with its integration and gravity, for flat and STL
 walls. Last, the thread scaling: one thread and the most threads asked for
 take turns on short dense runs (500 steps, --scaling-rounds rounds, default
 10), so that each pair of runs is seconds apart; it prints the ratio of the
-best runs and the median and quartiles of each round's ratio.
+best runs and the median and quartiles of each round's ratio. Each round also
+runs as many one-thread copies side by side as the most threads: what they do
+together over what one does alone is the most that this machine gives that
+many threads at that moment (no code shares less), and our threads' ratio is
+printed against it too.
 """
 import argparse
 import hashlib
@@ -108,6 +112,21 @@ def ours(data, steps, threads, faces_per_side=1):
                                  "wall_share": share}
 
 
+def ours_side_by_side(data, steps, copies):
+    """Loop times of `copies` one-thread runs started together."""
+    cmd = [args.engine, data, str(steps), "--threads", "1"]
+    procs = [subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+             for _ in range(copies)]
+    times = []
+    for p in procs:
+        out, _ = p.communicate()
+        if p.returncode != 0:
+            sys.exit("failed: %s\n%s" % (" ".join(cmd), out[-3000:]))
+        v = dict(l.split()[:2] for l in out.splitlines() if len(l.split()) >= 2)
+        times.append(float(v["seconds"]))
+    return times
+
+
 def summary(results):
     """Best and median time of one engine's runs, and the statistics of its last (the wall share: median)."""
     stats = dict(results[-1][1])
@@ -189,11 +208,23 @@ for name, _, _, st, _, _ in table:
 threads = [int(t) for t in args.threads.split(",")]
 if 1 in threads and max(threads) > 1 and args.scaling_rounds > 0:
     steps, most = NDENSE // 4, max(threads)
-    turns = [(ours("dense.N10k.data", steps, 1)[0], ours("dense.N10k.data", steps, most)[0])
-             for _ in range(args.scaling_rounds)]
-    ratios = sorted(one / many for one, many in turns)
-    quartiles = statistics.quantiles(ratios, n=4) if len(ratios) > 1 else ratios * 3
+    turns, ceilings = [], []
+    for _ in range(args.scaling_rounds):
+        one = ours("dense.N10k.data", steps, 1)[0]
+        turns.append((one, ours("dense.N10k.data", steps, most)[0]))
+        # the machine's ceiling this round: the copies' work together over one's alone
+        ceilings.append(sum(one / t for t in ours_side_by_side("dense.N10k.data", steps, most)))
+
+    def spread(xs):
+        xs = sorted(xs)
+        q = statistics.quantiles(xs, n=4) if len(xs) > 1 else xs * 3
+        return "median %.2fx, quartiles %.2fx-%.2fx" % (statistics.median(xs), q[0], q[-1])
+
+    ratios = [one / many for one, many in turns]
     print("\nthread scaling, dense %d steps, %d rounds: %d threads vs 1 thread" % (steps, len(turns), most))
-    print("  best runs %.2fx (%.3e vs %.3e particle-steps/s); each round's ratio: median %.2fx, quartiles %.2fx-%.2fx" % (
+    print("  best runs %.2fx (%.3e vs %.3e particle-steps/s); each round's ratio: %s" % (
         min(t for t, _ in turns) / min(t for _, t in turns), N * steps / min(t for _, t in turns),
-        N * steps / min(t for t, _ in turns), statistics.median(ratios), quartiles[0], quartiles[-1]))
+        N * steps / min(t for t, _ in turns), spread(ratios)))
+    print("  this machine's ceiling, %d one-thread runs side by side against one alone: %s" % (most, spread(ceilings)))
+    print("  our %d threads' ratio over the ceiling of the same round: %s" % (
+        most, spread(r / c for r, c in zip(ratios, ceilings)).replace("x", "")))
