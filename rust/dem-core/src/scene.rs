@@ -1375,13 +1375,6 @@ mod tests {
         n_full
     }
 
-    /// The wall contacts found through the faces listed near each particle
-    /// (kept from build to build while it stays, renumbered with the
-    /// particles, and often only the planes under it) are those of the full
-    /// RIGID detection over every face of the box, at every step: spheres of
-    /// a hot granular gas under gravity in a box of fine faces, hitting its
-    /// sides, edges and corners at all speeds; then with half of them
-    /// removed, then none.
     /// 125 spheres of a hot granular gas of 1 mm (ids 0 to 124) under
     /// gravity in a frictional box of 8 mm meshed as 20 × 20 quads a side,
     /// finalised.
@@ -1418,6 +1411,13 @@ mod tests {
         s
     }
 
+    /// The wall contacts found through the faces listed near each particle
+    /// (kept from build to build while it stays, renumbered with the
+    /// particles, and often only the planes under it) are those of the full
+    /// RIGID detection over every face of the box, at every step: spheres of
+    /// a hot granular gas under gravity in a box of fine faces, hitting its
+    /// sides, edges and corners at all speeds; then with half of them
+    /// removed, then none.
     #[test]
     fn listed_wall_contacts_are_those_of_every_face() {
         let mut s = hot_gas_in_box();
