@@ -46,11 +46,6 @@ pub struct PairList {
     touched: Vec<u32>,
     /// Pair passes so far (wrapping: only equality with the last is asked).
     passes: u32,
-    /// The springs and marks of the list before last, kept as room for the
-    /// next build's: a build writes every entry, and sizing room kept
-    /// writes the new tail alone (not the megabytes of zeros a fresh list
-    /// of 1e4 particles takes, serially).
-    spare: (Vec<Vec3>, Vec<u32>),
     /// Start of each particle's run of pairs (those whose first particle it
     /// is; length particles + 1): the pairs of a are
     /// `run_start[a]..run_start[a + 1]`.
@@ -189,9 +184,8 @@ impl PairList {
         let detached = self.detached.take();
         // the old list (sorted by index pair), for the history
         let old_pairs = std::mem::take(&mut self.pairs);
-        let (spare_history, spare_touched) = std::mem::take(&mut self.spare);
-        let old_history = std::mem::replace(&mut self.history, spare_history);
-        let old_touched = std::mem::replace(&mut self.touched, spare_touched);
+        let old_history = std::mem::take(&mut self.history);
+        let old_touched = std::mem::take(&mut self.touched);
         let last = self.passes;
         let r_max = radius.iter().copied().fold(0.0, Real::max);
         grid.rebuild(pos, 2.0 * r_max + self.skin);
@@ -203,57 +197,46 @@ impl PairList {
         self.pairs = pairs;
         self.run_start = run_start;
         self.blocks = PairBlocks::for_list(&self.pairs, &self.run_start, pos, radius);
-        // in threads by fixed chunks of the new list: the same for any
-        // threads; every spring written (carried over, or zero), every pair
-        // marked as touching in the pass before the next (a zero spring
-        // taken is a new contact's)
+        // in threads by fixed chunks of the new list: the same for any threads
         let pairs = &self.pairs;
-        let pass = self.passes;
+        self.history.clear();
         self.history.resize(pairs.len(), Vec3::zeros());
-        self.touched.resize(pairs.len(), pass);
         let chunks = self
             .history
             .par_chunks_mut(BUILD_CHUNK)
-            .zip(self.touched.par_chunks_mut(BUILD_CHUNK))
             .zip(pairs.par_chunks(BUILD_CHUNK));
         match detached {
-            Some(old) => chunks.for_each(|((history, touched), new)| {
-                for ((xi, t), &[a, b]) in history.iter_mut().zip(touched).zip(new) {
+            Some(old) => chunks.for_each(|(history, new)| {
+                for (xi, &[a, b]) in history.iter_mut().zip(new) {
                     let key = (ids[a as usize], ids[b as usize]);
-                    *xi = match old.binary_search_by(|x| x.0.cmp(&key)) {
-                        Ok(k) => old[k].1,
-                        Err(_) => Vec3::zeros(),
-                    };
-                    *t = pass;
+                    if let Ok(k) = old.binary_search_by(|x| x.0.cmp(&key)) {
+                        *xi = old[k].1;
+                    }
                 }
             }),
             // one merge of the two sorted lists, each chunk from where its
             // first pair would be in the old one
-            None => chunks.for_each(|((history, touched), new)| {
+            None => chunks.for_each(|(history, new)| {
                 let mut k = old_pairs.partition_point(|p| pair_key(p) < pair_key(&new[0]));
-                for ((xi, t), pair) in history.iter_mut().zip(touched).zip(new) {
+                for (xi, pair) in history.iter_mut().zip(new) {
                     let key = pair_key(pair);
                     while k < old_pairs.len() && pair_key(&old_pairs[k]) < key {
                         k += 1;
                     }
-                    let carried = k < old_pairs.len()
+                    if k < old_pairs.len()
                         && pair_key(&old_pairs[k]) == key
-                        && old_touched[k] == last;
-                    *xi = if carried {
-                        old_history[k]
-                    } else {
-                        Vec3::zeros()
-                    };
-                    *t = pass;
+                        && old_touched[k] == last
+                    {
+                        *xi = old_history[k];
+                    }
                 }
             }),
         }
-        self.spare = (old_history, old_touched);
-        self.ref_pos.resize(pos.len(), Vec3::zeros());
-        self.ref_pos
-            .par_chunks_mut(BUILD_CHUNK)
-            .zip(pos.par_chunks(BUILD_CHUNK))
-            .for_each(|(r, x)| r.copy_from_slice(x));
+        // every spring carried over (or zero) is the next pass's to take
+        self.touched.clear();
+        self.touched.resize(self.pairs.len(), self.passes);
+        self.ref_pos.clear();
+        self.ref_pos.extend_from_slice(pos);
         self.builds += 1;
     }
 
