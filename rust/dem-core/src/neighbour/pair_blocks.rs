@@ -25,11 +25,18 @@ const MIN_PAIR_BLOCK: usize = 512;
 
 /// Relative costs in the pair pass of a particle (its gravity and torque), of
 /// a listed pair (its screen) and of a touching pair (gather, law, sums),
-/// fitted to the time of each block of the dense 1e4 case: about 11 ns a
-/// listed pair and 42 ns a touching one on a 2.9 GHz Zen 2.
+/// chosen by the time of each block of the pass on one thread, in the dense
+/// 1e4 case and in the peers' settling case (particles falling onto a
+/// growing bed, where the contacts change between builds). Weights of 1, 1
+/// and 4 left the settling case's first block (the bed) twice as long as
+/// its last (the falling particles), and the dense case's last block (the
+/// free surface, twice the particles and fewer contacts) 9 % short; with
+/// these the settling blocks are within 9 % of each other, the dense within
+/// 4 %. (Fitted to the dense blocks alone, 1, 10 and 48, the settling case's
+/// last block took 1.6 times its first.)
 const PARTICLE_COST: u32 = 1;
-const LISTED_COST: u32 = 1;
-const TOUCHING_COST: u32 = 4;
+const LISTED_COST: u32 = 3;
+const TOUCHING_COST: u32 = 15;
 
 /// Particles per block for `n` particles when the blocks are equal: about
 /// [`PAIR_BLOCK`], in a number of blocks that is a multiple of four, so that
