@@ -8,7 +8,7 @@
 use crate::contact::batch::{self, ContactBatch, LANES};
 use crate::contact::{effective, rolling, ContactLaw};
 use crate::math::{as_flat_mut, Real, Vec3};
-use crate::neighbour::pair_list::ListParts;
+use crate::neighbour::pair_list::{ListParts, SpringRecord};
 use crate::neighbour::{PairBlocks, PairList};
 use crate::particles::{ParticleRun, ParticleStore, WallSprings};
 use crate::wall::{ContactPlane, WallContact, WallMotion};
@@ -142,12 +142,13 @@ impl BlockSums<'_> {
         // (slices of one length: one bounds check serves each pair of them)
         let (force_sums, lo) = (&mut *self.force, self.lo);
         let torque_sums = &mut self.torque[..force_sums.len()];
-        let listed = springs.xi.len();
-        let (xis, touched) = (&mut *springs.xi, &mut springs.touched[..listed]);
+        let (records, pass) = (&mut *springs.records, springs.pass);
         for (l, h) in held[..batch.len].iter().enumerate() {
             let (a, b) = (h.a as usize, h.b as usize);
-            xis[h.slot as usize] = batch::get(&batch.xi, l);
-            touched[h.slot as usize] = springs.pass;
+            records[h.slot as usize] = SpringRecord {
+                xi: batch::get(&batch.xi, l),
+                touched: pass,
+            };
             let force = batch::get(&batch.force, l);
             let arm = batch::get(&batch.arm, l);
             // the torques are summed as arms, turned into torques by −r at
@@ -283,7 +284,6 @@ fn pair_forces_with<
         blocks: list_blocks,
         reference,
         history,
-        touched,
         pass,
     } = list.begin_pass();
     // before the first build there are no runs (and no pairs)
@@ -307,14 +307,13 @@ fn pair_forces_with<
     };
     // each block's pairs: the runs of its particles, contiguous
     let mut runs = Vec::with_capacity(n_blocks);
-    let (mut xis, mut marks) = (history, touched);
+    let mut rest = history;
     for blk in 0..n_blocks {
         let range = blocks.range(blk);
         let (first, end) = (run_of(range.start), run_of(range.end));
-        let (xi, xi_tail) = std::mem::take(&mut xis).split_at_mut(end - first);
-        let (touched, touched_tail) = std::mem::take(&mut marks).split_at_mut(end - first);
-        runs.push((first, BlockSprings { xi, touched, pass }));
-        (xis, marks) = (xi_tail, touched_tail);
+        let (records, tail) = std::mem::take(&mut rest).split_at_mut(end - first);
+        runs.push((first, BlockSprings { records, pass }));
+        rest = tail;
     }
     // what the pass reads, beside the forces and torques it writes
     let store = PairStore {
@@ -487,10 +486,10 @@ fn pair_block<
         *fi = gravity * *m;
         *ti = Vec3::zeros();
     }
-    if springs.xi.is_empty() {
+    if springs.records.is_empty() {
         return;
     }
-    let pairs = &pairs[first..first + springs.xi.len()];
+    let pairs = &pairs[first..first + springs.records.len()];
     // (slices of one length: one bounds check serves them all)
     let n = store.pos.len();
     let (vel, omega) = (&store.vel[..n], &store.omega[..n]);
@@ -563,7 +562,7 @@ impl<S: Sizes> Gather<'_, S> {
             omega,
         } = *self;
         // (slices of one length: one bounds check serves them all)
-        let (xis, touched) = (&springs.xi[..pairs.len()], &springs.touched[..pairs.len()]);
+        let records = &springs.records[..pairs.len()];
         let previous = springs.pass.wrapping_sub(1);
         for (l, &slot) in slots.iter().enumerate() {
             let slot = slot as usize;
@@ -579,8 +578,8 @@ impl<S: Sizes> Gather<'_, S> {
             batch::set(&mut batch.omega_a, l, &omega[a]);
             batch::set(&mut batch.omega_b, l, &omega[b]);
             // (a select, not a branch: the spring or zero)
-            let xi = xis[slot];
-            let kept = Real::from(u8::from(touched[slot] == previous));
+            let SpringRecord { xi, touched } = records[slot];
+            let kept = Real::from(u8::from(touched == previous));
             batch::set(&mut batch.xi, l, &(xi * kept));
             held[l] = HeldPair {
                 a: a as u32,
@@ -689,10 +688,8 @@ impl TouchingQueue {
 /// The springs of one block's pairs, and the marks of the passes in which
 /// they last touched (see [`PairList`]).
 struct BlockSprings<'a> {
-    /// Tangential spring of each pair [m].
-    xi: &'a mut [Vec3],
-    /// The last pass in which each pair touched.
-    touched: &'a mut [u32],
+    /// Tangential spring of each pair [m] and the last pass it touched in.
+    records: &'a mut [SpringRecord],
     /// This pass: a pair that touched in the pass before carries its spring.
     pass: u32,
 }
@@ -1352,7 +1349,8 @@ mod tests {
                     .flat_map(|x| x.iter().map(|c| c.to_bits()))
                     .collect()
             };
-            results.push((bits(&p.force), bits(&p.torque), bits(&list.history)));
+            let springs: Vec<Vec3> = list.history.iter().map(|s| s.xi).collect();
+            results.push((bits(&p.force), bits(&p.torque), bits(&springs)));
         }
         assert!(results[0] == results[1]);
     }
