@@ -227,10 +227,10 @@ impl PairList {
             .zip(pairs.par_chunks(BUILD_CHUNK));
         match detached {
             Some(old) => chunks.for_each(|(history, new)| {
-                for (xi, &[a, b]) in history.iter_mut().zip(new) {
+                for (record, &[a, b]) in history.iter_mut().zip(new) {
                     let key = (ids[a as usize], ids[b as usize]);
                     if let Ok(k) = old.binary_search_by(|x| x.0.cmp(&key)) {
-                        xi.xi = old[k].1;
+                        record.xi = old[k].1;
                     }
                 }
             }),
@@ -238,7 +238,7 @@ impl PairList {
             // first pair would be in the old one
             None => chunks.for_each(|(history, new)| {
                 let mut k = old_pairs.partition_point(|p| pair_key(p) < pair_key(&new[0]));
-                for (xi, pair) in history.iter_mut().zip(new) {
+                for (record, pair) in history.iter_mut().zip(new) {
                     let key = pair_key(pair);
                     while k < old_pairs.len() && pair_key(&old_pairs[k]) < key {
                         k += 1;
@@ -247,7 +247,7 @@ impl PairList {
                         && pair_key(&old_pairs[k]) == key
                         && old_history[k].touched == last
                     {
-                        xi.xi = old_history[k].xi;
+                        record.xi = old_history[k].xi;
                     }
                 }
             }),
