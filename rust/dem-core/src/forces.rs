@@ -13,10 +13,20 @@ use crate::neighbour::{PairBlocks, PairList};
 use crate::particles::{ParticleRun, ParticleStore, WallSprings};
 use crate::wall::{ContactPlane, WallContact, WallMotion};
 use rayon::prelude::*;
+use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
+use std::sync::{Mutex, PoisonError};
+use std::time::{Duration, Instant};
 
-/// Smallest number of particles near walls a task of the wall pass takes:
-/// each costs about as much as a few hundred pair contacts.
+/// Particles near walls in a chunk of the wall pass, each chunk with its own
+/// contacts and sums: each particle costs about as much as a few pair
+/// contacts.
 const WALL_TASK: usize = 64;
+
+/// Chunks of the wall pass in one task of the pair pass's first round
+/// (about 10 µs of work): each task taken costs a shared count that may
+/// have to come from the other core's cache (~0.3 µs on this project's
+/// machines).
+const WALL_CHUNKS_A_TASK: usize = 4;
 
 /// Totals of the pair pass.
 #[derive(Clone, Copy, Debug, Default)]
@@ -218,21 +228,123 @@ pub struct PairStep<'a> {
     pub uniform: Option<(Real, Real)>,
     /// The forces blocks owe each other, kept from step to step.
     pub deferred: &'a mut Vec<OwedForces>,
-    /// What closes each block.
+    /// The wall pass, run beside the blocks (none: no walls).
+    pub walls: Option<WallJob<'a>>,
+    /// What closes each block, after its wall forces are added.
     pub close: CloseRun<'a>,
 }
 
+/// The wall pass of a step, which the pair pass runs beside its blocks (see
+/// [`pair_forces`]): the walls' law and faces, and where their forces go.
+pub struct WallJob<'a> {
+    /// The law of the particle–wall contacts.
+    pub law: &'a dyn ContactLaw,
+    /// The contacts of a particle with its listed faces.
+    pub detect: WallDetector<'a>,
+    /// The motion of each patch.
+    pub motions: &'a [WallMotion],
+    /// The particles near walls and their faces.
+    pub candidates: &'a WallCandidates,
+    /// Whether the contacts' elastic energies are summed.
+    pub with_energy: bool,
+    /// Rolling friction μ_r of the wall contacts [-] (0: none).
+    pub rolling_friction: Real,
+    /// The sums and contacts of the pass.
+    pub out: &'a mut WallOutput,
+}
+
+/// What a block of the pair pass's first round works on, and its totals.
+struct BlockTask<'a> {
+    /// The block's forces and torque arms, its pairs' first place in the
+    /// list and their springs, and what it owes other blocks.
+    force: &'a mut [Vec3],
+    torque: &'a mut [Vec3],
+    first: usize,
+    springs: BlockSprings<'a>,
+    owed: &'a mut OwedForces,
+    totals: PairTotals,
+}
+
+/// What a chunk of the wall pass works on: its particles' sums and its
+/// part of the contacts.
+struct WallTask<'a> {
+    sums: &'a mut [WallSum],
+    part: &'a mut WallPart,
+}
+
+/// Run tasks `0..count` on the pool's threads, each taken by the next thread
+/// that is free, in that order. Returns the thread time spent in the tasks
+/// from `timed_from` on (each thread's from the first of them it took to
+/// the end of its last).
+///
+/// Which thread runs a task does not change what it computes: the order
+/// only spreads the work. Taken so, the last tasks (small ones) go to the
+/// threads that finish first, whether a thread was slower because of its
+/// tasks or because the machine slowed its core (on this project's shared
+/// machines one core often ran a third slower than the other for seconds).
+fn take_tasks(count: usize, timed_from: usize, run: impl Fn(usize) + Sync) -> Duration {
+    let next = AtomicUsize::new(0);
+    let timed = AtomicU64::new(0);
+    let threads = rayon::current_num_threads().clamp(1, count.max(1));
+    (0..threads).into_par_iter().for_each(|_| {
+        let mut since = None;
+        loop {
+            let t = next.fetch_add(1, Ordering::Relaxed);
+            if t >= count {
+                break;
+            }
+            if t >= timed_from && since.is_none() {
+                since = Some(Instant::now());
+            }
+            run(t);
+        }
+        if let Some(since) = since {
+            timed.fetch_add(since.elapsed().as_nanos() as u64, Ordering::Relaxed);
+        }
+    });
+    Duration::from_nanos(timed.into_inner())
+}
+
+/// The order in which the first round takes the blocks: the first of each
+/// of `shares` contiguous shares of `n_blocks`, then the second of each, and
+/// so on, so that with as many threads as shares each thread's blocks are
+/// about those its thread closes in the second round (split in halves by
+/// rayon), whose forces it then has in its cache.
+fn block_order(n_blocks: usize, shares: usize) -> Vec<usize> {
+    let shares = shares.clamp(1, n_blocks.max(1));
+    let share_start = |s: usize| s * n_blocks / shares;
+    let mut order = Vec::with_capacity(n_blocks);
+    for k in 0.. {
+        let before = order.len();
+        for s in 0..shares {
+            let blk = share_start(s) + k;
+            if blk < share_start(s + 1) {
+                order.push(blk);
+            }
+        }
+        if order.len() == before {
+            break;
+        }
+    }
+    order
+}
+
 /// Gravity plus every listed pair's contact force and torque onto the
-/// particles, then each block of them closed by `step.close` while its data
-/// is still in its core's cache. Returns the pass's totals and the largest
-/// of what the closing returned.
+/// particles, and the wall pass (`step.walls`) beside them, then each block
+/// of particles closed by `step.close` after its wall forces are added,
+/// while its data is still in its core's cache. Returns the pass's totals
+/// and the largest of what the closing returned.
 ///
 /// Particles are split in the list's blocks of consecutive indices (see
 /// [`PairBlocks`]); pairs are sorted by their first particle, so each block
-/// owns a contiguous run of pairs. Blocks run in parallel and add each force
-/// onto both particles when both are theirs; a force owed to another block's
-/// particle is deferred and added afterwards, block by block, before the
-/// block is closed. The additions happen in the same order for any number of
+/// owns a contiguous run of pairs. In the first round the blocks run in
+/// parallel and add each force onto both particles when both are theirs; a
+/// force owed to another block's particle is deferred. The wall pass's
+/// chunks are the round's last tasks, taken by the threads that finish
+/// their blocks first (the wall pass as a parallel pass of its own, before
+/// this one, left two threads 3 % slower on the dense 1e4 case). In the
+/// second round each block receives the forces deferred to it and is
+/// closed. The additions happen in the same order for any number of
 /// threads.
 ///
 /// Generic over the law so that each law's pass is compiled with its force
@@ -274,6 +386,7 @@ fn pair_forces_with<
         rolling_friction,
         uniform,
         deferred,
+        mut walls,
         close,
         ..
     } = step;
@@ -325,58 +438,131 @@ fn pair_forces_with<
     };
     let (force, torque) = (&mut p.force, &mut p.torque);
     let (p_radius, p_mass) = (&p.radius, &p.mass);
-    let block_totals: Vec<PairTotals> = blocks
+    let tasks: Vec<Mutex<BlockTask<'_>>> = blocks
         .split_mut(force)
-        .into_par_iter()
+        .into_iter()
         .zip(blocks.split_mut(torque))
-        .zip(runs.into_par_iter())
-        .zip(deferred.par_iter_mut())
-        .enumerate()
-        .map(|(blk, (((force, torque), (first, mut springs)), owed))| {
-            owed.clear(n_blocks);
-            let mut sums = BlockSums {
-                lo: blocks.range(blk).start,
-                blocks,
+        .zip(runs)
+        .zip(deferred.iter_mut())
+        .map(|(((force, torque), (first, springs)), owed)| {
+            Mutex::new(BlockTask {
                 force,
                 torque,
+                first,
+                springs,
                 owed,
                 totals: PairTotals::default(),
-            };
-            let pass = PairPass {
-                pairs,
-                store: &store,
-                law,
+            })
+        })
+        .collect();
+    let pair_block = |blk: usize| {
+        let mut guard = tasks[blk].lock().unwrap_or_else(PoisonError::into_inner);
+        let task = &mut *guard;
+        task.owed.clear(n_blocks);
+        let mut sums = BlockSums {
+            lo: blocks.range(blk).start,
+            blocks,
+            force: &mut *task.force,
+            torque: &mut *task.torque,
+            owed: &mut *task.owed,
+            totals: PairTotals::default(),
+        };
+        let pass = PairPass {
+            pairs,
+            store: &store,
+            law,
+            dt,
+            gravity,
+            rolling_friction,
+        };
+        match uniform {
+            Some((radius, mass)) => pair_block::<L, AllAlike, TALLY, ENERGY, ROLLING>(
+                &pass,
+                AllAlike { radius, mass },
+                &mut sums,
+                task.first,
+                &mut task.springs,
+            ),
+            None => pair_block::<L, EachParticle<'_>, TALLY, ENERGY, ROLLING>(
+                &pass,
+                EachParticle {
+                    radius: &p_radius[..n],
+                    mass: &p_mass[..n],
+                },
+                &mut sums,
+                task.first,
+                &mut task.springs,
+            ),
+        }
+        task.totals = sums.totals;
+    };
+    // the first round: every block's pairs, then the wall pass in chunks
+    // of the particles near walls, its contacts found with the springs of
+    // the last pass (see `take_tasks`)
+    let order = block_order(n_blocks, rayon::current_num_threads());
+    match &mut walls {
+        None => {
+            take_tasks(n_blocks, n_blocks, |t| pair_block(order[t]));
+        }
+        &mut Some(WallJob {
+            law: wall_law,
+            detect,
+            motions,
+            candidates,
+            with_energy,
+            rolling_friction: wall_rolling,
+            ref mut out,
+        }) => {
+            let (chunks, last_parts, springs_in_parts) = out.open_pass(candidates.active.len());
+            let inputs = WallInputs {
+                pos: &p.pos,
+                vel: &p.vel,
+                omega: &p.omega,
+                radius: &p.radius,
+                mass: &p.mass,
+                inertia: &p.inertia,
+                springs: match springs_in_parts {
+                    true => SpringsOfLastPass::InParts(last_parts),
+                    false => SpringsOfLastPass::Stored(&p.wall_springs),
+                },
+                detect,
+                motions,
+                candidates,
                 dt,
-                gravity,
-                rolling_friction,
+                with_energy,
+                rolling_friction: wall_rolling,
             };
-            match uniform {
-                Some((radius, mass)) => pair_block::<L, AllAlike, TALLY, ENERGY, ROLLING>(
-                    &pass,
-                    AllAlike { radius, mass },
-                    &mut sums,
-                    first,
-                    &mut springs,
-                ),
-                None => pair_block::<L, EachParticle<'_>, TALLY, ENERGY, ROLLING>(
-                    &pass,
-                    EachParticle {
-                        radius: &p_radius[..n],
-                        mass: &p_mass[..n],
-                    },
-                    &mut sums,
-                    first,
-                    &mut springs,
-                ),
-            }
-            sums.totals
+            let n_tasks = n_blocks + chunks.len().div_ceil(WALL_CHUNKS_A_TASK);
+            let time = take_tasks(n_tasks, n_blocks, |t| {
+                if t < n_blocks {
+                    return pair_block(order[t]);
+                }
+                let first = (t - n_blocks) * WALL_CHUNKS_A_TASK;
+                let taken = chunks.iter().enumerate().skip(first);
+                for (chunk, task) in taken.take(WALL_CHUNKS_A_TASK) {
+                    let mut guard = task.lock().unwrap_or_else(PoisonError::into_inner);
+                    let WallTask { sums, part } = &mut *guard;
+                    wall_law.wall_chunk(&inputs, chunk, sums, part);
+                }
+            });
+            drop(chunks);
+            out.close_pass(time);
+        }
+    }
+    let block_totals: Vec<PairTotals> = tasks
+        .into_iter()
+        .map(|task| {
+            task.into_inner()
+                .unwrap_or_else(PoisonError::into_inner)
+                .totals
         })
         .collect();
     // the forces owed, block by block in parallel, each from every block's
     // list for it in block order: each particle receives them in the same
-    // order for any number of threads; then the arms become torques, and
-    // the block is closed
+    // order for any number of threads; then the arms become torques, the
+    // wall forces are added, and the block is closed
     let deferred = &*deferred;
+    let walls = walls.as_ref().map(|job| (&*job.out, job.candidates));
     let lengths = (0..n_blocks).map(|blk| blocks.range(blk).len());
     let moved = p
         .runs_mut(lengths, reference)
@@ -390,7 +576,7 @@ fn pair_forces_with<
                     run.torque[d.particle as usize - lo] += d.arm;
                 }
             }
-            close_in_pieces(run, close)
+            close_in_pieces(run, walls, close)
         })
         .reduce(|| 0.0, Real::max);
     let mut totals = PairTotals::default();
@@ -410,16 +596,21 @@ fn pair_forces_with<
 const CLOSE_PIECE: usize = 1024;
 
 /// The run's sums of n̂ × f over its contacts turned into their
-/// torques, then the run closed by `close`, in parallel halves down to
-/// [`CLOSE_PIECE`] particles; returns the largest of what `close` returned.
-/// Each particle's closing is its own: the same bits for any pieces.
-fn close_in_pieces(mut run: ParticleRun<'_>, close: CloseRun<'_>) -> Real {
+/// torques, its wall forces added (from `walls`' sums), then the run closed
+/// by `close`, in parallel halves down to [`CLOSE_PIECE`] particles; returns
+/// the largest of what `close` returned. Each particle's closing is its
+/// own: the same bits for any pieces.
+fn close_in_pieces(
+    mut run: ParticleRun<'_>,
+    walls: Option<(&WallOutput, &WallCandidates)>,
+    close: CloseRun<'_>,
+) -> Real {
     if run.len() > CLOSE_PIECE {
         let half = run.len() / 2;
         let (head, tail) = run.split_at(half);
         let (a, b) = rayon::join(
-            || close_in_pieces(head, close),
-            || close_in_pieces(tail, close),
+            || close_in_pieces(head, walls, close),
+            || close_in_pieces(tail, walls, close),
         );
         return a.max(b);
     }
@@ -427,6 +618,9 @@ fn close_in_pieces(mut run: ParticleRun<'_>, close: CloseRun<'_>) -> Real {
         for c in t {
             *c = -*c * *r;
         }
+    }
+    if let Some((out, candidates)) = walls {
+        out.add_onto(candidates, &mut run);
     }
     close(&mut run)
 }
@@ -718,7 +912,7 @@ pub struct WallContactOutput {
 
 /// The wall forces on one particle near a wall, summed.
 #[derive(Clone, Copy, Debug, Default)]
-struct WallSum {
+pub struct WallSum {
     /// Force [N].
     force: Vec3,
     /// Torque [N m].
@@ -750,11 +944,13 @@ pub struct WallOutput {
     /// Whether the springs of the last pass are in `parts` alone, not yet
     /// in the particles' list.
     springs_in_parts: bool,
+    /// The threads' time the chunks of the last pass took.
+    thread_time: Duration,
 }
 
 /// The contacts of one chunk of the particles near walls.
 #[derive(Clone, Debug, Default)]
-struct WallPart {
+pub struct WallPart {
     /// Its contacts with their forces and springs, in particle order.
     contacts: Vec<WallContactOutput>,
     /// The detected contacts of its particle at hand.
@@ -1094,141 +1290,185 @@ impl LastSprings<'_> {
 /// the listed faces near it, into the vector (RIGID, or face interiors only).
 pub type WallDetector<'a> = &'a (dyn Fn(&[u32], &Vec3, Real, &mut Vec<WallContact>) + Sync);
 
-/// The wall forces and torques on the particles near walls, summed for each
-/// into `out` (to be added onto theirs by [`WallOutput::add_onto`]), with
-/// the contacts; the particles' wall springs renewed.
-#[allow(clippy::too_many_arguments)]
-pub fn wall_forces<L: ContactLaw + ?Sized>(
-    p: &mut ParticleStore,
-    detect: WallDetector<'_>,
-    motions: &[WallMotion],
-    candidates: &WallCandidates,
-    law: &L,
+/// Where the wall pass finds the springs of the last step: in the parts of
+/// the pass before, chunk by chunk, or in the particles' list.
+#[derive(Clone, Copy)]
+enum SpringsOfLastPass<'a> {
+    InParts(&'a [WallPart]),
+    Stored(&'a WallSprings),
+}
+
+/// What every chunk of the wall pass reads.
+pub struct WallInputs<'a> {
+    pos: &'a [Vec3],
+    vel: &'a [Vec3],
+    omega: &'a [Vec3],
+    radius: &'a [Real],
+    mass: &'a [Real],
+    inertia: &'a [Real],
+    springs: SpringsOfLastPass<'a>,
+    detect: WallDetector<'a>,
+    motions: &'a [WallMotion],
+    candidates: &'a WallCandidates,
     dt: Real,
     with_energy: bool,
     rolling_friction: Real,
-    out: &mut WallOutput,
+}
+
+impl WallOutput {
+    /// Open a wall pass over `n_active` particles near walls: the chunks of
+    /// [`WALL_TASK`] of them, each with its sums and its part of the
+    /// contacts, with the parts of the pass before, and whether the springs
+    /// of the last step are in those parts alone.
+    fn open_pass(&mut self, n_active: usize) -> (Vec<Mutex<WallTask<'_>>>, &[WallPart], bool) {
+        // (each chunk clears its own sums)
+        self.sums.resize(n_active, WallSum::default());
+        let chunks = n_active.div_ceil(WALL_TASK);
+        std::mem::swap(&mut self.parts, &mut self.last_parts);
+        debug_assert!(!self.springs_in_parts || self.last_parts.len() == chunks);
+        self.parts.resize_with(chunks, WallPart::default);
+        let tasks = self
+            .sums
+            .chunks_mut(WALL_TASK)
+            .zip(self.parts.iter_mut())
+            .map(|(sums, part)| Mutex::new(WallTask { sums, part }))
+            .collect();
+        (tasks, &self.last_parts, self.springs_in_parts)
+    }
+
+    /// Close the pass: the springs of its contacts are in its parts alone,
+    /// and its chunks took `thread_time` of the threads' time.
+    fn close_pass(&mut self, thread_time: Duration) {
+        self.springs_in_parts = true;
+        self.thread_time = thread_time;
+    }
+
+    /// The threads' time the chunks of the last pass took (on one thread,
+    /// the pass's time).
+    pub fn thread_time(&self) -> Duration {
+        self.thread_time
+    }
+}
+
+/// The wall forces and torques on chunk `chunk` of the particles near walls
+/// (`inputs.candidates`), summed for each into `sums`, with the chunk's
+/// contacts into `part`: the contacts of each particle with its faces,
+/// each taking the spring of the contact of the last step whose normal is
+/// closest (within about 35°). Each particle's sums are its own, in the
+/// order of its contacts: the same bits for any chunks and threads.
+pub fn wall_chunk<L: ContactLaw + ?Sized>(
+    law: &L,
+    inputs: &WallInputs<'_>,
+    chunk: usize,
+    sums: &mut [WallSum],
+    part: &mut WallPart,
 ) {
-    // (each task clears its own sums)
-    out.sums.resize(candidates.active.len(), WallSum::default());
-    let tasks = candidates.active.len().div_ceil(WALL_TASK);
-    // the springs of the last step: each task's chunk's in its part of the
-    // last pass, or all in the particles' list
-    std::mem::swap(&mut out.parts, &mut out.last_parts);
-    let springs_in_parts = out.springs_in_parts;
-    debug_assert!(!springs_in_parts || out.last_parts.len() == tasks);
-    out.parts.resize_with(tasks, WallPart::default);
-    // in tasks of fixed chunks of the active particles, each with its own
-    // list of contacts, read in order: the same for any number of threads
-    let store = &*p;
-    let last_parts = &out.last_parts;
-    candidates
-        .active
-        .par_chunks(WALL_TASK)
-        .zip(out.sums.par_chunks_mut(WALL_TASK))
-        .zip(out.parts.par_iter_mut())
-        .enumerate()
-        .for_each(|(chunk, ((active, sums), part))| {
-            let springs = if springs_in_parts {
-                LastSprings::Found(&last_parts[chunk].contacts)
-            } else {
-                LastSprings::Stored(&store.wall_springs)
-            };
-            part.contacts.clear();
-            let WallPart {
-                contacts: found,
-                detected: contacts,
-                ..
-            } = &mut *part;
-            let (pos, vel, omega, radius, mass, inertia) = (
-                &store.pos,
-                &store.vel,
-                &store.omega,
-                &store.radius,
-                &store.mass,
-                &store.inertia,
+    let WallInputs {
+        pos,
+        vel,
+        omega,
+        radius,
+        mass,
+        inertia,
+        springs,
+        detect,
+        motions,
+        candidates,
+        dt,
+        with_energy,
+        rolling_friction,
+    } = *inputs;
+    let springs = match springs {
+        SpringsOfLastPass::InParts(parts) => LastSprings::Found(&parts[chunk].contacts),
+        SpringsOfLastPass::Stored(stored) => LastSprings::Stored(stored),
+    };
+    let first = chunk * WALL_TASK;
+    let active = &candidates.active[first..first + sums.len()];
+    part.contacts.clear();
+    let WallPart {
+        contacts: found,
+        detected: contacts,
+        ..
+    } = &mut *part;
+    // the springs of the last step, walked in step with the particles
+    let mut s = active.first().map_or(0, |&i| springs.first_at(i));
+    let mut batch = WallBatch::default();
+    let forces = WallContactForces {
+        law,
+        dt,
+        with_energy,
+        rolling_friction,
+        omega,
+        inertia,
+        motions,
+    };
+    for (a, &i) in active.iter().enumerate() {
+        sums[a] = WallSum::default();
+        let k = first + a;
+        while s < springs.len() && springs.particle(s) < i {
+            s += 1;
+        }
+        let old_start = s;
+        while s < springs.len() && springs.particle(s) == i {
+            s += 1;
+        }
+        // (a contact takes at most one old spring: at most 64 looked at)
+        let old = old_start..s.min(old_start + 64);
+        let i = i as usize;
+        let planes = candidates.planes_of(k);
+        if planes.is_empty() {
+            detect(candidates.faces_of(k), &pos[i], radius[i], contacts);
+        } else {
+            contacts.clear();
+            contacts.extend(
+                planes
+                    .iter()
+                    .filter_map(|pl| pl.contact(&pos[i], radius[i])),
             );
-            // the springs of the last step, walked in step with the particles
-            let mut s = active.first().map_or(0, |&i| springs.first_at(i));
-            let mut batch = WallBatch::default();
-            let forces = WallContactForces {
-                law,
-                dt,
-                with_energy,
-                rolling_friction,
-                omega,
-                inertia,
-                motions,
-            };
-            for (a, &i) in active.iter().enumerate() {
-                sums[a] = WallSum::default();
-                let k = chunk * WALL_TASK + a;
-                while s < springs.len() && springs.particle(s) < i {
-                    s += 1;
-                }
-                let old_start = s;
-                while s < springs.len() && springs.particle(s) == i {
-                    s += 1;
-                }
-                // (a contact takes at most one old spring: at most 64 looked at)
-                let old = old_start..s.min(old_start + 64);
-                let i = i as usize;
-                let planes = candidates.planes_of(k);
-                if planes.is_empty() {
-                    detect(candidates.faces_of(k), &pos[i], radius[i], contacts);
-                } else {
-                    contacts.clear();
-                    contacts.extend(
-                        planes
-                            .iter()
-                            .filter_map(|pl| pl.contact(&pos[i], radius[i])),
-                    );
-                }
-                let mut taken = 0u64;
-                for c in contacts.iter() {
-                    // the spring of the old contact whose normal is closest (within ~35°)
-                    let mut xi = Vec3::zeros();
-                    let mut best = 0.8;
-                    let mut pick = None;
-                    for m in old.clone() {
-                        let cos = springs.normal(m).dot(&c.normal);
-                        if taken & (1 << (m - old.start)) == 0 && cos > best {
-                            best = cos;
-                            pick = Some(m);
-                        }
-                    }
-                    if let Some(m) = pick {
-                        taken |= 1 << (m - old.start);
-                        xi = springs.xi(m);
-                    }
-                    // the particle's surface relative to the wall's, at the contact point
-                    let rel_vel = vel[i]
-                        - omega[i].cross(&c.normal) * radius[i]
-                        - motions[c.patch].velocity_at(&c.point);
-                    let l = batch.lanes.len;
-                    let lanes = &mut batch.lanes;
-                    lanes.overlap[l] = c.overlap;
-                    batch::set(&mut lanes.normal, l, &c.normal);
-                    batch::set(&mut lanes.rel_vel, l, &rel_vel);
-                    lanes.r_eff[l] = radius[i];
-                    lanes.m_eff[l] = mass[i];
-                    batch::set(&mut lanes.xi, l, &xi);
-                    batch.held[l] = HeldWallContact {
-                        active: a as u32,
-                        particle: i as u32,
-                        patch: c.patch as u32,
-                        point: c.point,
-                    };
-                    lanes.len += 1;
-                    if lanes.is_full() {
-                        forces.add(&mut batch, sums, found);
-                    }
+        }
+        let mut taken = 0u64;
+        for c in contacts.iter() {
+            // the spring of the old contact whose normal is closest (within ~35°)
+            let mut xi = Vec3::zeros();
+            let mut best = 0.8;
+            let mut pick = None;
+            for m in old.clone() {
+                let cos = springs.normal(m).dot(&c.normal);
+                if taken & (1 << (m - old.start)) == 0 && cos > best {
+                    best = cos;
+                    pick = Some(m);
                 }
             }
-            forces.add(&mut batch, sums, found);
-            part.tally(motions.len());
-        });
-    out.springs_in_parts = true;
+            if let Some(m) = pick {
+                taken |= 1 << (m - old.start);
+                xi = springs.xi(m);
+            }
+            // the particle's surface relative to the wall's, at the contact point
+            let rel_vel = vel[i]
+                - omega[i].cross(&c.normal) * radius[i]
+                - motions[c.patch].velocity_at(&c.point);
+            let l = batch.lanes.len;
+            let lanes = &mut batch.lanes;
+            lanes.overlap[l] = c.overlap;
+            batch::set(&mut lanes.normal, l, &c.normal);
+            batch::set(&mut lanes.rel_vel, l, &rel_vel);
+            lanes.r_eff[l] = radius[i];
+            lanes.m_eff[l] = mass[i];
+            batch::set(&mut lanes.xi, l, &xi);
+            batch.held[l] = HeldWallContact {
+                active: a as u32,
+                particle: i as u32,
+                patch: c.patch as u32,
+                point: c.point,
+            };
+            lanes.len += 1;
+            if lanes.is_full() {
+                forces.add(&mut batch, sums, found);
+            }
+        }
+    }
+    forces.add(&mut batch, sums, found);
+    part.tally(motions.len());
 }
 
 #[cfg(test)]
@@ -1284,6 +1524,7 @@ mod tests {
                 rolling_friction: 0.0,
                 uniform: p.uniform_sizes(),
                 deferred: &mut deferred,
+                walls: None,
                 close: &|_: &mut ParticleRun<'_>| 0.0,
             };
             pair_forces(list, p, &law, step).0.contacts
@@ -1339,6 +1580,7 @@ mod tests {
                     rolling_friction: 0.0,
                     uniform,
                     deferred: &mut deferred,
+                    walls: None,
                     close: &|_: &mut ParticleRun<'_>| 0.0,
                 };
                 contacts = pair_forces(&mut list, &mut p, &law, step).0.contacts;

@@ -9,7 +9,7 @@
 use crate::config::{ConfigError, ConfigErrorKind, DemProperties, DictSource, Injector};
 use crate::contact::{effective, rolling, select_contact_law, ContactLaw, ContactSide};
 use crate::coupling::{self, GasCoupling, GasMomentum, GasProperties};
-use crate::forces::{OwedForces, PairStep, PairTally, WallCandidates, WallOutput};
+use crate::forces::{OwedForces, PairStep, PairTally, WallCandidates, WallJob, WallOutput};
 use crate::integrate::{self, AfterForces};
 use crate::math::{Real, Vec3};
 use crate::neighbour::{CellGrid, PairList};
@@ -165,7 +165,9 @@ pub struct PassTimes {
     /// Pair contacts, and the closing of each block of particles after them:
     /// the wall and gas forces added, the half kicks and the drift.
     pub pair: Duration,
-    /// Wall contacts (their detection and forces).
+    /// Wall contacts (their detection and forces). They run among the pair
+    /// pass's tasks: this is the threads' time they took over the number of
+    /// threads, and `pair` the rest of the pass.
     pub wall: Duration,
     /// The opening half kick of a run of steps, and the totals of each step.
     pub integrate: Duration,
@@ -822,23 +824,9 @@ impl Scene {
         let detect = |faces: &[u32], c: &Vec3, r: Real, out: &mut Vec<WallContact>| {
             detect_wall_contacts(walls, rigid, glued, faces, c, r, out)
         };
-        self.wall_law.wall_pass(
-            p,
-            &detect,
-            &self.motions,
-            &self.wall_candidates,
-            h,
-            self.track_energy,
-            self.rolling_friction[1],
-            &mut self.wall_out,
-        );
-        let wall_done = Instant::now();
-        self.times.wall += wall_done - start;
-        // each block of particles closed once its pair forces are summed:
-        // the wall and gas forces added, in this order, then the kicks
-        let (candidates, wall_out) = (&self.wall_candidates, &self.wall_out);
+        // each block of particles closed once its pair and wall forces are
+        // summed: the gas forces added, then the kicks
         let close = |run: &mut ParticleRun<'_>| -> Real {
-            wall_out.add_onto(candidates, run);
             if !run.gas.is_empty() {
                 coupling::add_gas_forces(run.gas, run.vel, run.force);
             }
@@ -860,11 +848,25 @@ impl Scene {
                 rolling_friction: self.rolling_friction[0],
                 uniform: self.uniform_sizes,
                 deferred: &mut self.pair_deferred,
+                walls: Some(WallJob {
+                    law: &*self.wall_law,
+                    detect: &detect,
+                    motions: &self.motions,
+                    candidates: &self.wall_candidates,
+                    with_energy: self.track_energy,
+                    rolling_friction: self.rolling_friction[1],
+                    out: &mut self.wall_out,
+                }),
                 close: &close,
             },
         );
         let pair_done = Instant::now();
-        self.times.pair += pair_done - wall_done;
+        // (the wall chunks run beside the pair blocks: their share of the
+        // pass is the threads' time they took over the threads)
+        let wall = self.wall_out.thread_time() / self.pool.current_num_threads().max(1) as u32;
+        let pass = pair_done - start;
+        self.times.wall += wall.min(pass);
+        self.times.pair += pass.saturating_sub(wall);
         // totals, serially in index order
         let mut stats = StepStats {
             steps: self.stats.steps,

@@ -11,11 +11,10 @@ pub mod linear_spring_dashpot;
 use super::batch::{self, ContactBatch};
 use super::ContactKinematics;
 use crate::config::{ConfigError, ConfigErrorKind, DictSource};
-use crate::forces::{self, PairStep, PairTotals, WallCandidates, WallDetector, WallOutput};
+use crate::forces::{self, PairStep, PairTotals, WallInputs, WallPart, WallSum};
 use crate::math::{Real, Vec3};
 use crate::neighbour::PairList;
 use crate::particles::ParticleStore;
-use crate::wall::WallMotion;
 use serde_json::Value;
 
 /// Whether a law acts between two particles or between a particle and a wall.
@@ -79,30 +78,17 @@ pub trait ContactLaw: Send + Sync + std::fmt::Debug {
         forces::pair_forces(list, p, self, step)
     }
 
-    /// The wall pass of a step with this law (see [`crate::forces::wall_forces`]).
-    #[allow(clippy::too_many_arguments)]
-    fn wall_pass(
+    /// One chunk of the wall pass of a step with this law (see
+    /// [`crate::forces::wall_chunk`]); the pair pass runs the chunks beside
+    /// its blocks.
+    fn wall_chunk(
         &self,
-        p: &mut ParticleStore,
-        detect: WallDetector<'_>,
-        motions: &[WallMotion],
-        candidates: &WallCandidates,
-        dt: Real,
-        with_energy: bool,
-        rolling_friction: Real,
-        out: &mut WallOutput,
+        inputs: &WallInputs<'_>,
+        chunk: usize,
+        sums: &mut [WallSum],
+        part: &mut WallPart,
     ) {
-        forces::wall_forces(
-            p,
-            detect,
-            motions,
-            candidates,
-            self,
-            dt,
-            with_energy,
-            rolling_friction,
-            out,
-        )
+        forces::wall_chunk(self, inputs, chunk, sums, part)
     }
 }
 
