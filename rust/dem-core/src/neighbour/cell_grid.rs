@@ -165,7 +165,12 @@ impl CellGrid {
                 let mut run: Vec<[u32; 2]> = Vec::new();
                 for at in lo..hi {
                     let home = &this.members[at];
-                    let ranges = this.forward_ranges(at, this.cell_of[home.index as usize]);
+                    // (its cell's coordinates worked out again from its
+                    // centre, as the grid found them: three divisions that
+                    // pipeline, where those of the cell's index by the
+                    // grid's dimensions wait on each other, and no look-up
+                    // in particle order)
+                    let ranges = this.forward_ranges(at, this.coords(&home.pos));
                     run.resize(ranges.iter().map(|r| r.1 - r.0).sum(), [0; 2]);
                     // every candidate written, the count advanced only for
                     // those kept: no branch on the distance, a coin toss;
@@ -219,14 +224,14 @@ impl CellGrid {
     }
 
     /// The ranges of `members` that hold the candidates of the particle at
-    /// `at` in cell order, in cell `home`: the rest of its cell with the next
+    /// `at` in cell order, in the cell of coordinates `home`: the rest of its cell with the next
     /// cell along x (one run of memory), then the four rows of three cells
     /// of the forward half of its neighbourhood (empty where the grid ends).
     /// Every other neighbour comes before it in cell order and tests it.
     #[inline]
-    fn forward_ranges(&self, at: usize, home: usize) -> [(usize, usize); 5] {
+    fn forward_ranges(&self, at: usize, home: [usize; 3]) -> [(usize, usize); 5] {
         let [nx, ny, nz] = self.dims;
-        let (cx, cy, cz) = (home % nx, (home / nx) % ny, home / (nx * ny));
+        let [cx, cy, cz] = home;
         let (x0, x1) = (cx.saturating_sub(1), (cx + 2).min(nx));
         let mut ranges = [(0, 0); 5];
         let row = self.cell_index([0, cy, cz]);

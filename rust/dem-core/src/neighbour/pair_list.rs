@@ -210,47 +210,45 @@ impl PairList {
         self.pairs = pairs;
         self.run_start = run_start;
         self.blocks = PairBlocks::for_list(&self.pairs, &self.run_start, pos, radius);
-        // in threads by fixed chunks of the new list: the same for any threads
+        // every spring carried over (or zero) is the next pass's to take; the
+        // records written in threads (one serial pass to clear them first
+        // cost a tenth of the build on two threads), each the same whichever
+        // thread writes it
         let pairs = &self.pairs;
-        // every spring carried over (or zero) is the next pass's to take
-        self.history.clear();
-        self.history.resize(
-            pairs.len(),
-            SpringRecord {
-                xi: Vec3::zeros(),
-                touched: self.passes,
-            },
-        );
-        let chunks = self
-            .history
-            .par_chunks_mut(BUILD_CHUNK)
-            .zip(pairs.par_chunks(BUILD_CHUNK));
+        let passes = self.passes;
+        let carried = |xi: Option<Vec3>| SpringRecord {
+            xi: xi.unwrap_or_else(Vec3::zeros),
+            touched: passes,
+        };
+        let new_pairs = pairs.par_iter().with_min_len(BUILD_CHUNK);
         match detached {
-            Some(old) => chunks.for_each(|(history, new)| {
-                for (record, &[a, b]) in history.iter_mut().zip(new) {
+            Some(old) => new_pairs
+                .map(|&[a, b]| {
                     let key = (ids[a as usize], ids[b as usize]);
-                    if let Ok(k) = old.binary_search_by(|x| x.0.cmp(&key)) {
-                        record.xi = old[k].1;
-                    }
-                }
-            }),
-            // one merge of the two sorted lists, each chunk from where its
-            // first pair would be in the old one
-            None => chunks.for_each(|(history, new)| {
-                let mut k = old_pairs.partition_point(|p| pair_key(p) < pair_key(&new[0]));
-                for (record, pair) in history.iter_mut().zip(new) {
-                    let key = pair_key(pair);
-                    while k < old_pairs.len() && pair_key(&old_pairs[k]) < key {
-                        k += 1;
-                    }
-                    if k < old_pairs.len()
-                        && pair_key(&old_pairs[k]) == key
-                        && old_history[k].touched == last
-                    {
-                        record.xi = old_history[k].xi;
-                    }
-                }
-            }),
+                    let k = old.binary_search_by(|x| x.0.cmp(&key));
+                    carried(k.ok().map(|k| old[k].1))
+                })
+                .collect_into_vec(&mut self.history),
+            // one merge of the two sorted lists: each task walks the old one
+            // from where its first pair would be in it
+            None => new_pairs
+                .map_init(
+                    || None,
+                    |at: &mut Option<usize>, pair| {
+                        let key = pair_key(pair);
+                        let k = at.get_or_insert_with(|| {
+                            old_pairs.partition_point(|p| pair_key(p) < key)
+                        });
+                        while *k < old_pairs.len() && pair_key(&old_pairs[*k]) < key {
+                            *k += 1;
+                        }
+                        let same = *k < old_pairs.len()
+                            && pair_key(&old_pairs[*k]) == key
+                            && old_history[*k].touched == last;
+                        carried(same.then(|| old_history[*k].xi))
+                    },
+                )
+                .collect_into_vec(&mut self.history),
         }
         self.ref_pos.clear();
         self.ref_pos.extend_from_slice(pos);
