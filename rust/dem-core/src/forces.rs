@@ -1493,6 +1493,54 @@ mod tests {
             .expect("valid coefficients")
     }
 
+    /// Every task of the pair pass's first round runs once on any number
+    /// of threads, and only those from `timed_from` on are timed.
+    #[test]
+    fn every_task_is_taken_once() {
+        use std::sync::atomic::{AtomicUsize, Ordering::Relaxed};
+        for threads in 1..=3 {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .expect("a pool");
+            pool.install(|| {
+                let runs: Vec<AtomicUsize> = (0..37).map(|_| AtomicUsize::new(0)).collect();
+                let untimed = take_tasks(37, 37, |t| {
+                    runs[t].fetch_add(1, Relaxed);
+                });
+                assert!(
+                    runs.iter().all(|r| r.load(Relaxed) == 1),
+                    "{threads} threads"
+                );
+                assert_eq!(untimed, Duration::ZERO);
+                let pause = Duration::from_millis(3);
+                let timed = take_tasks(5, 2, |t| {
+                    if t >= 2 {
+                        std::thread::sleep(pause);
+                    }
+                });
+                assert!(timed >= 3 * pause, "{timed:?} on {threads} threads");
+            });
+        }
+    }
+
+    /// The blocks are taken share by share in turn, each once.
+    #[test]
+    fn blocks_are_taken_share_by_share() {
+        assert_eq!(block_order(4, 2), [0, 2, 1, 3]);
+        assert_eq!(block_order(5, 2), [0, 2, 1, 3, 4]);
+        assert_eq!(block_order(4, 1), [0, 1, 2, 3]);
+        assert_eq!(block_order(3, 8), [0, 1, 2]);
+        assert!(block_order(0, 2).is_empty());
+        for n in 0..40 {
+            for shares in 1..6 {
+                let mut order = block_order(n, shares);
+                order.sort_unstable();
+                assert_eq!(order, (0..n).collect::<Vec<_>>());
+            }
+        }
+    }
+
     /// A contact that ends leaves no spring behind: two spheres touch while
     /// sliding (the spring stretches), part while still listed, and touch
     /// again without sliding: the new contact has no tangential force, and
