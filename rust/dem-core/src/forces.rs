@@ -23,7 +23,7 @@ use std::time::{Duration, Instant};
 const WALL_TASK: usize = 64;
 
 /// Chunks of the wall pass in one task of the pair pass's first round
-/// (about 10 µs of work): each task taken costs a shared count that may
+/// (about 15 µs of work): each task taken costs a shared count that may
 /// have to come from the other core's cache (~0.3 µs on this project's
 /// machines).
 const WALL_CHUNKS_A_TASK: usize = 4;
@@ -281,7 +281,7 @@ struct WallTask<'a> {
 /// only spreads the work. Taken so, the last tasks (small ones) go to the
 /// threads that finish first, whether a thread was slower because of its
 /// tasks or because the machine slowed its core (on this project's shared
-/// machines one core often ran a third slower than the other for seconds).
+/// machines one core at times ran a third slower than the other for seconds).
 fn take_tasks(count: usize, timed_from: usize, run: impl Fn(usize) + Sync) -> Duration {
     let next = AtomicUsize::new(0);
     let timed = AtomicU64::new(0);
