@@ -224,10 +224,11 @@ impl CellGrid {
     }
 
     /// The ranges of `members` that hold the candidates of the particle at
-    /// `at` in cell order, in the cell of coordinates `home`: the rest of its cell with the next
-    /// cell along x (one run of memory), then the four rows of three cells
-    /// of the forward half of its neighbourhood (empty where the grid ends).
-    /// Every other neighbour comes before it in cell order and tests it.
+    /// `at` in cell order, in the cell of coordinates `home`: the rest of its
+    /// cell with the next cell along x (one run of memory), then the four
+    /// rows of three cells of the forward half of its neighbourhood (empty
+    /// where the grid ends). Every other neighbour comes before it in cell
+    /// order and tests it.
     #[inline]
     fn forward_ranges(&self, at: usize, home: [usize; 3]) -> [(usize, usize); 5] {
         let [nx, ny, nz] = self.dims;
