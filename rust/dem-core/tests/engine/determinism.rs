@@ -25,13 +25,17 @@ fn settle(threads: usize, spread: f64) -> (Vec<i64>, Vec<Vec3>, Vec<Vec3>, Vec<V
     (p.id.clone(), p.pos.clone(), p.vel.clone(), p.omega.clone())
 }
 
+/// Also on three threads, which share the four blocks unevenly (one, one
+/// and two) and take the wall tasks in yet other orders.
 #[test]
 fn one_and_two_threads_agree_bitwise() {
     for spread in [0.0, 0.3] {
         let one = settle(1, spread);
         let two = settle(2, spread);
         let again = settle(2, spread);
+        let three = settle(3, spread);
         assert_eq!(one, two, "1 vs 2 threads, spread {spread}");
         assert_eq!(two, again, "run to run, spread {spread}");
+        assert_eq!(one, three, "1 vs 3 threads, spread {spread}");
     }
 }
