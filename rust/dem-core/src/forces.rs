@@ -513,7 +513,7 @@ fn pair_forces_with<
             rolling_friction: wall_rolling,
             ref mut out,
         }) => {
-            let (chunks, last_parts, springs_in_parts) = out.open_pass(candidates.active.len());
+            let (chunks, last_parts) = out.open_pass(candidates.active.len());
             let inputs = WallInputs {
                 pos: &p.pos,
                 vel: &p.vel,
@@ -521,10 +521,8 @@ fn pair_forces_with<
                 radius: &p.radius,
                 mass: &p.mass,
                 inertia: &p.inertia,
-                springs: match springs_in_parts {
-                    true => SpringsOfLastPass::InParts(last_parts),
-                    false => SpringsOfLastPass::Stored(&p.wall_springs),
-                },
+                last_parts,
+                stored: &p.wall_springs,
                 detect,
                 motions,
                 candidates,
@@ -1290,14 +1288,6 @@ impl LastSprings<'_> {
 /// the listed faces near it, into the vector (RIGID, or face interiors only).
 pub type WallDetector<'a> = &'a (dyn Fn(&[u32], &Vec3, Real, &mut Vec<WallContact>) + Sync);
 
-/// Where the wall pass finds the springs of the last step: in the parts of
-/// the pass before, chunk by chunk, or in the particles' list.
-#[derive(Clone, Copy)]
-enum SpringsOfLastPass<'a> {
-    InParts(&'a [WallPart]),
-    Stored(&'a WallSprings),
-}
-
 /// What every chunk of the wall pass reads.
 pub struct WallInputs<'a> {
     pos: &'a [Vec3],
@@ -1306,7 +1296,10 @@ pub struct WallInputs<'a> {
     radius: &'a [Real],
     mass: &'a [Real],
     inertia: &'a [Real],
-    springs: SpringsOfLastPass<'a>,
+    /// The parts of the pass before, when the springs of the last step are
+    /// in them alone (none: they are in the particles' list, `stored`).
+    last_parts: Option<&'a [WallPart]>,
+    stored: &'a WallSprings,
     detect: WallDetector<'a>,
     motions: &'a [WallMotion],
     candidates: &'a WallCandidates,
@@ -1318,9 +1311,9 @@ pub struct WallInputs<'a> {
 impl WallOutput {
     /// Open a wall pass over `n_active` particles near walls: the chunks of
     /// [`WALL_TASK`] of them, each with its sums and its part of the
-    /// contacts, with the parts of the pass before, and whether the springs
-    /// of the last step are in those parts alone.
-    fn open_pass(&mut self, n_active: usize) -> (Vec<Mutex<WallTask<'_>>>, &[WallPart], bool) {
+    /// contacts, with the parts of the pass before if the springs of the
+    /// last step are in them alone.
+    fn open_pass(&mut self, n_active: usize) -> (Vec<Mutex<WallTask<'_>>>, Option<&[WallPart]>) {
         // (each chunk clears its own sums)
         self.sums.resize(n_active, WallSum::default());
         let chunks = n_active.div_ceil(WALL_TASK);
@@ -1333,7 +1326,8 @@ impl WallOutput {
             .zip(self.parts.iter_mut())
             .map(|(sums, part)| Mutex::new(WallTask { sums, part }))
             .collect();
-        (tasks, &self.last_parts, self.springs_in_parts)
+        let last_parts = self.springs_in_parts.then_some(self.last_parts.as_slice());
+        (tasks, last_parts)
     }
 
     /// Close the pass: the springs of its contacts are in its parts alone,
@@ -1370,7 +1364,8 @@ pub fn wall_chunk<L: ContactLaw + ?Sized>(
         radius,
         mass,
         inertia,
-        springs,
+        last_parts,
+        stored,
         detect,
         motions,
         candidates,
@@ -1378,9 +1373,9 @@ pub fn wall_chunk<L: ContactLaw + ?Sized>(
         with_energy,
         rolling_friction,
     } = *inputs;
-    let springs = match springs {
-        SpringsOfLastPass::InParts(parts) => LastSprings::Found(&parts[chunk].contacts),
-        SpringsOfLastPass::Stored(stored) => LastSprings::Stored(stored),
+    let springs = match last_parts {
+        Some(parts) => LastSprings::Found(&parts[chunk].contacts),
+        None => LastSprings::Stored(stored),
     };
     let first = chunk * WALL_TASK;
     let active = &candidates.active[first..first + sums.len()];
