@@ -686,15 +686,12 @@ fn pair_block<
     let n = store.pos.len();
     let (vel, omega) = (&store.vel[..n], &store.omega[..n]);
     let mut touching = TouchingQueue::default();
-    let mut batch = ContactBatch::default();
-    if S::ALIKE {
-        // the lanes filled once: the gather leaves them
-        let (radius, mass) = (sizes.radius(0), sizes.mass(0));
-        batch.radius_a = [radius; LANES];
-        batch.radius_b = [radius; LANES];
-        batch.mass_a = [mass; LANES];
-        batch.mass_b = [mass; LANES];
-    }
+    // when alike, the sizes' lanes are filled once: the gather leaves them
+    let mut batch = if S::ALIKE {
+        ContactBatch::alike(sizes.radius(0), sizes.mass(0))
+    } else {
+        ContactBatch::default()
+    };
     let mut held = [HeldPair::default(); LANES];
     let gather = Gather {
         pairs,

@@ -27,6 +27,11 @@ pub type Lane3 = [Lane; 3];
 pub struct ContactBatch {
     /// Lanes in use (the others hold harmless values).
     pub len: usize,
+    /// Whether every lane has the same radii and masses, with its effective
+    /// radius and mass filled in once (see [`Self::alike`]): the kinematics
+    /// then leave them, and a law may work out once what depends on them
+    /// alone.
+    pub sizes_alike: bool,
     /// Position of the first particle relative to the second [m].
     pub d: Lane3,
     /// Radii [m].
@@ -72,6 +77,7 @@ impl Default for ContactBatch {
         let zero = [0.0; LANES];
         Self {
             len: 0,
+            sizes_alike: false,
             d: [one, zero, zero],
             radius_a: one,
             radius_b: one,
@@ -109,6 +115,22 @@ pub fn set(v: &mut Lane3, l: usize, x: &Vec3) {
 }
 
 impl ContactBatch {
+    /// A batch whose lanes are all of particles of radius `radius` [m] and
+    /// mass `mass` [kg], their effective radius and mass worked out once:
+    /// the very bits each lane's would have.
+    pub fn alike(radius: Real, mass: Real) -> Self {
+        Self {
+            sizes_alike: true,
+            radius_a: [radius; LANES],
+            radius_b: [radius; LANES],
+            mass_a: [mass; LANES],
+            mass_b: [mass; LANES],
+            r_eff: [super::effective(radius, radius); LANES],
+            m_eff: [super::effective(mass, mass); LANES],
+            ..Self::default()
+        }
+    }
+
     /// Whether every lane is in use.
     pub fn is_full(&self) -> bool {
         self.len == LANES
@@ -116,7 +138,8 @@ impl ContactBatch {
 
     /// Overlap, normal, relative velocity and effective mass of every lane,
     /// and the effective radius if `with_radius` (the linear law does not
-    /// use it), from what was gathered.
+    /// use it), from what was gathered; the effective radius and mass are
+    /// left as they are when the sizes are alike.
     #[inline(always)]
     pub fn kinematics(&mut self, with_radius: bool) {
         for l in 0..LANES {
@@ -142,8 +165,13 @@ impl ContactBatch {
                 self.rel_vel[c][l] = self.dv[c][l] - spin[c];
             }
             self.overlap[l] = (ra + rb) - dist;
+        }
+        if self.sizes_alike {
+            return;
+        }
+        for l in 0..LANES {
             if with_radius {
-                self.r_eff[l] = super::effective(ra, rb);
+                self.r_eff[l] = super::effective(self.radius_a[l], self.radius_b[l]);
             }
             self.m_eff[l] = super::effective(self.mass_a[l], self.mass_b[l]);
         }
