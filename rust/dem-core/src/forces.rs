@@ -1411,12 +1411,14 @@ pub fn wall_chunk<L: ContactLaw + ?Sized>(
         if planes.is_empty() {
             detect(candidates.faces_of(k), &pos[i], radius[i], contacts);
         } else {
+            // (a loop of pushes: `extend` over a filter of unknown length
+            // took a tenth of the wall pass's time)
             contacts.clear();
-            contacts.extend(
-                planes
-                    .iter()
-                    .filter_map(|pl| pl.contact(&pos[i], radius[i])),
-            );
+            for plane in planes {
+                if let Some(c) = plane.contact(&pos[i], radius[i]) {
+                    contacts.push(c);
+                }
+            }
         }
         let mut taken = 0u64;
         for c in contacts.iter() {
