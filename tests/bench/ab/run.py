@@ -14,6 +14,7 @@ ap.add_argument("--rounds", type=int, default=40)
 ap.add_argument("--steps", type=int, default=400)
 ap.add_argument("--threads", type=int, default=2)
 ap.add_argument("--data", choices=["dense", "settle"], default="dense")
+ap.add_argument("--hertz", metavar="E", help="Hertz-Mindlin with Young's modulus E [Pa] (dem-settle --hertz)")
 args = ap.parse_args()
 
 data = os.path.join(args.work, "dense.N10k.data" if args.data == "dense" else "data.N10k")
@@ -28,7 +29,8 @@ for binary in (args.a, args.b):
 
 def seconds(binary):
     """The run loop's time of one run (set-up excluded), and its state hash."""
-    out = subprocess.run([binary, data, str(args.steps), "--threads", str(args.threads)],
+    law = ["--hertz", args.hertz] if args.hertz else []
+    out = subprocess.run([binary, data, str(args.steps), "--threads", str(args.threads)] + law,
                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     if out.returncode != 0:
         sys.exit("ab: %s failed:\n%s" % (binary, out.stdout[-2000:]))
@@ -42,7 +44,7 @@ for _ in range(args.rounds):
 ratios = sorted(b[0] / a[0] for a, b in turns)
 q = statistics.quantiles(ratios, n=4)
 same = all(a[1] == b[1] for a, b in turns)
-print("%s %d steps, %d threads, %d rounds: B/A median %.3f, quartiles %.3f-%.3f; best A %.4f s, B %.4f s; "
-      "state hashes %s" % (args.data, args.steps, args.threads, len(turns), statistics.median(ratios), q[0], q[2],
+print("%s%s %d steps, %d threads, %d rounds: B/A median %.3f, quartiles %.3f-%.3f; best A %.4f s, B %.4f s; "
+      "state hashes %s" % (args.data, " (Hertz-Mindlin, E %s Pa)" % args.hertz if args.hertz else "", args.steps, args.threads, len(turns), statistics.median(ratios), q[0], q[2],
                            min(a[0] for a, _ in turns), min(b[0] for _, b in turns),
                            "the same" if same else "DIFFER"))

@@ -113,7 +113,7 @@ pub fn spring_force_selected(
 
 /// `a` if `pick`, else `b`, component by component (a select, not a branch).
 #[inline(always)]
-fn select3(pick: bool, a: &Vec3, b: &Vec3) -> Vec3 {
+pub fn select3(pick: bool, a: &Vec3, b: &Vec3) -> Vec3 {
     Vec3::new(
         if pick { a.x } else { b.x },
         if pick { a.y } else { b.y },

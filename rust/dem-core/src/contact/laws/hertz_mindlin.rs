@@ -25,6 +25,7 @@
 
 use super::{check_range, ContactLaw, ContactSide};
 use crate::config::{ConfigError, DictSource};
+use crate::contact::batch::{self, ContactBatch, Lane, LANES};
 use crate::contact::{tangential, ContactKinematics};
 use crate::math::{Real, Vec3};
 use serde::Deserialize;
@@ -301,11 +302,155 @@ impl ContactLaw for HertzMindlin {
             self.e_eff, self.g_eff, self.restitution, self.friction
         )
     }
+
+    /// [`Self::force`] lane by lane (see [`batch_force`]).
+    fn batch_force(&self, b: &mut ContactBatch, dt: Real, with_energy: bool) {
+        batch_force(self, b, dt, with_energy);
+    }
+}
+
+/// [`HertzMindlin::force`] for every lane of `b`, in loops without branches
+/// (packed arithmetic: the law's five roots a contact, and the spring's two
+/// roots and divisions, several lanes to an instruction), the energies if
+/// `with_energy`. Compiled a second time for processors with AVX2, chosen at
+/// run time; the same arithmetic in the same order (no fused multiply–add),
+/// so the same bits as contact by contact.
+#[multiversion::multiversion(targets("x86_64+avx+avx2"))]
+fn batch_force(law: &HertzMindlin, b: &mut ContactBatch, dt: Real, with_energy: bool) {
+    batch_lanes(law, b, dt, with_energy);
+}
+
+/// The loops of [`batch_force`], compiled into each of its versions (and,
+/// called alone, for the processor the build targets).
+#[inline(always)]
+fn batch_lanes(law: &HertzMindlin, b: &mut ContactBatch, dt: Real, with_energy: bool) {
+    // the Hertz constant and the dashpot's factor depend on the sizes alone:
+    // worked out once for all lanes when their sizes are alike
+    let sized = |l: usize| {
+        let kh = law.hertz_constant(b.r_eff[l]);
+        (kh, law.damping * (kh * b.m_eff[l]).sqrt())
+    };
+    let (kh, damping): (Lane, Lane) = if b.sizes_alike {
+        let (kh, damping) = sized(0);
+        ([kh; LANES], [damping; LANES])
+    } else {
+        let both: [(Real, Real); LANES] = std::array::from_fn(sized);
+        (both.map(|x| x.0), both.map(|x| x.1))
+    };
+    for l in 0..LANES {
+        let (n, v) = (batch::get(&b.normal, l), batch::get(&b.rel_vel, l));
+        let delta = b.overlap[l].max(0.0);
+        let root = delta.sqrt();
+        let c_n = damping[l] * root.sqrt();
+        let f_n = (kh[l] * delta * root - c_n * v.dot(&n)).max(0.0);
+        let mut f = n * f_n;
+        if law.friction > 0.0 {
+            let s_t = 8.0 * law.g_eff * (b.r_eff[l] * delta).sqrt();
+            let c_t = law.damping * (2.0 / 3.0 * s_t * b.m_eff[l]).sqrt();
+            let old = batch::get(&b.xi, l);
+            let mut xi = old;
+            let f_t =
+                tangential::spring_force_selected(&mut xi, &n, &v, f_n, law.friction, s_t, c_t, dt);
+            // (selected, not added as zero: −0 + 0 is +0)
+            let springs = s_t > 0.0;
+            f = tangential::select3(springs, &(f + f_t), &f);
+            batch::set(&mut b.xi, l, &tangential::select3(springs, &xi, &old));
+        }
+        batch::set(&mut b.force, l, &f);
+    }
+    if with_energy {
+        for l in 0..LANES {
+            b.energy[l] = law.elastic_energy(&b.contact(l), &batch::get(&b.xi, l));
+        }
+    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The packed lanes give the very forces, springs and energies of
+    /// `force` contact by contact, to the bit: with and without friction,
+    /// lanes of different and of alike sizes, springs fresh, sticking,
+    /// capped and sliding, and overlaps of zero (no spring) and below.
+    #[test]
+    fn batch_matches_contact_by_contact() {
+        let src = DictSource::unnamed("test");
+        let mut rng = crate::math::SplitMix64::new(7);
+        let mut u = |s: Real| s * (2.0 * rng.next_unit() - 1.0);
+        let dt = 1e-6;
+        for friction in [0.0, 0.3] {
+            let c = HertzMindlinCoeffs {
+                youngs_modulus: 1e7,
+                poissons_ratio: 0.3,
+                restitution: 0.7,
+                friction,
+                wall_youngs_modulus: None,
+                wall_poissons_ratio: None,
+            };
+            let law = HertzMindlin::from_coeffs(&c, ContactSide::Pair, "c", &src)
+                .expect("valid coefficients");
+            for round in 0..2_000 {
+                let alike = round % 2 == 0;
+                let (r_eff, m_eff) = (2.5e-4 * (1.0 + u(0.5)), 6.5e-7 * (1.0 + u(0.5)));
+                let mut b = if alike {
+                    ContactBatch::alike(2.0 * r_eff, 2.0 * m_eff)
+                } else {
+                    ContactBatch::default()
+                };
+                let mut expected = Vec::new();
+                for lane in 0..LANES {
+                    let normal = Vec3::new(u(1.0), u(1.0), 1.5 + u(1.0)).normalize();
+                    let overlap = match (round + lane) % 7 {
+                        0 => 0.0,
+                        1 => -1e-6,
+                        _ => 1e-5 * (1.0 + u(1.0)),
+                    };
+                    let (r, m) = if alike {
+                        (b.r_eff[lane], b.m_eff[lane])
+                    } else {
+                        (2.5e-4 * (1.0 + u(0.5)), 6.5e-7 * (1.0 + u(0.5)))
+                    };
+                    let k = ContactKinematics {
+                        overlap,
+                        normal,
+                        rel_vel: Vec3::new(u(0.1), u(0.1), u(0.1)),
+                        r_eff: r,
+                        m_eff: m,
+                    };
+                    let xi = match (round + lane) % 3 {
+                        0 => Vec3::zeros(),
+                        1 => Vec3::new(u(1e-7), u(1e-7), u(1e-7)),
+                        _ => Vec3::new(u(1e-4), u(1e-4), u(1e-4)),
+                    };
+                    b.overlap[lane] = k.overlap;
+                    batch::set(&mut b.normal, lane, &k.normal);
+                    batch::set(&mut b.rel_vel, lane, &k.rel_vel);
+                    b.r_eff[lane] = k.r_eff;
+                    b.m_eff[lane] = k.m_eff;
+                    batch::set(&mut b.xi, lane, &xi);
+                    let mut xi_one = xi;
+                    let f = law.force(&k, &mut xi_one, dt);
+                    expected.push((f, xi_one, law.elastic_energy(&k, &xi_one)));
+                }
+                b.len = LANES;
+                // the version chosen for this processor, and the baseline one
+                let mut baseline = b.clone();
+                law.batch_force(&mut b, dt, true);
+                batch_lanes(&law, &mut baseline, dt, true);
+                for b in [&b, &baseline] {
+                    for (lane, (f, xi, e)) in expected.iter().enumerate() {
+                        let (bf, bxi) = (batch::get(&b.force, lane), batch::get(&b.xi, lane));
+                        for c in 0..3 {
+                            assert_eq!(bf[c].to_bits(), f[c].to_bits(), "{bf:?} vs {f:?}");
+                            assert_eq!(bxi[c].to_bits(), xi[c].to_bits(), "{bxi:?} vs {xi:?}");
+                        }
+                        assert_eq!(b.energy[lane].to_bits(), e.to_bits());
+                    }
+                }
+            }
+        }
+    }
 
     #[test]
     fn elastic_dimensionless_impact_rebounds_fully() {
