@@ -206,3 +206,29 @@ impl ContactBatch {
         }
     }
 }
+
+#[cfg(test)]
+impl ContactBatch {
+    /// Contact `k` with its spring `xi` into lane `l`.
+    pub fn set_contact(&mut self, l: usize, k: &ContactKinematics, xi: &Vec3) {
+        self.overlap[l] = k.overlap;
+        set(&mut self.normal, l, &k.normal);
+        set(&mut self.rel_vel, l, &k.rel_vel);
+        self.r_eff[l] = k.r_eff;
+        self.m_eff[l] = k.m_eff;
+        set(&mut self.xi, l, xi);
+    }
+
+    /// Assert that the lanes hold, to the bit, the forces, springs and
+    /// energies `expected` (one for each lane, in order).
+    pub fn assert_lanes_are(&self, expected: &[(Vec3, Vec3, Real)]) {
+        for (lane, (f, xi, e)) in expected.iter().enumerate() {
+            let (bf, bxi) = (get(&self.force, lane), get(&self.xi, lane));
+            for c in 0..3 {
+                assert_eq!(bf[c].to_bits(), f[c].to_bits(), "{bf:?} vs {f:?}");
+                assert_eq!(bxi[c].to_bits(), xi[c].to_bits(), "{bxi:?} vs {xi:?}");
+            }
+            assert_eq!(self.energy[lane].to_bits(), e.to_bits());
+        }
+    }
+}

@@ -371,12 +371,7 @@ mod tests {
                     1 => Vec3::new(u(1e-6), u(1e-6), u(1e-6)),
                     _ => Vec3::new(u(1e-4), u(1e-4), u(1e-4)),
                 };
-                b.overlap[lane] = k.overlap;
-                batch::set(&mut b.normal, lane, &k.normal);
-                batch::set(&mut b.rel_vel, lane, &k.rel_vel);
-                b.r_eff[lane] = k.r_eff;
-                b.m_eff[lane] = k.m_eff;
-                batch::set(&mut b.xi, lane, &xi);
+                b.set_contact(lane, &k, &xi);
                 let mut xi_one = xi;
                 let f = l.force(&k, &mut xi_one, dt);
                 expected.push((f, xi_one, l.elastic_energy(&k, &xi_one)));
@@ -387,14 +382,7 @@ mod tests {
             l.batch_force(&mut b, dt, true);
             batch_lanes(&l, &mut baseline, dt, true);
             for b in [&b, &baseline] {
-                for (lane, (f, xi, e)) in expected.iter().enumerate() {
-                    let (bf, bxi) = (batch::get(&b.force, lane), batch::get(&b.xi, lane));
-                    for c in 0..3 {
-                        assert_eq!(bf[c].to_bits(), f[c].to_bits(), "{bf:?} vs {f:?}");
-                        assert_eq!(bxi[c].to_bits(), xi[c].to_bits(), "{bxi:?} vs {xi:?}");
-                    }
-                    assert_eq!(b.energy[lane].to_bits(), e.to_bits());
-                }
+                b.assert_lanes_are(&expected);
             }
         }
     }
