@@ -1591,11 +1591,32 @@ mod tests {
     }
 
     /// The pass for particles all alike (no radius or mass read from the
-    /// arrays) gives the very forces and torques of the general pass, on a
-    /// random packing with many contacts.
+    /// arrays, the laws' size terms worked out once a batch) gives the very
+    /// forces and torques of the general pass, on a random packing with many
+    /// contacts, for both laws.
     #[test]
     fn alike_particles_give_the_same_bits() {
-        let law = frictional_law(0.3);
+        use crate::contact::laws::hertz_mindlin::{HertzMindlin, HertzMindlinCoeffs};
+        use crate::contact::laws::ContactSide;
+        let hertz = HertzMindlinCoeffs {
+            youngs_modulus: 1e7,
+            poissons_ratio: 0.3,
+            restitution: 0.7,
+            friction: 0.3,
+            wall_youngs_modulus: None,
+            wall_poissons_ratio: None,
+        };
+        let hertz =
+            HertzMindlin::from_coeffs(&hertz, ContactSide::Pair, "c", &DictSource::unnamed("test"))
+                .expect("valid coefficients");
+        let laws: [&dyn ContactLaw; 2] = [&frictional_law(0.3), &hertz];
+        for law in laws {
+            alike_and_general_agree(law);
+        }
+    }
+
+    /// The check of [`alike_particles_give_the_same_bits`] with `law`.
+    fn alike_and_general_agree(law: &dyn ContactLaw) {
         let mut rng = crate::math::SplitMix64::new(11);
         let mut u = |s: Real| s * (2.0 * rng.next_unit() - 1.0);
         let r = 1e-3;
@@ -1625,7 +1646,7 @@ mod tests {
                     walls: None,
                     close: &|_: &mut ParticleRun<'_>| 0.0,
                 };
-                contacts = pair_forces(&mut list, &mut p, &law, step).0.contacts;
+                contacts = pair_forces(&mut list, &mut p, law, step).0.contacts;
             }
             assert!(contacts > 500, "{contacts} contacts");
             let bits = |v: &[Vec3]| -> Vec<u64> {
@@ -1636,6 +1657,6 @@ mod tests {
             let springs: Vec<Vec3> = list.history.iter().map(|s| s.xi).collect();
             results.push((bits(&p.force), bits(&p.torque), bits(&springs)));
         }
-        assert!(results[0] == results[1]);
+        assert!(results[0] == results[1], "{}", law.name());
     }
 }
