@@ -131,6 +131,18 @@ impl ContactBatch {
         }
     }
 
+    /// `of_lane(l)` for every lane l, of a quantity that depends on the
+    /// lane's sizes alone (effective radius and mass): worked out once, for
+    /// lane 0, when the sizes are alike.
+    #[inline(always)]
+    pub fn per_size<T: Copy>(&self, of_lane: impl Fn(usize) -> T) -> [T; LANES] {
+        if self.sizes_alike {
+            [of_lane(0); LANES]
+        } else {
+            std::array::from_fn(of_lane)
+        }
+    }
+
     /// Whether every lane is in use.
     pub fn is_full(&self) -> bool {
         self.len == LANES

@@ -25,7 +25,7 @@
 
 use super::{check_range, ContactLaw, ContactSide};
 use crate::config::{ConfigError, DictSource};
-use crate::contact::batch::{self, ContactBatch, Lane, LANES};
+use crate::contact::batch::{self, ContactBatch, LANES};
 use crate::contact::{tangential, ContactKinematics};
 use crate::math::{Real, Vec3};
 use serde::Deserialize;
@@ -324,25 +324,17 @@ fn batch_force(law: &HertzMindlin, b: &mut ContactBatch, dt: Real, with_energy: 
 /// called alone, for the processor the build targets).
 #[inline(always)]
 fn batch_lanes(law: &HertzMindlin, b: &mut ContactBatch, dt: Real, with_energy: bool) {
-    // the Hertz constant and the dashpot's factor depend on the sizes alone:
-    // worked out once for all lanes when their sizes are alike
-    let sized = |l: usize| {
+    // the Hertz constant and the dashpot's factor depend on the sizes alone
+    let sized = b.per_size(|l| {
         let kh = law.hertz_constant(b.r_eff[l]);
         (kh, law.damping * (kh * b.m_eff[l]).sqrt())
-    };
-    let (kh, damping): (Lane, Lane) = if b.sizes_alike {
-        let (kh, damping) = sized(0);
-        ([kh; LANES], [damping; LANES])
-    } else {
-        let both: [(Real, Real); LANES] = std::array::from_fn(sized);
-        (both.map(|x| x.0), both.map(|x| x.1))
-    };
-    for l in 0..LANES {
+    });
+    for (l, &(kh, damping)) in sized.iter().enumerate() {
         let (n, v) = (batch::get(&b.normal, l), batch::get(&b.rel_vel, l));
         let delta = b.overlap[l].max(0.0);
         let root = delta.sqrt();
-        let c_n = damping[l] * root.sqrt();
-        let f_n = (kh[l] * delta * root - c_n * v.dot(&n)).max(0.0);
+        let c_n = damping * root.sqrt();
+        let f_n = (kh * delta * root - c_n * v.dot(&n)).max(0.0);
         let mut f = n * f_n;
         if law.friction > 0.0 {
             let s_t = 8.0 * law.g_eff * (b.r_eff[l] * delta).sqrt();

@@ -16,7 +16,7 @@
 
 use super::{check_range, ContactLaw, ContactSide};
 use crate::config::{ConfigError, DictSource};
-use crate::contact::batch::{self, ContactBatch, Lane, LANES};
+use crate::contact::batch::{self, ContactBatch, LANES};
 use crate::contact::{tangential, ContactKinematics};
 use crate::math::{Real, Vec3};
 use serde::Deserialize;
@@ -230,13 +230,8 @@ fn batch_force(law: &LinearSpringDashpot, b: &mut ContactBatch, dt: Real, with_e
 /// called alone, for the processor the build targets).
 #[inline(always)]
 fn batch_lanes(law: &LinearSpringDashpot, b: &mut ContactBatch, dt: Real, with_energy: bool) {
-    // the dashpot depends on the effective mass alone: one root serves all
-    // lanes when their sizes are alike
-    let damping: Lane = if b.sizes_alike {
-        [law.damping(b.m_eff[0]); LANES]
-    } else {
-        std::array::from_fn(|l| law.damping(b.m_eff[l]))
-    };
+    // the dashpot depends on the effective mass alone
+    let damping = b.per_size(|l| law.damping(b.m_eff[l]));
     for (l, &gamma_n) in damping.iter().enumerate() {
         let (n, v) = (batch::get(&b.normal, l), batch::get(&b.rel_vel, l));
         let f_n = law.stiffness * b.overlap[l] - gamma_n * v.dot(&n);
