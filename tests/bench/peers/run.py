@@ -112,6 +112,10 @@ def ours(data, steps, threads, faces_per_side=1):
                                  "wall_share": share}
 
 
+# the ceiling above which a round's cores count as alike (see the scaling)
+EVEN_CEILING = 1.9
+
+
 def ours_side_by_side(data, steps, copies):
     """Loop times of `copies` one-thread runs started together."""
     cmd = [args.engine, data, str(steps), "--threads", "1"]
@@ -228,3 +232,13 @@ if 1 in threads and max(threads) > 1 and args.scaling_rounds > 0:
     print("  this machine's ceiling, %d one-thread runs side by side against one alone: %s" % (most, spread(ceilings)))
     print("  our %d threads' ratio over the ceiling of the same round: %s" % (
         most, spread(r / c for r, c in zip(ratios, ceilings)).replace("x", "")))
+    # rounds in which the machine ran two copies at nearly twice one (its two
+    # cores alike): on this project's shared machines one of two busy cores
+    # at times ran 15-35 % slower than the other, which no split of the work
+    # can make up, so the scaling is given apart for the rounds without it
+    even = [r for r, c in zip(ratios, ceilings) if c >= EVEN_CEILING]
+    if even:
+        print("  rounds with a ceiling of %.1fx or more (%d of %d): %s" % (
+            EVEN_CEILING, len(even), len(ratios), spread(even)))
+    else:
+        print("  no round with a ceiling of %.1fx or more" % EVEN_CEILING)

@@ -5,6 +5,7 @@
 //! box; when particles are far apart the cells grow so that the grid never
 //! has more than a few cells per particle.
 
+use super::counting_sort::sort_by_key;
 use crate::math::{Real, Vec3};
 use rayon::prelude::*;
 
@@ -147,13 +148,16 @@ impl CellGrid {
         let n = self.cell_of.len();
         debug_assert!(pos.len() == n && radius.len() == n && ids.len() == n);
         let mut members = std::mem::take(&mut self.members);
-        members.clear();
-        members.extend(self.sorted.iter().map(|&j| Member {
-            pos: pos[j],
-            radius: radius[j],
-            id: ids[j],
-            index: j as u32,
-        }));
+        self.sorted
+            .par_iter()
+            .with_min_len(CELL_CHUNK)
+            .map(|&j| Member {
+                pos: pos[j],
+                radius: radius[j],
+                id: ids[j],
+                index: j as u32,
+            })
+            .collect_into_vec(&mut members);
         self.members = members;
         let this = &*self;
         let found: Vec<Vec<[u32; 2]>> = (0..n.div_ceil(chunk.max(1)))
@@ -193,33 +197,29 @@ impl CellGrid {
                 pairs
             })
             .collect();
-        // the counting sort: run lengths, their starts, then each pair to its
-        // run's next place
-        let mut run_start = vec![0u32; n + 1];
-        for &[a, _] in found.iter().flatten() {
-            run_start[a as usize + 1] += 1;
-        }
-        for a in 0..n {
-            run_start[a + 1] += run_start[a];
-        }
-        let mut next = run_start.clone();
-        let mut pairs = vec![[0u32; 2]; run_start[n] as usize];
-        for &pair in found.iter().flatten() {
-            let place = &mut next[pair[0] as usize];
-            pairs[*place as usize] = pair;
-            *place += 1;
-        }
-        // each run by partner: a handful of pairs, insertion sort
-        for a in 0..n {
-            let run = &mut pairs[run_start[a] as usize..run_start[a + 1] as usize];
-            for k in 1..run.len() {
-                let mut m = k;
-                while m > 0 && run[m - 1][1] > run[m][1] {
-                    run.swap(m - 1, m);
-                    m -= 1;
+        // to the run of its first particle, and each run (a handful of
+        // pairs) by partner, by insertion sort
+        let parts: Vec<&[[u32; 2]]> = found.iter().map(Vec::as_slice).collect();
+        let (mut pairs, mut run_start) = (Vec::new(), Vec::new());
+        sort_by_key(
+            &parts,
+            n,
+            |pair| pair[0] as usize,
+            &mut pairs,
+            &mut run_start,
+            |_, starts: &[u32], out| {
+                for w in starts.windows(2) {
+                    let run = &mut out[(w[0] - starts[0]) as usize..(w[1] - starts[0]) as usize];
+                    for k in 1..run.len() {
+                        let mut m = k;
+                        while m > 0 && run[m - 1][1] > run[m][1] {
+                            run.swap(m - 1, m);
+                            m -= 1;
+                        }
+                    }
                 }
-            }
-        }
+            },
+        );
         (pairs, run_start)
     }
 

@@ -1,6 +1,7 @@
 //! Neighbour search: which particle pairs are close enough to touch.
 
 pub mod cell_grid;
+pub mod counting_sort;
 pub mod pair_blocks;
 pub mod pair_list;
 
