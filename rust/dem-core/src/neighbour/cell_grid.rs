@@ -197,8 +197,9 @@ impl CellGrid {
                 pairs
             })
             .collect();
-        // to the run of its first particle, and each run (a handful of
-        // pairs) by partner, by insertion sort
+        // each pair to the run of its first particle (a counting sort in
+        // threads), then each run (a handful of pairs) by partner, by
+        // insertion sort in the same task
         let parts: Vec<&[[u32; 2]]> = found.iter().map(Vec::as_slice).collect();
         let (mut pairs, mut run_start) = (Vec::new(), Vec::new());
         sort_by_key(

@@ -88,6 +88,11 @@ pub fn sort_by_key<T, K, F>(
         offset[r] = offset[r - 1] + totals[r - 1];
     }
     let n_items = offset[ranges - 1] + totals[ranges - 1];
+    debug_assert_eq!(
+        n_items,
+        parts.iter().map(|p| p.len()).sum::<usize>(),
+        "every key below n_keys"
+    );
     split_at_cuts(&mut start[1..], ranges, cut)
         .into_par_iter()
         .zip(offset.par_iter())
