@@ -353,7 +353,8 @@ mod tests {
     }
 
     /// The runs hold, for each particle in turn, exactly the pairs the half
-    /// stencil finds, with the particle first where it has the lower id.
+    /// stencil finds, with the particle first where it has the lower id, on
+    /// one to three threads.
     #[test]
     fn runs_are_the_sorted_pair_list() {
         let mut rng = SplitMix64::new(5);
@@ -381,13 +382,21 @@ mod tests {
         });
         expected.sort_unstable();
         assert!(expected.len() > 500);
-        for chunk in [1, 7, 64, 4096] {
-            let (pairs, start) = grid.pairs_within(chunk, &pos, &radius, &ids, skin);
-            assert_eq!(pairs, expected);
-            assert_eq!(start.len(), pos.len() + 1);
-            for a in 0..pos.len() {
-                let run = &pairs[start[a] as usize..start[a + 1] as usize];
-                assert!(run.iter().all(|p| p[0] as usize == a));
+        // (the counting sort's ranges of first particles are one a thread)
+        for threads in [1, 2, 3] {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .expect("a pool");
+            for chunk in [1, 7, 64, 4096] {
+                let (pairs, start) =
+                    pool.install(|| grid.pairs_within(chunk, &pos, &radius, &ids, skin));
+                assert_eq!(pairs, expected, "{threads} threads, chunks of {chunk}");
+                assert_eq!(start.len(), pos.len() + 1);
+                for a in 0..pos.len() {
+                    let run = &pairs[start[a] as usize..start[a + 1] as usize];
+                    assert!(run.iter().all(|p| p[0] as usize == a));
+                }
             }
         }
     }
