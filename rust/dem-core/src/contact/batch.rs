@@ -221,26 +221,52 @@ impl ContactBatch {
 
 #[cfg(test)]
 impl ContactBatch {
-    /// Contact `k` with its spring `xi` into lane `l`.
-    pub fn set_contact(&mut self, l: usize, k: &ContactKinematics, xi: &Vec3) {
+    /// Contact `k` with its spring `xi` into lane `l`; returns what `law`
+    /// gives for it contact by contact over `dt`: the force, the spring and
+    /// the elastic energy.
+    pub fn set_contact(
+        &mut self,
+        l: usize,
+        k: &ContactKinematics,
+        xi: &Vec3,
+        law: &dyn super::ContactLaw,
+        dt: Real,
+    ) -> (Vec3, Vec3, Real) {
         self.overlap[l] = k.overlap;
         set(&mut self.normal, l, &k.normal);
         set(&mut self.rel_vel, l, &k.rel_vel);
         self.r_eff[l] = k.r_eff;
         self.m_eff[l] = k.m_eff;
         set(&mut self.xi, l, xi);
+        let mut xi_one = *xi;
+        let f = law.force(k, &mut xi_one, dt);
+        (f, xi_one, law.elastic_energy(k, &xi_one))
     }
 
-    /// Assert that the lanes hold, to the bit, the forces, springs and
-    /// energies `expected` (one for each lane, in order).
-    pub fn assert_lanes_are(&self, expected: &[(Vec3, Vec3, Real)]) {
-        for (lane, (f, xi, e)) in expected.iter().enumerate() {
-            let (bf, bxi) = (get(&self.force, lane), get(&self.xi, lane));
-            for c in 0..3 {
-                assert_eq!(bf[c].to_bits(), f[c].to_bits(), "{bf:?} vs {f:?}");
-                assert_eq!(bxi[c].to_bits(), xi[c].to_bits(), "{bxi:?} vs {xi:?}");
+    /// Assert that the full batch, through `law`'s version chosen for this
+    /// processor and through `baseline` (the version for the build's
+    /// target), holds to the bit the forces, springs and energies
+    /// `expected` (one for each lane, in order).
+    pub fn assert_versions_give(
+        mut self,
+        law: &dyn super::ContactLaw,
+        baseline: impl Fn(&mut Self),
+        dt: Real,
+        expected: &[(Vec3, Vec3, Real)],
+    ) {
+        self.len = LANES;
+        let mut base = self.clone();
+        law.batch_force(&mut self, dt, true);
+        baseline(&mut base);
+        for b in [&self, &base] {
+            for (lane, (f, xi, e)) in expected.iter().enumerate() {
+                let (bf, bxi) = (get(&b.force, lane), get(&b.xi, lane));
+                for c in 0..3 {
+                    assert_eq!(bf[c].to_bits(), f[c].to_bits(), "{bf:?} vs {f:?}");
+                    assert_eq!(bxi[c].to_bits(), xi[c].to_bits(), "{bxi:?} vs {xi:?}");
+                }
+                assert_eq!(b.energy[lane].to_bits(), e.to_bits());
             }
-            assert_eq!(self.energy[lane].to_bits(), e.to_bits());
         }
     }
 }

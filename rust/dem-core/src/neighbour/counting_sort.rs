@@ -64,22 +64,21 @@ pub fn sort_by_key<T, K, F>(
         .enumerate()
         .for_each(|(r, (counts, total))| {
             let keys = cut(r)..cut(r + 1);
-            let mut local = vec![0usize; keys.len()];
             for part in reaching(keys.clone()) {
                 for item in part.iter() {
                     let k = key(item);
                     if keys.contains(&k) {
-                        local[k - keys.start] += 1;
+                        counts[k - keys.start] += 1;
                     }
                 }
             }
             // (as starts: the end of each key's run within the range)
             let mut sum = 0;
-            for (c, l) in counts.iter_mut().zip(&local) {
-                sum += l;
-                *c = sum as u32;
+            for c in counts.iter_mut() {
+                sum += *c;
+                *c = sum;
             }
-            *total = sum;
+            *total = sum as usize;
         });
     // the ranges' offsets, then every start made absolute
     let mut offset = vec![0usize; ranges];

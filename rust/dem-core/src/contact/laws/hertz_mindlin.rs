@@ -415,19 +415,9 @@ mod tests {
                         1 => Vec3::new(u(1e-7), u(1e-7), u(1e-7)),
                         _ => Vec3::new(u(1e-4), u(1e-4), u(1e-4)),
                     };
-                    b.set_contact(lane, &k, &xi);
-                    let mut xi_one = xi;
-                    let f = law.force(&k, &mut xi_one, dt);
-                    expected.push((f, xi_one, law.elastic_energy(&k, &xi_one)));
+                    expected.push(b.set_contact(lane, &k, &xi, &law, dt));
                 }
-                b.len = LANES;
-                // the version chosen for this processor, and the baseline one
-                let mut baseline = b.clone();
-                law.batch_force(&mut b, dt, true);
-                batch_lanes(&law, &mut baseline, dt, true);
-                for b in [&b, &baseline] {
-                    b.assert_lanes_are(&expected);
-                }
+                b.assert_versions_give(&law, |b| batch_lanes(&law, b, dt, true), dt, &expected);
             }
         }
     }

@@ -366,19 +366,9 @@ mod tests {
                     1 => Vec3::new(u(1e-6), u(1e-6), u(1e-6)),
                     _ => Vec3::new(u(1e-4), u(1e-4), u(1e-4)),
                 };
-                b.set_contact(lane, &k, &xi);
-                let mut xi_one = xi;
-                let f = l.force(&k, &mut xi_one, dt);
-                expected.push((f, xi_one, l.elastic_energy(&k, &xi_one)));
+                expected.push(b.set_contact(lane, &k, &xi, &l, dt));
             }
-            b.len = LANES;
-            // the version chosen for this processor, and the baseline one
-            let mut baseline = b.clone();
-            l.batch_force(&mut b, dt, true);
-            batch_lanes(&l, &mut baseline, dt, true);
-            for b in [&b, &baseline] {
-                b.assert_lanes_are(&expected);
-            }
+            b.assert_versions_give(&l, |b| batch_lanes(&l, b, dt, true), dt, &expected);
         }
     }
 
