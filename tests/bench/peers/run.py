@@ -24,7 +24,14 @@ best runs and the median and quartiles of each round's ratio. Each round also
 runs as many one-thread copies side by side as the most threads: what they do
 together over what one does alone is the most that this machine gives that
 many threads at that moment (no code shares less), and our threads' ratio is
-printed against it too.
+printed against it too. With two threads, each round also runs dem-lockstep:
+two threads of a program that shares no data, meeting at the end of each of
+500 phases as long as our one-thread steps of that round, against one thread
+doing all of it; once with arithmetic in registers, once streaming over an
+array of 6 MB (about our particles' bytes). What such a program reaches
+bounds what our threads can, whose steps meet twice and share their
+particles; its ratio falls on this project's shared machines when the host is
+busy, streaming most.
 """
 import argparse
 import hashlib
@@ -114,6 +121,16 @@ def ours(data, steps, threads, faces_per_side=1):
 
 # the ceiling above which a round's cores count as alike (see the scaling)
 EVEN_CEILING = 1.9
+
+# the lock-step reference beside dem-settle (see the scaling)
+LOCKSTEP = os.path.join(os.path.dirname(os.path.abspath(args.engine)), "dem-lockstep")
+
+
+def lockstep(work, phase_seconds):
+    """Two threads' ratio over one of dem-lockstep's `work` in phases of `phase_seconds`."""
+    out = run([LOCKSTEP, work, "--phases", "500", "--phase-seconds", "%.4e" % phase_seconds, "--bytes", "6e6"])
+    words = out.split()
+    return float(words[words.index("ratio") + 1])
 
 
 def ours_side_by_side(data, steps, copies):
@@ -212,12 +229,14 @@ for name, _, _, st, _, _ in table:
 threads = [int(t) for t in args.threads.split(",")]
 if 1 in threads and max(threads) > 1 and args.scaling_rounds > 0:
     steps, most = NDENSE // 4, max(threads)
-    turns, ceilings = [], []
+    turns, ceilings, probes = [], [], []
     for _ in range(args.scaling_rounds):
         one = ours("dense.N10k.data", steps, 1)[0]
         turns.append((one, ours("dense.N10k.data", steps, most)[0]))
         # the machine's ceiling this round: the copies' work together over one's alone
         ceilings.append(sum(one / t for t in ours_side_by_side("dense.N10k.data", steps, most)))
+        if most == 2:
+            probes.append((lockstep("arithmetic", one / steps), lockstep("streaming", one / steps)))
 
     def spread(xs):
         xs = sorted(xs)
@@ -242,3 +261,10 @@ if 1 in threads and max(threads) > 1 and args.scaling_rounds > 0:
             EVEN_CEILING, len(even), len(ratios), spread(even)))
     else:
         print("  no round with a ceiling of %.1fx or more" % EVEN_CEILING)
+    if probes:
+        print("  a program sharing no data, 2 threads in lock step vs 1 (dem-lockstep, 500 phases as long as"
+              " our one-thread steps):")
+        print("    arithmetic in registers: %s" % spread(a for a, _ in probes))
+        print("    streaming over 6 MB:     %s" % spread(b for _, b in probes))
+        print("  our 2 threads' ratio over the arithmetic program's of the same round: %s" % (
+            spread(r / a for r, (a, _) in zip(ratios, probes)).replace("x", "")))

@@ -1,0 +1,166 @@
+//! `dem-lockstep`: how well this machine runs two threads in lock step when
+//! they share no data: the reference for the thread scaling in the peers'
+//! benchmark.
+//!
+//! A run is PHASES phases of a fixed piece of work, done on one thread (all
+//! of it), then on two (half each) that wait for each other at the end of
+//! every phase, as the engine's threads do at the end of each pass. While
+//! one waits it yields its core, as rayon's threads do (no `pause` loop:
+//! on the project's virtual machines spinning on `pause` made the engine's
+//! two-thread runs 2.7 times slower). The work is either
+//! - `arithmetic`: eight independent multiply–add chains held in registers,
+//!   sized to last about PHASE_SECONDS a phase on one thread; or
+//! - `streaming`: passes over an array of BYTES (each thread its own half),
+//!   every element scaled and shifted, as many a phase as last about
+//!   PHASE_SECONDS on one thread: the memory traffic of passes over the
+//!   particles.
+//!
+//! The engine's two threads can only scale as well as such a program with
+//! none of their sharing, so the ratio printed is what this machine allows
+//! at that moment for each kind of work.
+//!
+//! usage: dem-lockstep arithmetic|streaming [--phases 500]
+//!                     [--phase-seconds 9.5e-4] [--bytes 6e6]
+
+use std::hint::black_box;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::time::{Duration, Instant};
+
+/// One of the two kinds of work.
+#[derive(Clone, Copy)]
+enum Work {
+    /// Multiply–add chains, this many rounds a phase in all.
+    Arithmetic { rounds: u64 },
+    /// This many passes a phase over an array of `values` values in all.
+    Streaming { values: usize, passes: usize },
+}
+
+/// `rounds` rounds of eight independent chains x ← a x + b.
+fn chains(rounds: u64) -> f64 {
+    let mut x = [1.0, 1.1, 1.2, 1.3, 1.4, 1.5, 1.6, 1.7];
+    let (a, b) = (black_box(0.999_999_9), black_box(1e-7));
+    for _ in 0..rounds {
+        for v in &mut x {
+            *v = *v * a + b;
+        }
+    }
+    x.iter().sum()
+}
+
+/// `passes` passes over `values`, each value scaled and shifted.
+fn stream(values: &mut [f64], passes: usize) {
+    for _ in 0..passes {
+        let (a, b) = (black_box(0.999_999_9), black_box(1e-9));
+        for v in values.iter_mut() {
+            *v = *v * a + b;
+        }
+        black_box(&mut *values);
+    }
+}
+
+/// The time of `phases` phases on one thread, all of the work.
+fn one_thread(work: Work, phases: usize, data: &mut [f64]) -> Duration {
+    let start = Instant::now();
+    for _ in 0..phases {
+        match work {
+            Work::Arithmetic { rounds } => {
+                black_box(chains(rounds));
+            }
+            Work::Streaming { passes, .. } => stream(data, passes),
+        }
+    }
+    start.elapsed()
+}
+
+/// The time of `phases` phases on two threads, half of the work each, the
+/// two meeting at the end of every phase.
+fn two_threads(work: Work, phases: usize, data: &mut [f64]) -> Duration {
+    let arrived = AtomicUsize::new(0);
+    let half = data.len() / 2;
+    let (first, second) = data.split_at_mut(half);
+    let start = Instant::now();
+    std::thread::scope(|s| {
+        for part in [first, second] {
+            let arrived = &arrived;
+            s.spawn(move || {
+                for phase in 0..phases {
+                    match work {
+                        Work::Arithmetic { rounds } => {
+                            black_box(chains(rounds / 2));
+                        }
+                        Work::Streaming { passes, .. } => stream(part, passes),
+                    }
+                    arrived.fetch_add(1, Ordering::AcqRel);
+                    while arrived.load(Ordering::Acquire) < 2 * (phase + 1) {
+                        std::thread::yield_now();
+                    }
+                }
+            });
+        }
+    });
+    start.elapsed()
+}
+
+fn main() {
+    if let Err(e) = run() {
+        eprintln!("dem-lockstep: {e}");
+        std::process::exit(1);
+    }
+}
+
+fn run() -> Result<(), String> {
+    let args: Vec<String> = std::env::args().collect();
+    let usage = "usage: dem-lockstep arithmetic|streaming [--phases 500] \
+                 [--phase-seconds 9.5e-4] [--bytes 6e6]";
+    let kind = args.get(1).ok_or(usage)?.as_str();
+    let opt = |name: &str, default: f64| -> Result<f64, String> {
+        match args.iter().position(|a| a == name) {
+            None => Ok(default),
+            Some(i) => args
+                .get(i + 1)
+                .and_then(|v| v.parse::<f64>().ok())
+                .filter(|v| *v > 0.0 && v.is_finite())
+                .ok_or(format!("{name} needs a positive number; {usage}")),
+        }
+    };
+    let phases = opt("--phases", 500.0)? as usize;
+    let phase_seconds = opt("--phase-seconds", 9.5e-4)?;
+    let bytes = opt("--bytes", 6e6)?;
+    let (work, mut data) = match kind {
+        "arithmetic" => {
+            // the rounds that last about a phase, from a run of a known count
+            let probe = 200_000;
+            let start = Instant::now();
+            black_box(chains(probe));
+            let per_round = start.elapsed().as_secs_f64() / probe as f64;
+            let rounds = (phase_seconds / per_round).max(2.0) as u64;
+            (Work::Arithmetic { rounds }, Vec::new())
+        }
+        "streaming" => {
+            let values = ((bytes / 8.0) as usize).max(2);
+            // every page touched before the timing, and the passes that
+            // last about a phase timed on it
+            let mut data = vec![1.0; values];
+            let start = Instant::now();
+            stream(&mut data, 20);
+            let per_pass = start.elapsed().as_secs_f64() / 20.0;
+            let passes = (phase_seconds / per_pass).round().max(1.0) as usize;
+            (Work::Streaming { values, passes }, data)
+        }
+        _ => return Err(format!("unknown work '{kind}'; {usage}")),
+    };
+    let one = one_thread(work, phases, &mut data).as_secs_f64();
+    let two = two_threads(work, phases, &mut data).as_secs_f64();
+    let size = match work {
+        Work::Arithmetic { rounds } => format!("rounds_a_phase {rounds}"),
+        Work::Streaming { values, passes } => {
+            format!("bytes {} passes_a_phase {passes}", 8 * values)
+        }
+    };
+    println!(
+        "lockstep {kind} phases {phases} {size} one_thread_seconds {one:.4} \
+         two_threads_seconds {two:.4} ratio {:.3}",
+        one / two
+    );
+    Ok(())
+}
