@@ -6,7 +6,9 @@
 //! dt = t_c/50, box of side 20 d with floor, open top), runs NSTEPS steps and
 //! prints particle-steps per second and the final statistics that the peers
 //! print: particle–particle contacts, mean and largest overlap over d,
-//! translational and rotational kinetic energy.
+//! translational and rotational kinetic energy; then the time of each pass
+//! and the threads' waiting in the pair pass (thread-seconds outside its
+//! tasks, by round).
 //!
 //! usage: dem-settle DATAFILE NSTEPS [--threads N] [--faces-per-side K]
 
@@ -300,6 +302,12 @@ fn run() -> Result<(), String> {
         t.wall.as_secs_f64(),
         t.integrate.as_secs_f64(),
         t.wall_listing.as_secs_f64()
+    );
+    // the threads' time outside the pair pass's tasks, summed over threads
+    println!(
+        "thread_waits_seconds first_round {:.4} closing {:.4}",
+        t.pair_waits.first_round.as_secs_f64(),
+        t.pair_waits.closing.as_secs_f64()
     );
     Ok(())
 }

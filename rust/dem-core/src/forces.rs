@@ -51,6 +51,19 @@ struct PairStore<'a> {
     inertia: &'a [Real],
 }
 
+/// The threads' time outside the tasks of each round of the pair pass,
+/// summed over the threads: waiting for the others (a round ends with its
+/// last task) and taking the next task. Their busy time over their time in
+/// the round is how well the round is shared; on one thread it is the small
+/// cost of handing the tasks out.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct PassWaits {
+    /// In the first round (the blocks and the wall chunks).
+    pub first_round: Duration,
+    /// In the closing of the blocks (forces owed, kicks and drift).
+    pub closing: Duration,
+}
+
 /// What the pair pass counts beside the forces: its totals are read after a
 /// call of the scene's advance, so only its last step needs them.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -232,6 +245,8 @@ pub struct PairStep<'a> {
     pub walls: Option<WallJob<'a>>,
     /// What closes each block, after its wall forces are added.
     pub close: CloseRun<'a>,
+    /// Where the threads' waiting in the pass is added.
+    pub waits: &'a mut PassWaits,
 }
 
 /// The wall pass of a step, which the pair pass runs beside its blocks (see
@@ -272,37 +287,57 @@ struct WallTask<'a> {
     part: &'a mut WallPart,
 }
 
+/// The threads' time in a round of tasks (see [`take_tasks`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+struct TaskTimes {
+    /// In the tasks from the round's `timed_from` on (each thread's from the
+    /// first of them it took to the end of its last).
+    timed: Duration,
+    /// In all the tasks.
+    busy: Duration,
+}
+
 /// Run tasks `0..count` on the pool's threads, each taken by the next thread
-/// that is free, in that order. Returns the thread time spent in the tasks
-/// from `timed_from` on (each thread's from the first of them it took to
-/// the end of its last).
+/// that is free, in that order. Returns the threads' time in the tasks.
 ///
 /// Which thread runs a task does not change what it computes: the order
 /// only spreads the work. Taken so, the last tasks (small ones) go to the
 /// threads that finish first, whether a thread was slower because of its
 /// tasks or because the machine slowed its core (on this project's shared
 /// machines one core at times ran a third slower than the other for seconds).
-fn take_tasks(count: usize, timed_from: usize, run: impl Fn(usize) + Sync) -> Duration {
+fn take_tasks(count: usize, timed_from: usize, run: impl Fn(usize) + Sync) -> TaskTimes {
     let next = AtomicUsize::new(0);
-    let timed = AtomicU64::new(0);
+    let (timed, busy) = (AtomicU64::new(0), AtomicU64::new(0));
     let threads = rayon::current_num_threads().clamp(1, count.max(1));
     (0..threads).into_par_iter().for_each(|_| {
-        let mut since = None;
+        let (mut since, mut in_tasks) = (None, Duration::ZERO);
         loop {
             let t = next.fetch_add(1, Ordering::Relaxed);
             if t >= count {
                 break;
             }
+            let start = Instant::now();
             if t >= timed_from && since.is_none() {
-                since = Some(Instant::now());
+                since = Some(start);
             }
             run(t);
+            in_tasks += start.elapsed();
         }
         if let Some(since) = since {
             timed.fetch_add(since.elapsed().as_nanos() as u64, Ordering::Relaxed);
         }
+        busy.fetch_add(in_tasks.as_nanos() as u64, Ordering::Relaxed);
     });
-    Duration::from_nanos(timed.into_inner())
+    TaskTimes {
+        timed: Duration::from_nanos(timed.into_inner()),
+        busy: Duration::from_nanos(busy.into_inner()),
+    }
+}
+
+/// The threads' time outside the tasks of a round that lasted `round` on
+/// all the pool's threads, `busy` of it in tasks.
+fn waiting(round: Duration, busy: Duration) -> Duration {
+    (round * rayon::current_num_threads() as u32).saturating_sub(busy)
 }
 
 /// The order in which the first round takes the blocks: the first of each
@@ -388,6 +423,7 @@ fn pair_forces_with<
         deferred,
         mut walls,
         close,
+        waits,
         ..
     } = step;
     let n = p.len();
@@ -500,10 +536,9 @@ fn pair_forces_with<
     // of the particles near walls, its contacts found with the springs of
     // the last pass (see `take_tasks`)
     let order = block_order(n_blocks, rayon::current_num_threads());
-    match &mut walls {
-        None => {
-            take_tasks(n_blocks, n_blocks, |t| pair_block(order[t]));
-        }
+    let first_round = Instant::now();
+    let busy = match &mut walls {
+        None => take_tasks(n_blocks, n_blocks, |t| pair_block(order[t])).busy,
         &mut Some(WallJob {
             law: wall_law,
             detect,
@@ -531,7 +566,7 @@ fn pair_forces_with<
                 rolling_friction: wall_rolling,
             };
             let n_tasks = n_blocks + chunks.len().div_ceil(WALL_CHUNKS_A_TASK);
-            let time = take_tasks(n_tasks, n_blocks, |t| {
+            let times = take_tasks(n_tasks, n_blocks, |t| {
                 if t < n_blocks {
                     return pair_block(order[t]);
                 }
@@ -544,9 +579,11 @@ fn pair_forces_with<
                 }
             });
             drop(chunks);
-            out.close_pass(time);
+            out.close_pass(times.timed);
+            times.busy
         }
-    }
+    };
+    waits.first_round += waiting(first_round.elapsed(), busy);
     let block_totals: Vec<PairTotals> = tasks
         .into_iter()
         .map(|task| {
@@ -562,11 +599,14 @@ fn pair_forces_with<
     let deferred = &*deferred;
     let walls = walls.as_ref().map(|job| (&*job.out, job.candidates));
     let lengths = (0..n_blocks).map(|blk| blocks.range(blk).len());
+    let closing = Instant::now();
+    let busy = AtomicU64::new(0);
     let moved = p
         .runs_mut(lengths, reference)
         .into_par_iter()
         .enumerate()
         .map(|(blk, run)| {
+            let start = Instant::now();
             let lo = run.lo;
             for owed in deferred {
                 for d in &owed.to_block[blk] {
@@ -574,9 +614,12 @@ fn pair_forces_with<
                     run.torque[d.particle as usize - lo] += d.arm;
                 }
             }
-            close_in_pieces(run, walls, close)
+            busy.fetch_add(start.elapsed().as_nanos() as u64, Ordering::Relaxed);
+            close_in_pieces(run, walls, close, &busy)
         })
         .reduce(|| 0.0, Real::max);
+    let busy = Duration::from_nanos(busy.into_inner());
+    waits.closing += waiting(closing.elapsed(), busy);
     let mut totals = PairTotals::default();
     for b in &block_totals {
         totals.contacts += b.contacts;
@@ -597,21 +640,24 @@ const CLOSE_PIECE: usize = 1024;
 /// torques, its wall forces added (from `walls`' sums), then the run closed
 /// by `close`, in parallel halves down to [`CLOSE_PIECE`] particles; returns
 /// the largest of what `close` returned. Each particle's closing is its
-/// own: the same bits for any pieces.
+/// own: the same bits for any pieces. The pieces' time is added to `busy`
+/// [ns] (a piece's, not a split's, which may wait for its other half).
 fn close_in_pieces(
     mut run: ParticleRun<'_>,
     walls: Option<(&WallOutput, &WallCandidates)>,
     close: CloseRun<'_>,
+    busy: &AtomicU64,
 ) -> Real {
     if run.len() > CLOSE_PIECE {
         let half = run.len() / 2;
         let (head, tail) = run.split_at(half);
         let (a, b) = rayon::join(
-            || close_in_pieces(head, walls, close),
-            || close_in_pieces(tail, walls, close),
+            || close_in_pieces(head, walls, close, busy),
+            || close_in_pieces(tail, walls, close, busy),
         );
         return a.max(b);
     }
+    let start = Instant::now();
     for (t, r) in as_flat_mut(run.torque).chunks_exact_mut(3).zip(run.radius) {
         for c in t {
             *c = -*c * *r;
@@ -620,7 +666,9 @@ fn close_in_pieces(
     if let Some((out, candidates)) = walls {
         out.add_onto(candidates, &mut run);
     }
-    close(&mut run)
+    let moved = close(&mut run);
+    busy.fetch_add(start.elapsed().as_nanos() as u64, Ordering::Relaxed);
+    moved
 }
 
 /// What every block of the pair pass reads.
@@ -1506,14 +1554,46 @@ mod tests {
                     runs.iter().all(|r| r.load(Relaxed) == 1),
                     "{threads} threads"
                 );
-                assert_eq!(untimed, Duration::ZERO);
+                assert_eq!(untimed.timed, Duration::ZERO);
                 let pause = Duration::from_millis(3);
                 let timed = take_tasks(5, 2, |t| {
                     if t >= 2 {
                         std::thread::sleep(pause);
                     }
                 });
-                assert!(timed >= 3 * pause, "{timed:?} on {threads} threads");
+                assert!(timed.timed >= 3 * pause, "{timed:?} on {threads} threads");
+                assert!(timed.busy >= 3 * pause, "{timed:?} on {threads} threads");
+            });
+        }
+    }
+
+    /// A round's waiting is the threads' time outside its tasks: on two
+    /// threads, with one task that sleeps and one that does not, the thread
+    /// with the short one waits for the other the whole sleep; on one
+    /// thread nothing waits.
+    #[test]
+    fn waiting_is_the_time_outside_the_tasks() {
+        let pause = Duration::from_millis(20);
+        for threads in [1, 2] {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .expect("a pool");
+            pool.install(|| {
+                let start = Instant::now();
+                let times = take_tasks(2, 2, |t| {
+                    if t == 0 {
+                        std::thread::sleep(pause);
+                    }
+                });
+                let round = start.elapsed();
+                let waited = waiting(round, times.busy);
+                assert!(times.busy >= pause, "{times:?}");
+                if threads == 2 {
+                    assert!(waited >= pause / 2, "{waited:?} of {round:?} waited");
+                } else {
+                    assert!(waited < round - pause, "{waited:?} of {round:?} waited");
+                }
             });
         }
     }
@@ -1557,7 +1637,7 @@ mod tests {
         let mut grid = CellGrid::default();
         list.rebuild(&mut grid, &p.pos, &p.radius, &p.id);
         assert_eq!(list.pairs.len(), 1);
-        let mut deferred = Vec::new();
+        let (mut deferred, mut waits) = (Vec::new(), PassWaits::default());
         let mut pass = |p: &mut ParticleStore, list: &mut PairList| {
             let step = PairStep {
                 dt: 1e-5,
@@ -1568,6 +1648,7 @@ mod tests {
                 deferred: &mut deferred,
                 walls: None,
                 close: &|_: &mut ParticleRun<'_>| 0.0,
+                waits: &mut waits,
             };
             pair_forces(list, p, &law, step).0.contacts
         };
@@ -1633,7 +1714,7 @@ mod tests {
             let mut p = p.clone();
             let mut list = PairList::new(0.1 * r);
             list.rebuild(&mut CellGrid::default(), &p.pos, &p.radius, &p.id);
-            let mut deferred = Vec::new();
+            let (mut deferred, mut waits) = (Vec::new(), PassWaits::default());
             let mut contacts = 0;
             for _ in 0..3 {
                 let step = PairStep {
@@ -1645,6 +1726,7 @@ mod tests {
                     deferred: &mut deferred,
                     walls: None,
                     close: &|_: &mut ParticleRun<'_>| 0.0,
+                    waits: &mut waits,
                 };
                 contacts = pair_forces(&mut list, &mut p, law, step).0.contacts;
             }

@@ -9,7 +9,9 @@
 use crate::config::{ConfigError, ConfigErrorKind, DemProperties, DictSource, Injector};
 use crate::contact::{effective, rolling, select_contact_law, ContactLaw, ContactSide};
 use crate::coupling::{self, GasCoupling, GasMomentum, GasProperties};
-use crate::forces::{OwedForces, PairStep, PairTally, WallCandidates, WallJob, WallOutput};
+use crate::forces::{
+    OwedForces, PairStep, PairTally, PassWaits, WallCandidates, WallJob, WallOutput,
+};
 use crate::integrate::{self, AfterForces};
 use crate::math::{Real, Vec3};
 use crate::neighbour::{CellGrid, PairList};
@@ -171,6 +173,10 @@ pub struct PassTimes {
     pub wall: Duration,
     /// The opening half kick of a run of steps, and the totals of each step.
     pub integrate: Duration,
+    /// The threads' time outside the pair pass's tasks, summed over the
+    /// threads (part of `pair` and `wall`): mostly waiting for the others
+    /// at the end of its two rounds.
+    pub pair_waits: PassWaits,
     /// DEM steps taken.
     pub steps: u64,
 }
@@ -858,6 +864,7 @@ impl Scene {
                     out: &mut self.wall_out,
                 }),
                 close: &close,
+                waits: &mut self.times.pair_waits,
             },
         );
         let pair_done = Instant::now();

@@ -27,8 +27,10 @@ many threads at that moment (no code shares less), and our threads' ratio is
 printed against it too. With two threads, each round also runs dem-lockstep:
 two threads of a program that shares no data, meeting at the end of each of
 500 phases as long as our one-thread steps of that round, against one thread
-doing all of it; once with arithmetic in registers, once streaming over an
-array of 6 MB (about our particles' bytes). What such a program reaches
+doing all of it; with arithmetic in registers, streaming over an array of
+6 MB (about our particles' bytes), and streaming with the threads taking
+each other's half every phase (every line last written by the other core,
+as when blocks change threads). What such a program reaches
 bounds what our threads can, whose steps meet twice and share their
 particles; its ratio falls on this project's shared machines when the host is
 busy, streaming most.
@@ -112,11 +114,15 @@ def ours(data, steps, threads, faces_per_side=1):
     v = dict(l.split()[:2] for l in out.splitlines() if len(l.split()) >= 2)
     passes = [l.split()[1:] for l in out.splitlines() if l.startswith("pass_seconds")][0]
     t = dict(zip(passes[::2], map(float, passes[1::2])))
+    waits = [l.split()[1:] for l in out.splitlines() if l.startswith("thread_waits_seconds")][0]
+    w = dict(zip(waits[::2], map(float, waits[1::2])))
     # wall_listing is a part of neighbour
     share = 100 * (t["walls"] + t["wall_listing"]) / (t["neighbour"] + t["pairs"] + t["walls"] + t["integration"])
     return float(v["seconds"]), {"contacts": float(v["pair_contacts"]), "mean_overlap": float(v["mean_overlap_fraction"]),
                                  "kinetic": float(v["kinetic_energy"]), "rotational": float(v["rotational_energy"]),
-                                 "wall_share": share}
+                                 "wall_share": share,
+                                 # the threads' waiting in the pair pass, as a share of their time in the loop
+                                 "waits": [100 * w[k] / (threads * float(v["seconds"])) for k in ("first_round", "closing")]}
 
 
 # the ceiling above which a round's cores count as alike (see the scaling)
@@ -229,14 +235,16 @@ for name, _, _, st, _, _ in table:
 threads = [int(t) for t in args.threads.split(",")]
 if 1 in threads and max(threads) > 1 and args.scaling_rounds > 0:
     steps, most = NDENSE // 4, max(threads)
-    turns, ceilings, probes = [], [], []
+    turns, ceilings, probes, waits = [], [], [], []
     for _ in range(args.scaling_rounds):
         one = ours("dense.N10k.data", steps, 1)[0]
-        turns.append((one, ours("dense.N10k.data", steps, most)[0]))
+        many, many_stats = ours("dense.N10k.data", steps, most)
+        turns.append((one, many))
+        waits.append(many_stats["waits"])
         # the machine's ceiling this round: the copies' work together over one's alone
         ceilings.append(sum(one / t for t in ours_side_by_side("dense.N10k.data", steps, most)))
         if most == 2:
-            probes.append((lockstep("arithmetic", one / steps), lockstep("streaming", one / steps)))
+            probes.append(tuple(lockstep(w, one / steps) for w in ("arithmetic", "streaming", "shared-streaming")))
 
     def spread(xs):
         xs = sorted(xs)
@@ -261,10 +269,23 @@ if 1 in threads and max(threads) > 1 and args.scaling_rounds > 0:
             EVEN_CEILING, len(even), len(ratios), spread(even)))
     else:
         print("  no round with a ceiling of %.1fx or more" % EVEN_CEILING)
+    # where a round's threads lost their time: waiting (one thread held up,
+    # by its share of the work or by the machine) or in longer work
+    print("  our %d threads' time waiting for each other in the pair pass, of their time: %s"
+          " (first round %.1f %%, closing %.1f %%)" % (
+              most, spread(a + b for a, b in waits).replace("x", " %"),
+              statistics.median(a for a, _ in waits), statistics.median(b for _, b in waits)))
+    if len(ratios) >= 4:
+        cut = statistics.median(ratios)
+        slow = [a + b for r, (a, b) in zip(ratios, waits) if r < cut]
+        fast = [a + b for r, (a, b) in zip(ratios, waits) if r >= cut]
+        print("    in the rounds below the median ratio %.1f %%, in the others %.1f %% (medians)" % (
+            statistics.median(slow), statistics.median(fast)))
     if probes:
         print("  a program sharing no data, 2 threads in lock step vs 1 (dem-lockstep, 500 phases as long as"
               " our one-thread steps):")
-        print("    arithmetic in registers: %s" % spread(a for a, _ in probes))
-        print("    streaming over 6 MB:     %s" % spread(b for _, b in probes))
+        print("    arithmetic in registers: %s" % spread(p[0] for p in probes))
+        print("    streaming over 6 MB:     %s" % spread(p[1] for p in probes))
+        print("    the same, each half last written by the other thread: %s" % spread(p[2] for p in probes))
         print("  our 2 threads' ratio over the arithmetic program's of the same round: %s" % (
-            spread(r / a for r, (a, _) in zip(ratios, probes)).replace("x", "")))
+            spread(r / p[0] for r, p in zip(ratios, probes)).replace("x", "")))

@@ -13,17 +13,22 @@
 //! - `streaming`: passes over an array of BYTES (each thread its own half),
 //!   every element scaled and shifted, as many a phase as last about
 //!   PHASE_SECONDS on one thread: the memory traffic of passes over the
-//!   particles.
+//!   particles; or
+//! - `shared-streaming`: the same, but in each phase a thread takes the half
+//!   the other thread worked on in the phase before, so that every line it
+//!   reads was last written by the other core (as the particles a block
+//!   reads were closed by the other thread when the blocks change hands).
 //!
 //! The engine's two threads can only scale as well as such a program with
 //! none of their sharing, so the ratio printed is what this machine allows
 //! at that moment for each kind of work.
 //!
-//! usage: dem-lockstep arithmetic|streaming [--phases 500]
+//! usage: dem-lockstep arithmetic|streaming|shared-streaming [--phases 500]
 //!                     [--phase-seconds 9.5e-4] [--bytes 6e6]
 
 use std::hint::black_box;
 use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::{Mutex, PoisonError};
 use std::time::{Duration, Instant};
 
 /// One of the two kinds of work.
@@ -31,8 +36,13 @@ use std::time::{Duration, Instant};
 enum Work {
     /// Multiply–add chains, this many rounds a phase in all.
     Arithmetic { rounds: u64 },
-    /// This many passes a phase over an array of `values` values in all.
-    Streaming { values: usize, passes: usize },
+    /// This many passes a phase over an array of `values` values in all;
+    /// with `swap`, the threads take each other's half every phase.
+    Streaming {
+        values: usize,
+        passes: usize,
+        swap: bool,
+    },
 }
 
 /// `rounds` rounds of eight independent chains x ← a x + b.
@@ -78,17 +88,23 @@ fn two_threads(work: Work, phases: usize, data: &mut [f64]) -> Duration {
     let arrived = AtomicUsize::new(0);
     let half = data.len() / 2;
     let (first, second) = data.split_at_mut(half);
+    // (each phase's halves are taken by one thread each: never contended)
+    let halves = [Mutex::new(first), Mutex::new(second)];
     let start = Instant::now();
     std::thread::scope(|s| {
-        for part in [first, second] {
-            let arrived = &arrived;
+        for me in 0..2 {
+            let (arrived, halves) = (&arrived, &halves);
             s.spawn(move || {
                 for phase in 0..phases {
                     match work {
                         Work::Arithmetic { rounds } => {
                             black_box(chains(rounds / 2));
                         }
-                        Work::Streaming { passes, .. } => stream(part, passes),
+                        Work::Streaming { passes, swap, .. } => {
+                            let h = if swap { (me + phase) % 2 } else { me };
+                            let mut part = halves[h].lock().unwrap_or_else(PoisonError::into_inner);
+                            stream(&mut part, passes);
+                        }
                     }
                     arrived.fetch_add(1, Ordering::AcqRel);
                     while arrived.load(Ordering::Acquire) < 2 * (phase + 1) {
@@ -110,7 +126,7 @@ fn main() {
 
 fn run() -> Result<(), String> {
     let args: Vec<String> = std::env::args().collect();
-    let usage = "usage: dem-lockstep arithmetic|streaming [--phases 500] \
+    let usage = "usage: dem-lockstep arithmetic|streaming|shared-streaming [--phases 500] \
                  [--phase-seconds 9.5e-4] [--bytes 6e6]";
     let kind = args.get(1).ok_or(usage)?.as_str();
     let opt = |name: &str, default: f64| -> Result<f64, String> {
@@ -136,7 +152,7 @@ fn run() -> Result<(), String> {
             let rounds = (phase_seconds / per_round).max(2.0) as u64;
             (Work::Arithmetic { rounds }, Vec::new())
         }
-        "streaming" => {
+        "streaming" | "shared-streaming" => {
             let values = ((bytes / 8.0) as usize).max(2);
             // every page touched before the timing, and the passes that
             // last about a phase timed on it
@@ -145,7 +161,15 @@ fn run() -> Result<(), String> {
             stream(&mut data, 20);
             let per_pass = start.elapsed().as_secs_f64() / 20.0;
             let passes = (phase_seconds / per_pass).round().max(1.0) as usize;
-            (Work::Streaming { values, passes }, data)
+            let swap = kind == "shared-streaming";
+            (
+                Work::Streaming {
+                    values,
+                    passes,
+                    swap,
+                },
+                data,
+            )
         }
         _ => return Err(format!("unknown work '{kind}'; {usage}")),
     };
@@ -153,7 +177,7 @@ fn run() -> Result<(), String> {
     let two = two_threads(work, phases, &mut data).as_secs_f64();
     let size = match work {
         Work::Arithmetic { rounds } => format!("rounds_a_phase {rounds}"),
-        Work::Streaming { values, passes } => {
+        Work::Streaming { values, passes, .. } => {
             format!("bytes {} passes_a_phase {passes}", 8 * values)
         }
     };
