@@ -5,9 +5,9 @@
 //! A run is PHASES phases of a fixed piece of work, done on one thread (all
 //! of it), then on two (half each) that wait for each other at the end of
 //! every phase, as the engine's threads do at the end of each pass. While
-//! one waits it yields its core, as rayon's threads do (no `pause` loop:
-//! on the project's virtual machines spinning on `pause` made the engine's
-//! two-thread runs 2.7 times slower). The work is either
+//! one waits it yields its core, as rayon's threads do (no `pause` loop: on
+//! the project's virtual machines, rayon patched to spin on `pause` made the
+//! engine's two-thread runs 2.7 times slower). The work is either
 //! - `arithmetic`: eight independent multiply–add chains held in registers,
 //!   sized to last about PHASE_SECONDS a phase on one thread; or
 //! - `streaming`: passes over an array of BYTES (each thread its own half),
@@ -139,7 +139,10 @@ fn run() -> Result<(), String> {
                 .ok_or(format!("{name} needs a positive number; {usage}")),
         }
     };
-    let phases = opt("--phases", 500.0)? as usize;
+    let phases = opt("--phases", 500.0)?.round() as usize;
+    if phases == 0 {
+        return Err(format!("--phases needs at least 1; {usage}"));
+    }
     let phase_seconds = opt("--phase-seconds", 9.5e-4)?;
     let bytes = opt("--bytes", 6e6)?;
     let (work, mut data) = match kind {
