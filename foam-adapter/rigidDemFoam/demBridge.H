@@ -198,7 +198,9 @@ public:
             vector momentum() const;
 
             //- Run time of the DEM passes [s]: neighbour lists, pairs
-            //  (with the kicks), walls, the step totals
+            //  (with the kicks), walls, the step totals; then the DEM
+            //  threads' time waiting in the pair pass (summed over the
+            //  threads) and their number
             List<scalar> passTimes() const;
 
             //- DEM steps taken so far, and neighbour-list builds among them

@@ -21,7 +21,17 @@
         << " (" << counts.second() << " builds in " << counts.first()
         << " steps),"
         << " DEM pairs with the kicks " << 100*dem[1]/t << " %,"
-        << " DEM walls " << 100*dem[2]/t << " %,"
+        << " DEM walls " << 100*dem[2]/t << " %";
+    // the pair pass (pairs and walls) on several threads: how much of
+    // their time in it they spent waiting for each other
+    const scalar threads = max(dem[5], scalar(1));
+    if (threads > 1)
+    {
+        Info<< " (" << label(threads) << " threads, waiting "
+            << 100*dem[4]/max(threads*(dem[1] + dem[2]), VSMALL)
+            << " % of their time in it)";
+    }
+    Info<< ","
         << " DEM step totals " << 100*dem[3]/t << " %,"
         << " other " << 100*max(total - known, 0)/t << " %" << endl;
 }

@@ -134,7 +134,8 @@ mod ffi {
         /// Total momentum of the particles [kg m/s] (3).
         fn momentum_kg_m_per_s(self: &Engine) -> Vec<f64>;
         /// Run time of the DEM passes so far [s]: neighbour lists, pairs (with
-        /// the kicks), walls, the step totals.
+        /// the kicks), walls, the step totals; then the DEM threads' time
+        /// waiting in the pair pass (summed over the threads) and their number.
         fn pass_times_s(self: &Engine) -> Vec<f64>;
         /// DEM steps taken so far, and neighbour-list builds among them.
         fn step_counts(self: &Engine) -> Vec<u64>;
@@ -480,6 +481,8 @@ impl Engine {
             t.pair.as_secs_f64(),
             t.wall.as_secs_f64(),
             t.integrate.as_secs_f64(),
+            (t.pair_waits.first_round + t.pair_waits.closing).as_secs_f64(),
+            self.scene.threads() as f64,
         ]
     }
 

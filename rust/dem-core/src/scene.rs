@@ -1194,6 +1194,11 @@ impl Scene {
         self.times
     }
 
+    /// Threads of the force and integration passes.
+    pub fn threads(&self) -> usize {
+        self.pool.current_num_threads()
+    }
+
     /// Total momentum of the particles [kg m/s].
     pub fn momentum(&self) -> Vec3 {
         let p = &self.particles;
