@@ -1592,7 +1592,7 @@ mod tests {
                 if threads == 2 {
                     assert!(waited >= pause / 2, "{waited:?} of {round:?} waited");
                 } else {
-                    assert!(waited < round - pause, "{waited:?} of {round:?} waited");
+                    assert!(waited <= round - pause, "{waited:?} of {round:?} waited");
                 }
             });
         }

@@ -24,16 +24,17 @@ best runs and the median and quartiles of each round's ratio. Each round also
 runs as many one-thread copies side by side as the most threads: what they do
 together over what one does alone is the most that this machine gives that
 many threads at that moment (no code shares less), and our threads' ratio is
-printed against it too. With two threads, each round also runs dem-lockstep:
-two threads of a program that shares no data, meeting at the end of each of
+printed against it too, with our threads' time waiting for each other in
+the pair pass (dem-settle counts it). With two threads, each round also runs
+dem-lockstep: two threads of a small program meeting at the end of each of
 500 phases as long as our one-thread steps of that round, against one thread
-doing all of it; with arithmetic in registers, streaming over an array of
-6 MB (about our particles' bytes), and streaming with the threads taking
-each other's half every phase (every line last written by the other core,
-as when blocks change threads). What such a program reaches
-bounds what our threads can, whose steps meet twice and share their
-particles; its ratio falls on this project's shared machines when the host is
-busy, streaming most.
+doing all of it; with arithmetic in registers (no data), streaming over an
+array of 6 MB (about our particles' bytes), each thread its half, and
+streaming with the threads taking each other's half every phase (every line
+last written by the other core, as when blocks change threads). What the
+first two reach bounds what our threads can, whose steps meet twice and
+share their particles; their ratios fall on this project's shared machines
+when the host is busy, streaming most.
 """
 import argparse
 import hashlib
@@ -275,17 +276,17 @@ if 1 in threads and max(threads) > 1 and args.scaling_rounds > 0:
           " (first round %.1f %%, closing %.1f %%)" % (
               most, spread(a + b for a, b in waits).replace("x", " %"),
               statistics.median(a for a, _ in waits), statistics.median(b for _, b in waits)))
-    if len(ratios) >= 4:
-        cut = statistics.median(ratios)
-        slow = [a + b for r, (a, b) in zip(ratios, waits) if r < cut]
-        fast = [a + b for r, (a, b) in zip(ratios, waits) if r >= cut]
+    cut = statistics.median(ratios)
+    slow = [a + b for r, (a, b) in zip(ratios, waits) if r < cut]
+    fast = [a + b for r, (a, b) in zip(ratios, waits) if r >= cut]
+    if len(ratios) >= 4 and slow and fast:
         print("    in the rounds below the median ratio %.1f %%, in the others %.1f %% (medians)" % (
             statistics.median(slow), statistics.median(fast)))
     if probes:
-        print("  a program sharing no data, 2 threads in lock step vs 1 (dem-lockstep, 500 phases as long as"
+        print("  a small program, 2 threads in lock step vs 1 (dem-lockstep, 500 phases as long as"
               " our one-thread steps):")
-        print("    arithmetic in registers: %s" % spread(p[0] for p in probes))
-        print("    streaming over 6 MB:     %s" % spread(p[1] for p in probes))
-        print("    the same, each half last written by the other thread: %s" % spread(p[2] for p in probes))
+        print("    arithmetic in registers:                          %s" % spread(p[0] for p in probes))
+        print("    streaming over 6 MB, each thread its half:        %s" % spread(p[1] for p in probes))
+        print("    streaming, each half last written by the other:   %s" % spread(p[2] for p in probes))
         print("  our 2 threads' ratio over the arithmetic program's of the same round: %s" % (
             spread(r / p[0] for r, p in zip(ratios, probes)).replace("x", "")))

@@ -1,6 +1,6 @@
-//! `dem-lockstep`: how well this machine runs two threads in lock step when
-//! they share no data: the reference for the thread scaling in the peers'
-//! benchmark.
+//! `dem-lockstep`: how well this machine runs two threads in lock step, on
+//! data of their own or handed between them: the reference for the thread
+//! scaling in the peers' benchmark.
 //!
 //! A run is PHASES phases of a fixed piece of work, done on one thread (all
 //! of it), then on two (half each) that wait for each other at the end of
@@ -20,8 +20,8 @@
 //!   reads were closed by the other thread when the blocks change hands).
 //!
 //! The engine's two threads can only scale as well as such a program with
-//! none of their sharing, so the ratio printed is what this machine allows
-//! at that moment for each kind of work.
+//! none of their sharing (the first two kinds), so the ratio printed is what
+//! this machine allows at that moment for each kind of work.
 //!
 //! usage: dem-lockstep arithmetic|streaming|shared-streaming [--phases 500]
 //!                     [--phase-seconds 9.5e-4] [--bytes 6e6]
@@ -31,7 +31,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::{Mutex, PoisonError};
 use std::time::{Duration, Instant};
 
-/// One of the two kinds of work.
+/// The work of a run.
 #[derive(Clone, Copy)]
 enum Work {
     /// Multiply–add chains, this many rounds a phase in all.
