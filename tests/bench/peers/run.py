@@ -28,13 +28,16 @@ printed against it too, with our threads' time waiting for each other in
 the pair pass (dem-settle counts it). With two threads, each round also runs
 dem-lockstep: two threads of a small program meeting at the end of each of
 500 phases as long as our one-thread steps of that round, against one thread
-doing all of it; with arithmetic in registers (no data), streaming over an
-array of 6 MB (about our particles' bytes), each thread its half, and
-streaming with the threads taking each other's half every phase (every line
-last written by the other core, as when blocks change threads). What the
-first two reach bounds what our threads can, whose steps meet twice and
-share their particles; their ratios fall on this project's shared machines
-when the host is busy, streaming most.
+doing all of it: arithmetic in registers (no data), in 8 chains bound by
+their latency and in 48 bound by what the core can issue (which slows when
+another thread shares the physical core, as our contact batches do);
+streaming over an array of 6 MB (about our particles' bytes), each thread its
+half; and streaming with the threads taking each other's half every phase
+(every line last written by the other core, as when blocks change threads).
+No code that shares data between its threads, as ours does, can scale better
+than such a program with none; their ratios fall on this project's shared
+machines when the host is busy, the throughput-bound arithmetic and the
+streaming most, from one second to the next.
 """
 import argparse
 import hashlib
@@ -245,7 +248,8 @@ if 1 in threads and max(threads) > 1 and args.scaling_rounds > 0:
         # the machine's ceiling this round: the copies' work together over one's alone
         ceilings.append(sum(one / t for t in ours_side_by_side("dense.N10k.data", steps, most)))
         if most == 2:
-            probes.append(tuple(lockstep(w, one / steps) for w in ("arithmetic", "streaming", "shared-streaming")))
+            probes.append(tuple(lockstep(w, one / steps)
+                                for w in ("arithmetic", "throughput", "streaming", "shared-streaming")))
 
     def spread(xs):
         xs = sorted(xs)
@@ -285,8 +289,13 @@ if 1 in threads and max(threads) > 1 and args.scaling_rounds > 0:
     if probes:
         print("  a small program, 2 threads in lock step vs 1 (dem-lockstep, 500 phases as long as"
               " our one-thread steps):")
-        print("    arithmetic in registers:                          %s" % spread(p[0] for p in probes))
-        print("    streaming over 6 MB, each thread its half:        %s" % spread(p[1] for p in probes))
-        print("    streaming, each half last written by the other:   %s" % spread(p[2] for p in probes))
-        print("  our 2 threads' ratio over the arithmetic program's of the same round: %s" % (
-            spread(r / p[0] for r, p in zip(ratios, probes)).replace("x", "")))
+        print("    arithmetic in registers, 8 chains (latency):      %s" % spread(p[0] for p in probes))
+        print("    arithmetic in registers, 48 chains (throughput):  %s" % spread(p[1] for p in probes))
+        print("    streaming over 6 MB, each thread its half:        %s" % spread(p[2] for p in probes))
+        print("    streaming, each half last written by the other:   %s" % spread(p[3] for p in probes))
+        # (the machine's speed changes within a second: a round's runs are
+        # seconds apart, so the ratios are compared as spreads over the
+        # rounds, not round by round)
+        print("  our 2 threads' ratio over the arithmetic programs' of the same round:"
+              " latency %s; throughput %s" % tuple(
+                  spread(r / p[k] for r, p in zip(ratios, probes)).replace("x", "") for k in (0, 1)))

@@ -9,7 +9,14 @@
 //! the project's virtual machines, rayon patched to spin on `pause` made the
 //! engine's two-thread runs 2.7 times slower). The work is either
 //! - `arithmetic`: eight independent multiply–add chains held in registers,
-//!   sized to last about PHASE_SECONDS a phase on one thread; or
+//!   sized to last about PHASE_SECONDS a phase on one thread: bound by the
+//!   latency of each multiply and add, it leaves most of the core's
+//!   arithmetic units idle; or
+//! - `throughput`: the same with 48 chains, as many as keep the core's
+//!   multiply and add units busy: bound by what the core can issue, as the
+//!   engine's contact batches are, so it slows when another thread shares
+//!   the physical core (a host may run a guest's two virtual cores on the
+//!   two hyperthreads of one core); or
 //! - `streaming`: passes over an array of BYTES (each thread its own half),
 //!   every element scaled and shifted, as many a phase as last about
 //!   PHASE_SECONDS on one thread: the memory traffic of passes over the
@@ -23,7 +30,7 @@
 //! none of their sharing (the first two kinds), so the ratio printed is what
 //! this machine allows at that moment for each kind of work.
 //!
-//! usage: dem-lockstep arithmetic|streaming|shared-streaming [--phases 500]
+//! usage: dem-lockstep arithmetic|throughput|streaming|shared-streaming [--phases 500]
 //!                     [--phase-seconds 9.5e-4] [--bytes 6e6]
 
 use std::hint::black_box;
@@ -34,8 +41,9 @@ use std::time::{Duration, Instant};
 /// The work of a run.
 #[derive(Clone, Copy)]
 enum Work {
-    /// Multiply–add chains, this many rounds a phase in all.
-    Arithmetic { rounds: u64 },
+    /// Multiply–add chains, this many rounds a phase in all; with `wide`,
+    /// [`WIDE`] chains instead of [`NARROW`].
+    Arithmetic { rounds: u64, wide: bool },
     /// This many passes a phase over an array of `values` values in all;
     /// with `swap`, the threads take each other's half every phase.
     Streaming {
@@ -45,9 +53,17 @@ enum Work {
     },
 }
 
-/// `rounds` rounds of eight independent chains x ← a x + b.
-fn chains(rounds: u64) -> f64 {
-    let mut x = [1.0, 1.1, 1.2, 1.3, 1.4, 1.5, 1.6, 1.7];
+/// Chains of the latency-bound arithmetic.
+const NARROW: usize = 8;
+
+/// Chains of the throughput-bound arithmetic: with two multiply and two add
+/// units of four lanes and a few cycles' latency each, a core needs a few
+/// dozen independent values in flight to keep them busy.
+const WIDE: usize = 48;
+
+/// `rounds` rounds of `CHAINS` independent chains x ← a x + b.
+fn chains<const CHAINS: usize>(rounds: u64) -> f64 {
+    let mut x: [f64; CHAINS] = std::array::from_fn(|i| 1.0 + 0.01 * i as f64);
     let (a, b) = (black_box(0.999_999_9), black_box(1e-7));
     for _ in 0..rounds {
         for v in &mut x {
@@ -55,6 +71,15 @@ fn chains(rounds: u64) -> f64 {
         }
     }
     x.iter().sum()
+}
+
+/// `rounds` rounds of the wide or the narrow chains.
+fn arithmetic(wide: bool, rounds: u64) -> f64 {
+    if wide {
+        chains::<WIDE>(rounds)
+    } else {
+        chains::<NARROW>(rounds)
+    }
 }
 
 /// `passes` passes over `values`, each value scaled and shifted.
@@ -73,8 +98,8 @@ fn one_thread(work: Work, phases: usize, data: &mut [f64]) -> Duration {
     let start = Instant::now();
     for _ in 0..phases {
         match work {
-            Work::Arithmetic { rounds } => {
-                black_box(chains(rounds));
+            Work::Arithmetic { rounds, wide } => {
+                black_box(arithmetic(wide, rounds));
             }
             Work::Streaming { passes, .. } => stream(data, passes),
         }
@@ -97,8 +122,8 @@ fn two_threads(work: Work, phases: usize, data: &mut [f64]) -> Duration {
             s.spawn(move || {
                 for phase in 0..phases {
                     match work {
-                        Work::Arithmetic { rounds } => {
-                            black_box(chains(rounds / 2));
+                        Work::Arithmetic { rounds, wide } => {
+                            black_box(arithmetic(wide, rounds / 2));
                         }
                         Work::Streaming { passes, swap, .. } => {
                             let h = if swap { (me + phase) % 2 } else { me };
@@ -126,7 +151,7 @@ fn main() {
 
 fn run() -> Result<(), String> {
     let args: Vec<String> = std::env::args().collect();
-    let usage = "usage: dem-lockstep arithmetic|streaming|shared-streaming [--phases 500] \
+    let usage = "usage: dem-lockstep arithmetic|throughput|streaming|shared-streaming [--phases 500] \
                  [--phase-seconds 9.5e-4] [--bytes 6e6]";
     let kind = args.get(1).ok_or(usage)?.as_str();
     let opt = |name: &str, default: f64| -> Result<f64, String> {
@@ -146,14 +171,15 @@ fn run() -> Result<(), String> {
     let phase_seconds = opt("--phase-seconds", 9.5e-4)?;
     let bytes = opt("--bytes", 6e6)?;
     let (work, mut data) = match kind {
-        "arithmetic" => {
+        "arithmetic" | "throughput" => {
             // the rounds that last about a phase, from a run of a known count
-            let probe = 200_000;
+            let wide = kind == "throughput";
+            let probe = if wide { 40_000 } else { 200_000 };
             let start = Instant::now();
-            black_box(chains(probe));
+            black_box(arithmetic(wide, probe));
             let per_round = start.elapsed().as_secs_f64() / probe as f64;
             let rounds = (phase_seconds / per_round).max(2.0) as u64;
-            (Work::Arithmetic { rounds }, Vec::new())
+            (Work::Arithmetic { rounds, wide }, Vec::new())
         }
         "streaming" | "shared-streaming" => {
             let values = ((bytes / 8.0) as usize).max(2);
@@ -179,7 +205,7 @@ fn run() -> Result<(), String> {
     let one = one_thread(work, phases, &mut data).as_secs_f64();
     let two = two_threads(work, phases, &mut data).as_secs_f64();
     let size = match work {
-        Work::Arithmetic { rounds } => format!("rounds_a_phase {rounds}"),
+        Work::Arithmetic { rounds, .. } => format!("rounds_a_phase {rounds}"),
         Work::Streaming { values, passes, .. } => {
             format!("bytes {} passes_a_phase {passes}", 8 * values)
         }
