@@ -151,7 +151,8 @@ fn main() {
 
 fn run() -> Result<(), String> {
     let args: Vec<String> = std::env::args().collect();
-    let usage = "usage: dem-lockstep arithmetic|throughput|streaming|shared-streaming [--phases 500] \
+    let usage =
+        "usage: dem-lockstep arithmetic|throughput|streaming|shared-streaming [--phases 500] \
                  [--phase-seconds 9.5e-4] [--bytes 6e6]";
     let kind = args.get(1).ok_or(usage)?.as_str();
     let opt = |name: &str, default: f64| -> Result<f64, String> {
