@@ -29,6 +29,9 @@ pub struct CellGrid {
     cell_of: Vec<usize>,
     /// The particles in cell order, as the pair-list build reads them.
     members: Vec<Member>,
+    /// The pairs each chunk of the search found, kept with their room from
+    /// build to build.
+    found: Vec<Vec<[u32; 2]>>,
 }
 
 /// What the pair-list build reads of a candidate particle, side by side.
@@ -159,13 +162,16 @@ impl CellGrid {
             })
             .collect_into_vec(&mut members);
         self.members = members;
+        let mut found = std::mem::take(&mut self.found);
+        found.resize_with(n.div_ceil(chunk.max(1)), Vec::new);
         let this = &*self;
-        let found: Vec<Vec<[u32; 2]>> = (0..n.div_ceil(chunk.max(1)))
-            .into_par_iter()
-            .map(|c| {
+        found
+            .par_iter_mut()
+            .enumerate()
+            .for_each(|(c, pairs)| {
                 let lo = c * chunk;
                 let hi = (lo + chunk).min(n);
-                let mut pairs = Vec::new();
+                pairs.clear();
                 let mut run: Vec<[u32; 2]> = Vec::new();
                 for at in lo..hi {
                     let home = &this.members[at];
@@ -194,9 +200,7 @@ impl CellGrid {
                     }
                     pairs.extend_from_slice(&run[..kept]);
                 }
-                pairs
-            })
-            .collect();
+            });
         // each pair to the run of its first particle (a counting sort in
         // threads), then each run (a handful of pairs) by partner, by
         // insertion sort in the same task
@@ -221,6 +225,7 @@ impl CellGrid {
                 }
             },
         );
+        self.found = found;
         (pairs, run_start)
     }
 
