@@ -165,42 +165,39 @@ impl CellGrid {
         let mut found = std::mem::take(&mut self.found);
         found.resize_with(n.div_ceil(chunk.max(1)), Vec::new);
         let this = &*self;
-        found
-            .par_iter_mut()
-            .enumerate()
-            .for_each(|(c, pairs)| {
-                let lo = c * chunk;
-                let hi = (lo + chunk).min(n);
-                pairs.clear();
-                let mut run: Vec<[u32; 2]> = Vec::new();
-                for at in lo..hi {
-                    let home = &this.members[at];
-                    // (its cell's coordinates worked out again from its
-                    // centre, as the grid found them: three divisions that
-                    // pipeline, where those of the cell's index by the
-                    // grid's dimensions wait on each other, and no look-up
-                    // in particle order)
-                    let ranges = this.forward_ranges(at, this.coords(&home.pos));
-                    run.resize(ranges.iter().map(|r| r.1 - r.0).sum(), [0; 2]);
-                    // every candidate written, the count advanced only for
-                    // those kept: no branch on the distance, a coin toss;
-                    // the pair as (lower id, higher id), its reach summed in
-                    // that order (r_a + skin + r_b), so that whether a pair is
-                    // listed does not hang on which of the two tests it
-                    let mut kept = 0;
-                    for &(a, b) in &ranges {
-                        for m in &this.members[a..b] {
-                            let home_first = home.id < m.id;
-                            let (first, second) = if home_first { (home, m) } else { (m, home) };
-                            let reach = (first.radius + skin) + second.radius;
-                            let keep = (first.pos - second.pos).norm_squared() < reach * reach;
-                            run[kept] = [first.index, second.index];
-                            kept += usize::from(keep);
-                        }
+        found.par_iter_mut().enumerate().for_each(|(c, pairs)| {
+            let lo = c * chunk;
+            let hi = (lo + chunk).min(n);
+            pairs.clear();
+            let mut run: Vec<[u32; 2]> = Vec::new();
+            for at in lo..hi {
+                let home = &this.members[at];
+                // (its cell's coordinates worked out again from its
+                // centre, as the grid found them: three divisions that
+                // pipeline, where those of the cell's index by the
+                // grid's dimensions wait on each other, and no look-up
+                // in particle order)
+                let ranges = this.forward_ranges(at, this.coords(&home.pos));
+                run.resize(ranges.iter().map(|r| r.1 - r.0).sum(), [0; 2]);
+                // every candidate written, the count advanced only for
+                // those kept: no branch on the distance, a coin toss;
+                // the pair as (lower id, higher id), its reach summed in
+                // that order (r_a + skin + r_b), so that whether a pair is
+                // listed does not hang on which of the two tests it
+                let mut kept = 0;
+                for &(a, b) in &ranges {
+                    for m in &this.members[a..b] {
+                        let home_first = home.id < m.id;
+                        let (first, second) = if home_first { (home, m) } else { (m, home) };
+                        let reach = (first.radius + skin) + second.radius;
+                        let keep = (first.pos - second.pos).norm_squared() < reach * reach;
+                        run[kept] = [first.index, second.index];
+                        kept += usize::from(keep);
                     }
-                    pairs.extend_from_slice(&run[..kept]);
                 }
-            });
+                pairs.extend_from_slice(&run[..kept]);
+            }
+        });
         // each pair to the run of its first particle (a counting sort in
         // threads), then each run (a handful of pairs) by partner, by
         // insertion sort in the same task
