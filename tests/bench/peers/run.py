@@ -34,10 +34,10 @@ another thread shares the physical core, as our contact batches do);
 streaming over an array of 6 MB (about our particles' bytes), each thread its
 half; and streaming with the threads taking each other's half every phase
 (every line last written by the other core, as when blocks change threads).
-No code that shares data between its threads, as ours does, can scale better
-than such a program with none; their ratios fall on this project's shared
-machines when the host is busy, the throughput-bound arithmetic and the
-streaming most, from one second to the next.
+Our step mixes these kinds of work, so their ratios are what the machine
+allows it at that moment; on this project's shared machines they fall when
+the host is busy, the throughput-bound arithmetic and the streaming most, and
+change from one second to the next.
 """
 import argparse
 import hashlib
@@ -293,9 +293,9 @@ if 1 in threads and max(threads) > 1 and args.scaling_rounds > 0:
         print("    arithmetic in registers, 48 chains (throughput):  %s" % spread(p[1] for p in probes))
         print("    streaming over 6 MB, each thread its half:        %s" % spread(p[2] for p in probes))
         print("    streaming, each half last written by the other:   %s" % spread(p[3] for p in probes))
-        # (the machine's speed changes within a second: a round's runs are
-        # seconds apart, so the ratios are compared as spreads over the
-        # rounds, not round by round)
-        print("  our 2 threads' ratio over the arithmetic programs' of the same round:"
-              " latency %s; throughput %s" % tuple(
-                  spread(r / p[k] for r, p in zip(ratios, probes)).replace("x", "") for k in (0, 1)))
+        # (the machine's speed changes within a second and a round's runs are
+        # seconds apart: a round's ratios are not tied, so the medians over
+        # the rounds are compared)
+        print("  our 2 threads' median ratio over the arithmetic programs' medians:"
+              " latency %.2f, throughput %.2f" % tuple(
+                  statistics.median(ratios) / statistics.median(p[k] for p in probes) for k in (0, 1)))

@@ -15,8 +15,8 @@
 //! - `throughput`: the same with 48 chains, as many as keep the core's
 //!   multiply and add units busy: bound by what the core can issue, as the
 //!   engine's contact batches are, so it slows when another thread shares
-//!   the physical core (a host may run a guest's two virtual cores on the
-//!   two hyperthreads of one core); or
+//!   the physical core (on a shared host, the core's other hyperthread may
+//!   run another guest); or
 //! - `streaming`: passes over an array of BYTES (each thread its own half),
 //!   every element scaled and shifted, as many a phase as last about
 //!   PHASE_SECONDS on one thread: the memory traffic of passes over the
@@ -26,9 +26,10 @@
 //!   reads was last written by the other core (as the particles a block
 //!   reads were closed by the other thread when the blocks change hands).
 //!
-//! The engine's two threads can only scale as well as such a program with
-//! none of their sharing (the first two kinds), so the ratio printed is what
-//! this machine allows at that moment for each kind of work.
+//! The engine's step mixes these kinds (its contact batches keep the core's
+//! units busy, its gathers and passes over the particles stream memory, its
+//! blocks read particles the other thread closed), so the ratios printed are
+//! what this machine allows each kind of its work at that moment.
 //!
 //! usage: dem-lockstep arithmetic|throughput|streaming|shared-streaming [--phases 500]
 //!                     [--phase-seconds 9.5e-4] [--bytes 6e6]
