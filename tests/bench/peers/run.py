@@ -37,7 +37,11 @@ half; and streaming with the threads taking each other's half every phase
 Our step mixes these kinds of work, so their ratios are what the machine
 allows it at that moment; on this project's shared machines they fall when
 the host is busy, the throughput-bound arithmetic and the streaming most, and
-change from one second to the next.
+change from one second to the next. Last, the engine's speed targets as this
+run measured them (dense 1e4: one thread at 2 times LAMMPS by the best runs
+and by the median of each round's ratio; two threads at 1.8 times one by the
+median of the scaling rounds), met or not, beside what the machine gave the
+lock-step arithmetic in the same rounds.
 """
 import argparse
 import hashlib
@@ -209,10 +213,13 @@ for name, _, _, _, sm, dm in table[1:]:
 # each round's ratio, of runs minutes apart: the least touched by a drift
 # of the machine's speed over the whole run
 lam_runs = runs[table[0][0]]
+ours_per_round_dense = None  # ours on one thread, dense (for the targets)
 print("%-32s %45s %9s %9s" % ("(median of each round's ratio)", "", "", ""))
 for name, _ in engines[1:]:
     per_round = [statistics.median(l[0] / o[0] for l, o in zip(lam_runs[k], runs[name][k])) for k in (0, 1)]
     print("%-32s %45s %9.2fx %9.2fx" % (name, "", per_round[0], per_round[1]))
+    if name == "ours, 1 thread":
+        ours_per_round_dense = per_round[1]
 ours_rows = [r for r in table if r[0].startswith("ours") and "face box" not in r[0]]
 if len(ours_rows) >= 2:
     print("ours: %s vs 1 thread: settle %.2fx, dense %.2fx (best); %.2fx, %.2fx (medians)" % (
@@ -237,6 +244,7 @@ for name, _, _, st, _, _ in table:
 
 # thread scaling: runs seconds apart, one thread then the most, round after round
 threads = [int(t) for t in args.threads.split(",")]
+ratios, probes = [], []
 if 1 in threads and max(threads) > 1 and args.scaling_rounds > 0:
     steps, most = NDENSE // 4, max(threads)
     turns, ceilings, probes, waits = [], [], [], []
@@ -299,3 +307,19 @@ if 1 in threads and max(threads) > 1 and args.scaling_rounds > 0:
         print("  our 2 threads' median ratio over the arithmetic programs' medians:"
               " latency %.2f, throughput %.2f" % tuple(
                   statistics.median(ratios) / statistics.median(p[k] for p in probes) for k in (0, 1)))
+
+# the engine's speed targets, as this run measured them, beside what the
+# machine gave a program with no data in the same rounds
+print("\nspeed targets, this run (dense 1e4):")
+if ours_per_round_dense is not None:
+    one_vs_lammps = ours_rows[0][2] / ref[2]
+    print("  one thread: %.2fx LAMMPS by the best runs, %.2fx by the median of each round's ratio"
+          " (target 2x): %s" % (one_vs_lammps, ours_per_round_dense,
+                                "met" if min(one_vs_lammps, ours_per_round_dense) >= 2.0 else "not met"))
+if probes:
+    scaling = statistics.median(ratios)
+    print("  two threads: %.2fx one thread by the median of the scaling rounds (target 1.8x): %s;"
+          " in the same rounds the machine gave two threads of a program with no data %.2fx"
+          " (bound by what a core can issue) and %.2fx (bound by latency)" % (
+              scaling, "met" if scaling >= 1.8 else "not met",
+              statistics.median(p[1] for p in probes), statistics.median(p[0] for p in probes)))
