@@ -870,7 +870,7 @@ impl Scene {
         let pair_done = Instant::now();
         // (the wall chunks run beside the pair blocks: their share of the
         // pass is the threads' time they took over the threads)
-        let wall = self.wall_out.thread_time() / self.pool.current_num_threads().max(1) as u32;
+        let wall = self.wall_out.thread_time() / self.threads().max(1) as u32;
         let pass = pair_done - start;
         self.times.wall += wall.min(pass);
         self.times.pair += pass.saturating_sub(wall);
@@ -1314,7 +1314,7 @@ impl Scene {
             self.walls.patch_names.join(" "), self.walls.faces.len(),
             self.gravity.x, self.gravity.y, self.gravity.z,
             self.dt, self.contact_time.0, self.contact_time.1,
-            self.pairs.skin(), self.pool.current_num_threads(),
+            self.pairs.skin(), self.threads(),
             self.gas.as_ref().map_or("off (DEM only)".to_string(), |g| g.describe()),
             if rolling_pair > 0.0 || rolling_wall > 0.0 { "" } else { "rolling resistance, " },
             if self.gas.is_some() { "" } else { ", gas phase" },
