@@ -110,10 +110,19 @@ else
             ++nOutside;
             continue;
         }
-        cloud.addParticle
+        autoPtr<demParcel> p
         (
-            new demParcel(mesh, pos[i], celli, ids[i], d[i], U[i], omega[i])
+            demParcel::New(mesh, pos[i], celli, ids[i], d[i], U[i], omega[i])
         );
+        if (!p.valid())
+        {
+            FatalErrorInFunction
+                << engine.origin(i).c_str() << ": particle " << ids[i]
+                << " at " << pos[i] << " lies in no tet of cell " << celli
+                << ", which polyMesh::findCell gave for it: the cell's tet"
+                << " decomposition is broken (run checkMesh)" << exit(FatalError);
+        }
+        cloud.addParticle(p.ptr());
     }
     if (nOutside)
     {
@@ -142,4 +151,9 @@ Info<< engine.summary().c_str() << nl
 
 label nLeftTotal = 0;
 label nLeakedTotal = 0;
+// Tracks aimed off a tet face they would have run in, tracks that gave up,
+// and parcels placed at their position directly after giving up
+label nAimedOffTotal = 0;
+label nStuckTotal = 0;
+label nPlacedTotal = 0;
 labelList nLeftPerPatch(mesh.boundaryMesh().size(), 0);

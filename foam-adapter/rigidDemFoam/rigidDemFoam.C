@@ -170,6 +170,11 @@ int main(int argc, char *argv[])
                 << returnReduce(nLeftPerPatch[patchi], sumOp<label>()) << nl;
         }
     }
+    Info<< nl << "Tracking: " << returnReduce(nAimedOffTotal, sumOp<label>())
+        << " tracks aimed off a tet face they would have run in, "
+        << returnReduce(nStuckTotal, sumOp<label>()) << " gave up ("
+        << returnReduce(nPlacedTotal, sumOp<label>())
+        << " placed at their position directly)" << nl;
     Info<< nl << "Particles left through open patches: " << nLeftTotal
         << ", leaked through walls: " << nLeakedTotal
         << ", remaining: " << engine.size() << nl

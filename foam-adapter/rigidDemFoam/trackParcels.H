@@ -17,6 +17,9 @@
 
     demParcel::trackingData td(cloud, target, idToIndex);
     cloud.move(cloud, td, runTime.deltaTValue());
+    nPlacedTotal += demParcel::placeStuckParcels(cloud, td, runTime.timeName());
+    nStuckTotal += td.stuck.size();
+    nAimedOffTotal += td.nAimedOff;
 
     // Spheres the engine has but the cloud lost (tracking failures) go too
     boolList inCloud(maxId + 1, false);

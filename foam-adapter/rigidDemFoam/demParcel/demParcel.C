@@ -8,6 +8,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "demParcel.H"
+#include "tetTracking.H"
 #include "wallPolyPatch.H"
 #include "processorPolyPatch.H"
 #include "coupledPolyPatch.H"
@@ -46,38 +47,176 @@ Foam::demParcel::demParcel
 }
 
 
+Foam::demParcel::demParcel
+(
+    const polyMesh& mesh,
+    const barycentric& coordinates,
+    const label celli,
+    const label tetFacei,
+    const label tetPti,
+    const label id,
+    const scalar d,
+    const vector& U,
+    const vector& omega
+)
+:
+    particle(mesh, coordinates, celli, tetFacei, tetPti),
+    d_(d),
+    U_(U),
+    omega_(omega)
+{
+    origId() = id;
+}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::scalar Foam::demParcel::roundOff() const
+{
+    // Positions come from barycentric coordinates: their round-off scales
+    // with the tet's size and with the coordinates' magnitude
+    return
+        1e-9*cbrt(mesh().cellVolumes()[cell()])
+      + 1e-13*mag(position());
+}
+
+
+bool Foam::demParcel::clearTrack(const vector& displacement) const
+{
+    // Most parcels move a small part of a tet per step: a track that starts
+    // and ends strictly inside the current tet touches none of its faces
+    static const scalar margin = 1e-9;
+    if
+    (
+        cmptMin(coordinates()) > margin
+     && tetTracking::insideTet
+        (
+            mesh(), currentTetIndices(), position() + displacement, margin
+        )
+    )
+    {
+        return true;
+    }
+
+    return !tetTracking::runsInTetFace(mesh(), cell(), position(), displacement);
+}
+
+
+Foam::demParcel::legEnd Foam::demParcel::trackLeg
+(
+    demParcelCloud& cloud,
+    trackingData& td,
+    point& aim,
+    const bool mayAimOff,
+    const bool advancesStep
+)
+{
+    for (label nFaces = 0; nFaces <= maxFaceCrossings; ++nFaces)
+    {
+        vector displacement = aim - position();
+
+        // A track that ends on a face leaves a remainder of round-off, in
+        // any direction, after the crossing: following it would cross the
+        // face back and forth
+        if (mag(displacement) <= roundOff())
+        {
+            return legEnd::reached;
+        }
+
+        if (!clearTrack(displacement))
+        {
+            if (!mayAimOff)
+            {
+                return legEnd::reached;
+            }
+
+            // Aim off the face, by a length far above round-off and far
+            // below anything the physics or the output can see
+            const scalar length =
+                tetTracking::aimOffsetLength
+               *max(cbrt(mesh().cellVolumes()[cell()]), mag(displacement));
+            const point aim0 = aim;
+            label k = 0;
+            do
+            {
+                if (k == tetTracking::nAimOffsets)
+                {
+                    return legEnd::stuck;
+                }
+                aim = aim0 + tetTracking::aimOffset(k++, length);
+                displacement = aim - position();
+            } while (!clearTrack(displacement));
+
+            ++td.nAimedOff;
+        }
+
+        // (the displacement covers what is left of the step, or none of it)
+        trackToAndHitFace
+        (
+            displacement,
+            advancesStep ? 1 - stepFraction() : 0,
+            cloud,
+            td
+        );
+
+        if (!td.keepParticle || td.switchProcessor)
+        {
+            return legEnd::leftRank;
+        }
+        if (!onFace())
+        {
+            // The track ended inside the cell
+            return legEnd::reached;
+        }
+    }
+
+    return legEnd::stuck;
+}
+
 
 bool Foam::demParcel::move
 (
     demParcelCloud& cloud,
     trackingData& td,
-    const scalar trackTime
+    const scalar
 )
 {
     td.switchProcessor = false;
     td.keepParticle = true;
 
-    const vector target = td.target(origId(), position());
-
-    // A sphere that has not moved (a fixed bed, a sphere at rest) needs no
-    // tracking; zero displacement from a tet vertex (a cell centre) would
-    // not advance the step fraction
-    if (mag(target - position()) <= 1e-12*d_)
+    // Cloud::move moves every parcel again after a processor transfer: one
+    // that reached its position this step is done
+    if (stepFraction() >= 1)
     {
-        stepFraction() = 1;
+        return true;
+    }
+
+    const point target = td.target(origId(), position());
+
+    // Leg 1: to the target, or to a point a millionth of a cell off it
+    // where the straight track would run inside a tet face
+    point aim = target;
+    legEnd end = trackLeg(cloud, td, aim, true, true);
+
+    // Leg 2: back from an aim off the target to the target itself, when
+    // that track is clear (else the parcel stays within the offset of it)
+    if (end == legEnd::reached && aim != target)
+    {
+        aim = target;
+        end = trackLeg(cloud, td, aim, false, false);
+    }
+
+    if (end == legEnd::leftRank)
+    {
         return td.keepParticle;
     }
-
-    while (td.keepParticle && !td.switchProcessor && stepFraction() < 1)
+    if (end == legEnd::stuck)
     {
-        // The remaining displacement, over the remaining fraction of the step;
-        // recomputed after every face so a processor hand-over resumes exactly.
-        const scalar f = 1 - stepFraction();
-        trackToAndHitFace(target - position(), f, cloud, td);
+        td.stuck.append(origId());
     }
 
-    return td.keepParticle;
+    stepFraction() = 1;
+    return true;
 }
 
 

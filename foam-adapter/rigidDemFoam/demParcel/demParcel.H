@@ -19,11 +19,19 @@ Description
     A centre that reaches a wall face has leaked through the wall: it is
     removed and counted, never silently kept.
 
+    Every track ends (see tetTracking.H for why OpenFOAM's alone may not):
+    a track that would run inside a tet face is aimed a millionth of a
+    cell off it, then steps back to the engine's position; a parcel that
+    still crosses more than maxFaceCrossings faces in one step is placed
+    at its position directly afterwards (placeStuckParcels), and one whose
+    position is outside the mesh is counted as having left or leaked.
+
     The parcel's origId is the engine's global particle id.
 
 SourceFiles
     demParcel.C
     demParcelIO.C
+    demParcelPlacement.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -90,6 +98,12 @@ public:
         //- Global ids whose centre crossed a wall face (leaks)
         DynamicList<label> leaked;
 
+        //- Global ids whose track gave up (placed directly afterwards)
+        DynamicList<label> stuck;
+
+        //- Tracks aimed off a tet face they would have run in
+        label nAimedOff = 0;
+
         trackingData
         (
             const demParcelCloud& cloud,
@@ -117,11 +131,77 @@ public:
         //- Size in bytes of the fields
         static const std::size_t sizeofFields;
 
+        //- Most mesh faces a parcel crosses in one step before its track
+        //  is given up and it is placed at its position directly
+        static const label maxFaceCrossings = 10000;
+
+
+private:
+
+    // Private Member Functions
+
+        //- How a leg of a track ended
+        enum class legEnd { reached, leftRank, stuck };
+
+        //- Length below which a displacement is round-off: a sphere at
+        //  rest needs no tracking, and a track that ends on a face stops
+        scalar roundOff() const;
+
+        //- Whether the straight track along displacement from here is
+        //  decided by geometry: it stays inside the current tet, or it
+        //  runs in no tet face of the current cell
+        bool clearTrack(const vector& displacement) const;
+
+        //- Track to aim face by face. With mayAimOff, a track that would
+        //  run inside a tet face moves aim off it (aim is changed);
+        //  without, such a leg is not taken (reached, where it stands).
+        //  advancesStep: the leg covers the rest of the step (else none).
+        legEnd trackLeg
+        (
+            demParcelCloud& cloud,
+            trackingData& td,
+            point& aim,
+            const bool mayAimOff,
+            const bool advancesStep
+        );
+
+
+public:
+
 
     // Constructors
 
         //- Construct at a position in a known cell, with the engine's id
         demParcel
+        (
+            const polyMesh& mesh,
+            const vector& position,
+            const label celli,
+            const label id,
+            const scalar d,
+            const vector& U,
+            const vector& omega
+        );
+
+        //- Construct in a known tet of a known cell, with the engine's id
+        demParcel
+        (
+            const polyMesh& mesh,
+            const barycentric& coordinates,
+            const label celli,
+            const label tetFacei,
+            const label tetPti,
+            const label id,
+            const scalar d,
+            const vector& U,
+            const vector& omega
+        );
+
+        //- A parcel at a position in a known cell, placed in its tet from
+        //  the position alone (particle's own constructor from a position
+        //  tracks there from the cell centre, and such a track can spin).
+        //  Null when the position is not in the cell.
+        static autoPtr<demParcel> New
         (
             const polyMesh& mesh,
             const vector& position,
@@ -189,6 +269,18 @@ public:
 
             //- Track to the engine's position of this sphere
             bool move(demParcelCloud&, trackingData&, const scalar);
+
+            //- After Cloud::move: place the parcels whose track gave up
+            //  (td.stuck) at their positions directly, with a warning naming
+            //  the particle, the time and the cells; a position outside the
+            //  mesh is a sphere that left (open patch) or leaked (wall).
+            //  Returns the number placed.
+            static label placeStuckParcels
+            (
+                demParcelCloud& cloud,
+                trackingData& td,
+                const word& timeName
+            );
 
 
         // Patch interactions
