@@ -11,6 +11,7 @@
         return s;
     };
 
+    watchdog.enter("the void fraction and the drag source");
     gas->updateVoidFraction(cloud);
     gas->setDragSource
     (
@@ -18,9 +19,11 @@
     );
     partTimes[timeVoidFraction] += lap();
 
+    watchdog.enter("the gas solve (PIMPLE)");
     gas->solve();
     partTimes[timeGasSolve] += lap();
 
+    watchdog.enter("the drag back to the particles");
     const gasPhase::exchange exch =
         gas->correctParticles(engine, runTime.deltaTValue());
     partTimes[timeCoupling] += lap();

@@ -36,6 +36,7 @@ Description
 #include "gasPhase.H"
 #include "wallPolyPatch.H"
 #include "OFstream.H"
+#include "stepWatchdog.H"
 
 #include <chrono>
 
@@ -66,6 +67,10 @@ int main(int argc, char *argv[])
     }
 
     #include "createTime.H"
+
+    // Stops a coupling step that runs far longer than it should
+    stepWatchdog watchdog(runTime);
+
     #include "createMesh.H"
     #include "createTimeControls.H"
     #include "createFields.H"
@@ -97,10 +102,12 @@ int main(int argc, char *argv[])
         }
 
         ++runTime;
+        watchdog.beginStep(runTime.value());
 
         auto clock = std::chrono::steady_clock::now();
         if (gas.valid())
         {
+            watchdog.enter("setting the gas at the particles");
             gas->setParticleGas(cloud, engine);
         }
 
@@ -110,6 +117,7 @@ int main(int argc, char *argv[])
         ).count();
 
         // (the engine times its own passes)
+        watchdog.enter("the engine's DEM sub-steps");
         engine.evolve(runTime.deltaTValue());
 
         // What the gas gave each particle, before tracking removes any
@@ -129,6 +137,7 @@ int main(int argc, char *argv[])
         ).count();
 
         clock = std::chrono::steady_clock::now();
+        watchdog.enter("tracking the parcels to the engine's positions");
         DynamicList<label> removedIds;
         #include "trackParcels.H"
         partTimes[timeTracking] += std::chrono::duration<double>
@@ -141,6 +150,7 @@ int main(int argc, char *argv[])
             #include "coupleGas.H"
         }
 
+        watchdog.enter("writing the results");
         #include "copyStateToParcels.H"
         #include "writeWallLoads.H"
         #include "reportProgress.H"
@@ -152,6 +162,7 @@ int main(int argc, char *argv[])
         }
 
         runTime.write();
+        watchdog.endStep();
     }
 
     #include "reportTimeShares.H"
