@@ -73,11 +73,10 @@ Foam::demParcel::demParcel
 
 Foam::scalar Foam::demParcel::roundOff() const
 {
-    // Positions come from barycentric coordinates: their round-off scales
-    // with the tet's size and with the coordinates' magnitude
-    return
-        1e-9*cbrt(mesh().cellVolumes()[cell()])
-      + 1e-13*mag(position());
+    // Positions come from barycentric coordinates: their round-off (a few
+    // units in the last place) scales with the tet's size and with the
+    // coordinates' magnitude; a thousand times that
+    return 1e-13*(cbrt(mesh().cellVolumes()[cell()]) + mag(position()));
 }
 
 
@@ -98,7 +97,10 @@ bool Foam::demParcel::clearTrack(const vector& displacement) const
         return true;
     }
 
-    return !tetTracking::runsInTetFace(mesh(), cell(), position(), displacement);
+    return !tetTracking::runsInTetFace
+    (
+        mesh(), cell(), position(), displacement, roundOff()
+    );
 }
 
 

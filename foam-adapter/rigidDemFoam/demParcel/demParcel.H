@@ -143,8 +143,10 @@ private:
         //- How a leg of a track ended
         enum class legEnd { reached, leftRank, stuck };
 
-        //- Length below which a displacement is round-off: a sphere at
-        //  rest needs no tracking, and a track that ends on a face stops
+        //- The round-off of the parcel's position [m]: a displacement
+        //  below it needs no tracking (a sphere at rest; what is left of a
+        //  track after it ended on a face, in any direction), and a track
+        //  across a plane by less than it runs in the plane
         scalar roundOff() const;
 
         //- Whether the straight track along displacement from here is

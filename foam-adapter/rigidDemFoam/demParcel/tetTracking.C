@@ -18,7 +18,8 @@ namespace
 using namespace Foam;
 
 // Whether the track from x0 along d (of length magD) runs inside the plane
-// of the triangle (a, b, c): nearly parallel to it and touching it
+// of the triangle (a, b, c): nearly parallel to it and touching it, to
+// within the round-off of x0
 bool runsInPlane
 (
     const point& a,
@@ -26,7 +27,8 @@ bool runsInPlane
     const point& c,
     const point& x0,
     const vector& d,
-    const scalar magD
+    const scalar magD,
+    const scalar roundOff
 )
 {
     const vector n = (b - a) ^ (c - a);
@@ -39,7 +41,7 @@ bool runsInPlane
     }
 
     const scalar across = (n & d)/magN;
-    if (mag(across) > tetTracking::parallelTolerance*magD)
+    if (mag(across) > tetTracking::parallelTolerance*magD + roundOff)
     {
         return false;
     }
@@ -49,7 +51,7 @@ bool runsInPlane
     const scalar h1 = h0 + across;
     return
         h0*h1 <= 0
-     || min(mag(h0), mag(h1)) <= tetTracking::distanceTolerance*size;
+     || min(mag(h0), mag(h1)) <= tetTracking::distanceTolerance*size + roundOff;
 }
 
 } // End anonymous namespace
@@ -62,7 +64,8 @@ bool Foam::tetTracking::runsInTetFace
     const polyMesh& mesh,
     const label celli,
     const point& start,
-    const vector& displacement
+    const vector& displacement,
+    const scalar roundOff
 )
 {
     const scalar magD = mag(displacement);
@@ -91,7 +94,7 @@ bool Foam::tetTracking::runsInTetFace
 
             // centre, base point and point k: the polygon edges at the base
             // point (k = 1, n - 1) and the diagonals (2 <= k <= n - 2)
-            if (runsInPlane(centre, pBase, pk, start, displacement, magD))
+            if (runsInPlane(centre, pBase, pk, start, displacement, magD, roundOff))
             {
                 return true;
             }
@@ -103,8 +106,8 @@ bool Foam::tetTracking::runsInTetFace
                 // the face's triangle k, and the polygon edge (k, k + 1)
                 if
                 (
-                    runsInPlane(pBase, pk, pNext, start, displacement, magD)
-                 || runsInPlane(centre, pk, pNext, start, displacement, magD)
+                    runsInPlane(pBase, pk, pNext, start, displacement, magD, roundOff)
+                 || runsInPlane(centre, pk, pNext, start, displacement, magD, roundOff)
                 )
                 {
                     return true;

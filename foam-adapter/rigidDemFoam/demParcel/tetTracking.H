@@ -65,13 +65,16 @@ namespace tetTracking
 
     //- Whether the straight track from start along displacement runs
     //  inside (or within round-off of) one of the tet faces of cell celli:
-    //  nearly parallel to the face's plane and touching it
+    //  nearly parallel to the face's plane and touching it. roundOff [m]:
+    //  the round-off of start; a track that crosses a plane by less runs
+    //  in it (the crossing would be the round-off's, not the track's)
     bool runsInTetFace
     (
         const polyMesh& mesh,
         const label celli,
         const point& start,
-        const vector& displacement
+        const vector& displacement,
+        const scalar roundOff
     );
 
     //- The k-th aim offset, of the given length: fixed directions that are
