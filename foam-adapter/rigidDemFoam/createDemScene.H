@@ -120,7 +120,8 @@ else
                 << engine.origin(i).c_str() << ": particle " << ids[i]
                 << " at " << pos[i] << " lies in no tet of cell " << celli
                 << ", which polyMesh::findCell gave for it: the cell's tet"
-                << " decomposition is broken (run checkMesh)" << exit(FatalError);
+                << " decomposition is broken (run checkMesh)"
+                << exit(FatalError);
         }
         cloud.addParticle(p.ptr());
     }

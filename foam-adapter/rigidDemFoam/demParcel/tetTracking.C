@@ -17,9 +17,11 @@ namespace
 
 using namespace Foam;
 
-// Whether the track from x0 along d (of length magD) runs inside the plane
-// of the triangle (a, b, c): nearly parallel to it and touching it, to
-// within the round-off of x0
+// Whether the track from x0 along d runs inside the plane of the triangle
+// (a, b, c): nearly parallel to it and touching it, to within the round-off
+// of x0. across2 is the square of the largest crossing of a plane that
+// counts as running in it, (parallelTolerance |d| + roundOff)^2. The common
+// answer, "crosses at an angle", costs a cross and two dot products.
 bool runsInPlane
 (
     const point& a,
@@ -27,31 +29,33 @@ bool runsInPlane
     const point& c,
     const point& x0,
     const vector& d,
-    const scalar magD,
+    const scalar across2,
     const scalar roundOff
 )
 {
     const vector n = (b - a) ^ (c - a);
-    const scalar magN = mag(n);
+    const scalar nd = n & d;
+    const scalar nn = magSqr(n);
+    if (nd*nd > across2*nn)
+    {
+        return false;
+    }
+
     const scalar size = max(mag(b - a), mag(c - a));
-    if (!(magN > VSMALL) || !(magN > SMALL*size*size))
+    if (!(nn > sqr(SMALL*size*size)) || !(nn > VSMALL))
     {
         // A triangle without area spans no plane (and no tet)
         return false;
     }
 
-    const scalar across = (n & d)/magN;
-    if (mag(across) > tetTracking::parallelTolerance*magD + roundOff)
-    {
-        return false;
-    }
-
     // Distance from the plane at both ends of the track
+    const scalar magN = Foam::sqrt(nn);
     const scalar h0 = (n & (x0 - a))/magN;
-    const scalar h1 = h0 + across;
+    const scalar h1 = h0 + nd/magN;
     return
         h0*h1 <= 0
-     || min(mag(h0), mag(h1)) <= tetTracking::distanceTolerance*size + roundOff;
+     || min(mag(h0), mag(h1))
+     <= tetTracking::distanceTolerance*size + roundOff;
 }
 
 } // End anonymous namespace
@@ -76,6 +80,11 @@ bool Foam::tetTracking::runsInTetFace
 
     const point& centre = mesh.cellCentres()[celli];
     const pointField& points = mesh.points();
+    const scalar across2 = sqr(parallelTolerance*magD + roundOff);
+    const auto inPlane = [&](const point& a, const point& b, const point& c)
+    {
+        return runsInPlane(a, b, c, start, displacement, across2, roundOff);
+    };
 
     for (const label facei : mesh.cells()[celli])
     {
@@ -94,7 +103,7 @@ bool Foam::tetTracking::runsInTetFace
 
             // centre, base point and point k: the polygon edges at the base
             // point (k = 1, n - 1) and the diagonals (2 <= k <= n - 2)
-            if (runsInPlane(centre, pBase, pk, start, displacement, magD, roundOff))
+            if (inPlane(centre, pBase, pk))
             {
                 return true;
             }
@@ -104,11 +113,7 @@ bool Foam::tetTracking::runsInTetFace
                 const point& pNext = points[f[(base + k + 1) % n]];
 
                 // the face's triangle k, and the polygon edge (k, k + 1)
-                if
-                (
-                    runsInPlane(pBase, pk, pNext, start, displacement, magD, roundOff)
-                 || runsInPlane(centre, pk, pNext, start, displacement, magD, roundOff)
-                )
+                if (inPlane(pBase, pk, pNext) || inPlane(centre, pk, pNext))
                 {
                     return true;
                 }
@@ -208,7 +213,11 @@ bool Foam::tetTracking::locateInCell
     const point& centre = mesh.cellCentres()[celli];
 
     scalar best = -GREAT;
-    for (const tetIndices& tet : polyMeshTetDecomposition::cellTetIndices(mesh, celli))
+    for
+    (
+        const tetIndices& tet
+      : polyMeshTetDecomposition::cellTetIndices(mesh, celli)
+    )
     {
         const triFace tri(tet.faceTriIs(mesh, false));
         barycentric y;
