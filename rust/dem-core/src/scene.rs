@@ -18,8 +18,8 @@ use crate::neighbour::{CellGrid, PairList};
 use crate::particles::injection::{fill_box, read_positions_file};
 use crate::particles::{InitialParticle, Origin, ParticleRun, ParticleStore};
 use crate::wall::{
-    face_interior_contacts, near_faces, ContactPlane, FaceBins, GluedSpheres, GluedSpheresSettings,
-    RigidSurface, WallContact, WallMotion, WallSet,
+    face_interior_contacts, face_under_centre, near_faces, ContactPlane, FaceBins, GluedSpheres,
+    GluedSpheresSettings, RigidSurface, WallContact, WallMotion, WallSet,
 };
 use rayon::prelude::*;
 use serde_json::Value;
@@ -663,6 +663,17 @@ impl Scene {
                      {}: particles.overlapTolerance allows {} %",
                     p.id[i], self.origins[i], self.walls.patch_names[c.patch],
                     100.0 * c.overlap / (2.0 * p.radius[i]), self.src.file, 100.0 * tol
+                )));
+            }
+            if let Some(f) = face_under_centre(&self.walls, &scratch, &p.pos[i], 1e-9 * p.radius[i])
+            {
+                return Err(StepError::Setup(format!(
+                    "initial particle {} ({}) has its centre on wall patch '{}': half of it is \
+                     inside the wall; move it at least one radius ({} m) away from the wall",
+                    p.id[i],
+                    self.origins[i],
+                    self.walls.patch_names[self.walls.faces[f as usize].patch],
+                    p.radius[i]
                 )));
             }
         }

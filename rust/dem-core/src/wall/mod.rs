@@ -13,6 +13,7 @@ pub use glued_spheres::{GluedSpheres, GluedSpheresSettings};
 pub use motion::WallMotion;
 pub use rigid::RigidSurface;
 pub use wall_contact::{
-    face_interior_contacts, find_face_interior_contacts, near_faces, ContactPlane, WallContact,
+    face_interior_contacts, face_under_centre, find_face_interior_contacts, near_faces,
+    ContactPlane, WallContact,
 };
 pub use wall_set::{WallFace, WallSet};

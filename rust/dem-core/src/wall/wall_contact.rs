@@ -9,6 +9,7 @@
 //! not two: candidates whose points coincide (to 1e-6 R) are merged.
 
 use super::face_bins::FaceBins;
+use super::rigid::closest_point_on_triangle;
 use super::wall_set::WallSet;
 use crate::math::{Real, Vec3};
 
@@ -136,6 +137,22 @@ pub fn near_faces(
         bins.candidates(&(centre - r), &(centre + r), out);
         out.retain(|&fi| walls.faces[fi as usize].reached_by(centre, reach));
     }
+}
+
+/// The first of `faces` on which `centre` lies (within `tol` [m]), by the
+/// face's triangle fan. Contact detection has no normal for such a centre
+/// (it skips it), so initial input is checked for it separately: a sphere
+/// centred on a wall is half inside it.
+pub fn face_under_centre(walls: &WallSet, faces: &[u32], centre: &Vec3, tol: Real) -> Option<u32> {
+    faces.iter().copied().find(|&f| {
+        let face = &walls.faces[f as usize];
+        let v = &face.vertices;
+        (0..v.len()).any(|k| {
+            let (p, _) =
+                closest_point_on_triangle(centre, &face.centre, &v[k], &v[(k + 1) % v.len()]);
+            (centre - p).norm() <= tol
+        })
+    })
 }
 
 /// Contacts of the sphere (`centre`, `radius`) with the listed wall `faces`,

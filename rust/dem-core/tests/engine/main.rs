@@ -8,6 +8,7 @@ mod analytic_energy;
 mod chung_ooi;
 mod determinism;
 mod gas_coupling;
+mod initial_input;
 mod restart_and_removal;
 mod rigid_walls;
 mod rolling_resistance;
