@@ -141,17 +141,16 @@ Foam::label Foam::demParcel::placeStuckParcels
             }
             if (nWarnings < maxWarnings)
             {
+                const std::string beyond =
+                    patchi >= 0
+                  ? " beyond patch " + patches[patchi].name()
+                  : " (no boundary face found between them)";
                 WarningInFunction
                     << "Time = " << timeName << ": the track of particle "
                     << p.origId() << " gave up at " << here << " in cell "
                     << fromCell << ", and its position " << target
-                    << " is outside the mesh"
-                    << (
-                           patchi >= 0
-                         ? " beyond patch " + patches[patchi].name()
-                         : word(" (no boundary face found between them)")
-                       )
-                    << ": " << (isWall ? "counted as leaked" : "it left")
+                    << " is outside the mesh" << beyond.c_str() << ": "
+                    << (isWall ? "counted as leaked" : "it left")
                     << " and removed" << endl;
             }
         }

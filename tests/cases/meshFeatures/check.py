@@ -3,6 +3,7 @@
     check.py EXACT OFFSET LENGTH    spheres on mesh features (EXACT) against the
                                     same spheres moved LENGTH [m] off (OFFSET)
     check.py --lattice CASE N PITCH a jitter-free lattice run
+    check.py --net CASE FLOOR       the safety net (FLOOR open or closed)
 
 For the pair: both runs end, lose no sphere and give up no track; the exact
 run's tracks met tet faces they would have run in (the test reaches what it
@@ -202,8 +203,47 @@ def lattice(case, n, pitch):
     check.finish()
 
 
+def net(case, floor):
+    """Two spheres down a column of 20,000 cells of 10 um: the first (150
+    m/s) crosses 15,000 faces in the first step, gives up after 10,000 and
+    is placed where the engine has it; the second (250 m/s) gives up too,
+    with its position below the floor: through the open floor it left,
+    through the closed one it leaked (the engine's step lets it pass)."""
+    check = Checks()
+    log = log_of(case)
+    check("net-%s: ran to the end" % floor, "\nEnd\n" in log, "'End' in the log")
+    placed = re.search(r"Time = 0.001: the track of particle 0 gave up at \(([^)]*)\) in cell (\d+); "
+                       r"placed at its position \(([^)]*)\) in cell (\d+) directly", log)
+    ok = placed is not None
+    if ok:
+        z = float(placed.group(3).split()[2])
+        cell = int(placed.group(4))
+        # free fall from 0.19 m at 150 m/s for 1 ms; cells of 10 um numbered upwards
+        z_exact = 0.19 - 150e-3 - 0.5 * 9.81e-6
+        ok = abs(z - z_exact) < 1e-12 and cell == int(z / 1e-5)
+    check("net-%s: particle 0 gave up, placed at its free-fall position in its cell" % floor, ok,
+          placed.group(0) if placed else "no such warning")
+    if floor == "open":
+        gone = "beyond patch floor: it left and removed"
+        counts = "Particles left through open patches: 2, leaked through walls: 0, remaining: 0"
+    else:
+        gone = "beyond patch floor: counted as leaked and removed"
+        counts = "Particles left through open patches: 0, leaked through walls: 2, remaining: 0"
+    outside = re.search(r"Time = 0.001: the track of particle 1 gave up at \([^)]*\) in cell \d+, "
+                        r"and its position \([^)]*\) is outside the mesh " + re.escape(gone), log)
+    check("net-%s: particle 1 gave up outside the mesh: %s" % (floor, gone), outside is not None,
+          outside.group(0) if outside else "no such warning")
+    t = tracking(log)
+    check("net-%s: the summary counts them" % floor, t is not None and t[1] >= 2 and t[2] >= 1,
+          "gave up %s, placed %s" % (t[1] if t else "?", t[2] if t else "?"))
+    check("net-%s: every sphere accounted for" % floor, counts in log, counts)
+    check.finish()
+
+
 if __name__ == "__main__":
     if sys.argv[1] == "--lattice":
         lattice(sys.argv[2], int(sys.argv[3]), float(sys.argv[4]))
+    elif sys.argv[1] == "--net":
+        net(sys.argv[2], sys.argv[3])
     else:
         pair(sys.argv[1], sys.argv[2], float(sys.argv[3]))
