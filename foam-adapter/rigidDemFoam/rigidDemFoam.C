@@ -39,6 +39,8 @@ Description
 #include "stepWatchdog.H"
 
 #include <chrono>
+#include <fstream>
+#include <string>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -48,6 +50,12 @@ int main(int argc, char *argv[])
     (
         "Soft-sphere DEM with exact (RIGID) wall contact;"
         " scene in constant/demProperties"
+    );
+    argList::addBoolOption
+    (
+        "checkScene",
+        "Read and check the case (the scene, the wall patches, the particles,"
+        " the gas), print the DEM set-up and exit without running or writing"
     );
 
     #include "setRootCaseLists.H"
@@ -75,6 +83,13 @@ int main(int argc, char *argv[])
     #include "createTimeControls.H"
     #include "createFields.H"
     #include "createDemScene.H"
+
+    if (args.found("checkScene"))
+    {
+        #include "reportSceneCheck.H"
+        return 0;
+    }
+
     #include "createWallLoadsFile.H"
 
     Info<< "\nStarting time loop\n" << endl;

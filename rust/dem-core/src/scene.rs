@@ -1314,7 +1314,7 @@ impl Scene {
             "DEM scene ({})\n    particles          : {} (diameter {:e} .. {:e} m, density {} kg/m^3)\n    \
              pair contact       : {}{}\n    wall contact       : {} with {}{}\n    \
              wall patches       : {} ({} faces)\n    gravity            : ({} {} {}) m/s^2\n    \
-             DEM time step      : {:e} s (shortest contact time {:e} s, {})\n    \
+             DEM time step      : {:e} s (at most {:e} s: a tenth of the shortest contact time {:e} s, {})\n    \
              neighbour list     : skin {:e} m, {} thread(s)\n    \
              gas phase          : {}\n    \
              models off         : {}cohesion{}{}{}",
@@ -1324,7 +1324,7 @@ impl Scene {
             method, self.wall_law.describe(), rolling(rolling_wall),
             self.walls.patch_names.join(" "), self.walls.faces.len(),
             self.gravity.x, self.gravity.y, self.gravity.z,
-            self.dt, self.contact_time.0, self.contact_time.1,
+            self.dt, self.contact_time.0 / MIN_STEPS_PER_CONTACT, self.contact_time.0, self.contact_time.1,
             self.pairs.skin(), self.threads(),
             self.gas.as_ref().map_or("off (DEM only)".to_string(), |g| g.describe()),
             if rolling_pair > 0.0 || rolling_wall > 0.0 { "" } else { "rolling resistance, " },
