@@ -1,0 +1,64 @@
+//! What a restart and a removal need: the contacts' tangential springs by
+//! particle ids, read and set, and particles removed by id.
+
+use super::{PairSpring, Scene, StepError, WallSpring};
+use crate::math::Vec3;
+
+impl Scene {
+    /// Remove particles by global id (those that left the domain). Returns how many.
+    pub fn remove_ids(&mut self, ids: &[i64]) -> usize {
+        // the solver asks after every fluid step, mostly with none to remove:
+        // the pair list stays valid unless one goes
+        let mut gone = ids.to_vec();
+        gone.sort_unstable();
+        if !self
+            .particles
+            .id
+            .iter()
+            .any(|i| gone.binary_search(i).is_ok())
+        {
+            return 0;
+        }
+        self.pairs.detach(&self.particles.id);
+        self.particles.remove_ids(&gone)
+    }
+
+    /// The tangential springs of every contact, for a restart file:
+    /// pairs as (id_a, id_b, ξ) with id_a < id_b, walls as (id, normal, ξ).
+    pub fn contact_history(&self) -> (Vec<PairSpring>, Vec<WallSpring>) {
+        let p = &self.particles;
+        let pairs = self.pairs.history_by_ids(&p.id);
+        let w = &p.wall_springs;
+        let walls = (0..w.len())
+            .map(|k| (p.id[w.particle[k] as usize], w.normal[k], w.xi[k]))
+            .collect();
+        (pairs, walls)
+    }
+
+    /// Restore the springs written by [`Scene::contact_history`] (before finalise).
+    pub fn set_contact_history(
+        &mut self,
+        pairs: Vec<((i64, i64), Vec3)>,
+        walls: &[(i64, Vec3, Vec3)],
+    ) -> Result<(), StepError> {
+        let index: std::collections::HashMap<i64, usize> = self
+            .particles
+            .id
+            .iter()
+            .enumerate()
+            .map(|(i, &id)| (id, i))
+            .collect();
+        let mut restored = Vec::with_capacity(walls.len());
+        for &(id, normal, xi) in walls {
+            let i = *index.get(&id).ok_or_else(|| {
+                StepError::Setup(format!(
+                    "contact history: wall contact of particle {id}, which is not in the cloud"
+                ))
+            })?;
+            restored.push((i as u32, normal, xi));
+        }
+        self.particles.wall_springs.replace(restored);
+        self.pairs.set_history_by_ids(pairs);
+        Ok(())
+    }
+}

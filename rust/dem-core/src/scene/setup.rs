@@ -1,0 +1,490 @@
+//! Setting a scene up: the settings and their checks, the walls, gravity,
+//! injection and added particles, then `finalise`: the initial overlaps
+//! with particles and walls, and the DEM time step from the contact laws.
+
+use super::{
+    detect_wall_contacts, wall_listing_travel, PassTimes, Scene, StepError, StepStats, WallMethod,
+    MIN_STEPS_PER_CONTACT, WALL_METHODS,
+};
+use crate::config::{ConfigError, ConfigErrorKind, DemProperties, DictSource, Injector};
+use crate::contact::{effective, rolling, select_contact_law, ContactSide};
+use crate::coupling::GasCoupling;
+use crate::forces::{WallCandidates, WallOutput};
+use crate::math::{Real, Vec3};
+use crate::neighbour::{CellGrid, PairList};
+use crate::particles::injection::{fill_box, read_positions_file};
+use crate::particles::{InitialParticle, Origin, ParticleStore};
+use crate::wall::{
+    face_under_centre, FaceBins, GluedSpheres, GluedSpheresSettings, RigidSurface, WallMotion,
+    WallSet,
+};
+use serde_json::Value;
+use std::path::Path;
+use std::sync::Arc;
+
+impl Scene {
+    /// Scene from the settings tree (`settings_json`) of `file`, with the
+    /// adapter's map of entry lines (`lines_json`, may be empty).
+    pub fn from_json(
+        file: &str,
+        settings_json: &str,
+        lines_json: &str,
+    ) -> Result<Self, ConfigError> {
+        let src = DictSource::with_lines_json(file, lines_json)?;
+        let tree: Value = serde_json::from_str(settings_json).map_err(|e| {
+            src.error(
+                "",
+                ConfigErrorKind::Syntax(format!("bad settings tree from the adapter: {e}")),
+            )
+        })?;
+        Self::from_tree(&tree, src)
+    }
+
+    /// Scene from a settings tree and its source.
+    pub fn from_tree(tree: &Value, src: DictSource) -> Result<Self, ConfigError> {
+        let props: DemProperties = src.parse(tree, "")?;
+        let p = &props.particles;
+        if !(p.density > 0.0 && p.density.is_finite()) {
+            return Err(src.bad_value(
+                "particles.density",
+                format!("{} is not allowed: it must be > 0 [kg/m^3]", p.density),
+            ));
+        }
+        if !(0.0..0.5).contains(&p.overlap_tolerance) {
+            return Err(src.bad_value(
+                "particles.overlapTolerance",
+                format!(
+                    "{} is not allowed: it must be in [0, 0.5)",
+                    p.overlap_tolerance
+                ),
+            ));
+        }
+        let s = &props.solution;
+        if !(s.time_step_fraction > 0.0 && s.time_step_fraction <= 1.0 / MIN_STEPS_PER_CONTACT) {
+            return Err(src.bad_value(
+                "solution.timeStepFraction",
+                format!(
+                    "{} is not allowed: it must be in (0, {}] (at least {} steps per contact)",
+                    s.time_step_fraction,
+                    1.0 / MIN_STEPS_PER_CONTACT,
+                    MIN_STEPS_PER_CONTACT
+                ),
+            ));
+        }
+        if let Some(dt) = s.time_step {
+            if !(dt > 0.0 && dt.is_finite()) {
+                return Err(src.bad_value(
+                    "solution.timeStep",
+                    format!("{dt} is not allowed: it must be > 0 [s]"),
+                ));
+            }
+        }
+        if !(s.impact_speed > 0.0 && s.impact_speed.is_finite()) {
+            return Err(src.bad_value(
+                "solution.impactSpeed",
+                format!("{} is not allowed: it must be > 0 [m/s]", s.impact_speed),
+            ));
+        }
+        if !(s.skin >= 0.0 && s.skin <= 1.0) {
+            return Err(src.bad_value(
+                "solution.skin",
+                format!(
+                    "{} is not allowed: it must be in [0, 1] (fraction of the largest diameter)",
+                    s.skin
+                ),
+            ));
+        }
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(s.threads)
+            .build()
+            .map_err(|e| {
+                src.bad_value(
+                    "solution.threads",
+                    format!("cannot start {} threads: {e}", s.threads),
+                )
+            })?;
+        if props.injection.is_empty() {
+            return Err(src.bad_value(
+                "injection",
+                "gives no injector: add at least one (type file or box)",
+            ));
+        }
+        for (name, tree) in &props.injection {
+            Injector::from_tree(tree, &format!("injection.{name}"), &src)?;
+        }
+        let pair_law = select_contact_law(
+            &props.collision,
+            "collision",
+            ContactSide::Pair,
+            &[rolling::ENTRY],
+            &src,
+        )?;
+        let wall_law = select_contact_law(
+            &props.walls.tree,
+            "walls",
+            ContactSide::Wall,
+            &["method", "gluedSpheres", "motion", rolling::ENTRY],
+            &src,
+        )?;
+        let rolling_friction = [
+            rolling::read_coefficient(&props.collision, "collision", &src)?,
+            rolling::read_coefficient(&props.walls.tree, "walls", &src)?,
+        ];
+        let wall_method = match props.walls.tree.get("method") {
+            None => WallMethod::Rigid,
+            Some(Value::String(name)) => WALL_METHODS
+                .iter()
+                .find(|(n, _)| n == name)
+                .map(|(_, m)| *m)
+                .ok_or_else(|| {
+                    src.error(
+                        "walls.method",
+                        ConfigErrorKind::UnknownModel {
+                            name: name.clone(),
+                            valid: WALL_METHODS.iter().map(|(n, _)| n.to_string()).collect(),
+                        },
+                    )
+                })?,
+            Some(_) => return Err(src.bad_value("walls.method", "must be a word")),
+        };
+        let glued_settings = match (wall_method, props.walls.tree.get("gluedSpheres")) {
+            (WallMethod::GluedSpheres, Some(tree)) => Some(GluedSpheresSettings::from_tree(
+                tree,
+                "walls.gluedSpheres",
+                &src,
+            )?),
+            (WallMethod::GluedSpheres, None) => {
+                return Err(src.error("walls.gluedSpheres", ConfigErrorKind::MissingEntry))
+            }
+            _ => None,
+        };
+        let gas = match &props.gas {
+            Some(settings) => Some(GasCoupling::from_settings(settings.clone(), &src)?),
+            None => None,
+        };
+        let mut motions = Vec::new();
+        if let Some(tree) = props.walls.tree.get("motion") {
+            let dict = tree.as_object().ok_or_else(|| {
+                src.bad_value("walls.motion", "must be a dictionary of patch names")
+            })?;
+            for (name, m) in dict {
+                motions.push((
+                    name.clone(),
+                    WallMotion::from_tree(m, &format!("walls.motion.{name}"), &src)?,
+                ));
+            }
+        }
+        let mut particles = ParticleStore::default();
+        if gas.is_some() {
+            particles.enable_gas();
+        }
+        Ok(Self {
+            src,
+            props,
+            particles,
+            pair_law,
+            wall_law,
+            rolling_friction,
+            wall_method,
+            walls: WallSet::default(),
+            bins: FaceBins::default(),
+            rigid: None,
+            glued_settings,
+            glued: None,
+            motion_settings: motions,
+            motions: Vec::new(),
+            grid: CellGrid::default(),
+            pairs: PairList::default(),
+            pair_deferred: Vec::new(),
+            uniform_sizes: None,
+            wall_listed_from: Vec::new(),
+            wall_out: WallOutput::default(),
+            wall_candidates: WallCandidates::new(),
+            pool: Arc::new(pool),
+            gravity: Vec3::zeros(),
+            dt: 0.0,
+            contact_time: (0.0, ""),
+            time: 0.0,
+            next_id: 0,
+            origins: Vec::new(),
+            patch_loads: Vec::new(),
+            patch_impulse: Vec::new(),
+            patch_now: Vec::new(),
+            stats: StepStats::default(),
+            ready: false,
+            track_energy: false,
+            gas,
+            gas_interval: 0.0,
+            times: PassTimes::default(),
+        })
+    }
+
+    /// Add a wall patch (see [`WallSet::add_patch`] for the arrays).
+    pub fn add_wall_patch(
+        &mut self,
+        name: &str,
+        points: &[Real],
+        offsets: &[i32],
+        labels: &[i32],
+    ) -> Result<(), StepError> {
+        self.walls
+            .add_patch(name, points, offsets, labels)
+            .map_err(|e| StepError::Setup(e.to_string()))?;
+        self.patch_loads.resize(6 * self.walls.n_patches(), 0.0);
+        self.patch_impulse.resize(6 * self.walls.n_patches(), 0.0);
+        self.patch_now.resize(6 * self.walls.n_patches(), 0.0);
+        self.ready = false;
+        Ok(())
+    }
+
+    /// Set gravitational acceleration [m/s^2].
+    pub fn set_gravity(&mut self, g: Vec3) {
+        self.gravity = g;
+    }
+
+    /// Create the particles of every injector; `case_dir` is the case root.
+    /// Returns how many were added.
+    pub fn inject(&mut self, case_dir: &Path) -> Result<usize, StepError> {
+        let mut all: Vec<InitialParticle> = Vec::new();
+        for (name, tree) in &self.props.injection {
+            let path = format!("injection.{name}");
+            match Injector::from_tree(tree, &path, &self.src)? {
+                Injector::File(f) => {
+                    all.extend(read_positions_file(case_dir, &f, &path, &self.src)?)
+                }
+                Injector::Box(b) => all.extend(fill_box(name, &b, &path, &self.src)?),
+            }
+        }
+        let n = all.len();
+        for p in all {
+            let id = self.next_id;
+            self.add_initial(id, p);
+        }
+        Ok(n)
+    }
+
+    fn add_initial(&mut self, id: i64, p: InitialParticle) {
+        self.particles.push(
+            id,
+            p.pos,
+            0.5 * p.diameter,
+            p.vel,
+            p.omega,
+            self.props.particles.density,
+        );
+        self.origins.push(p.origin);
+        self.next_id = self.next_id.max(id + 1);
+        self.ready = false;
+    }
+
+    /// Add one particle with a given global id (a restart); `origin` names it in messages.
+    pub fn add_particle(
+        &mut self,
+        id: i64,
+        pos: Vec3,
+        diameter: Real,
+        vel: Vec3,
+        omega: Vec3,
+        origin: Origin,
+    ) -> Result<(), StepError> {
+        if !(diameter > 0.0 && diameter.is_finite()) {
+            return Err(StepError::Setup(format!(
+                "{origin}: diameter {diameter} is not allowed: it must be > 0 [m]"
+            )));
+        }
+        self.add_initial(
+            id,
+            InitialParticle {
+                pos,
+                diameter,
+                vel,
+                omega,
+                origin,
+            },
+        );
+        Ok(())
+    }
+
+    /// Check the initial state, choose the time step and build the broad phases.
+    pub fn finalise(&mut self) -> Result<(), StepError> {
+        if self.gas.as_ref().is_some_and(|g| g.properties.is_none()) {
+            return Err(StepError::Setup(format!(
+                "{}: gas: the flow solver gave no gas density and viscosity",
+                self.src.file
+            )));
+        }
+        if self.particles.is_empty() {
+            return Err(StepError::Setup(format!(
+                "{}: injection: the injectors give no particles",
+                self.src.file
+            )));
+        }
+        if self.walls.faces.is_empty() {
+            return Err(StepError::Setup(
+                "the mesh has no wall patch: rigidDemFoam needs at least one boundary patch of type wall".into(),
+            ));
+        }
+        if self.wall_method == WallMethod::Rigid {
+            // the clearances are asked up to a radius plus a listing's travel,
+            // less than this
+            let skin = self.props.solution.skin * 2.0 * self.particles.max_radius();
+            self.rigid = Some(RigidSurface::build_with_reach(
+                &self.walls,
+                self.particles.max_radius() + wall_listing_travel(skin) + skin,
+            ));
+        }
+        self.motions =
+            crate::wall::motion::check_motions(&self.walls, &self.motion_settings, &self.src)?;
+        if let Some(settings) = self.glued_settings {
+            self.glued = Some(GluedSpheres::build(
+                &self.walls,
+                settings,
+                self.particles.max_radius(),
+            ));
+        }
+        self.check_initial_overlaps()?;
+        self.choose_time_step()?;
+        let bin_size = 2.0 * self.particles.max_radius();
+        let skin = self.props.solution.skin * 2.0 * self.particles.max_radius();
+        // the farthest a particle's wall candidates are looked for (see
+        // rebuild_pairs): the bin of its centre then lists them all
+        // (a hair more, for the round-off of the same sum in another order)
+        let reach = (self.particles.max_radius()
+            + wall_listing_travel(skin)
+            + self.glued.as_ref().map_or(0.0, |g| g.radius()))
+            * (1.0 + 1e-12);
+        self.bins = FaceBins::build_with_margin(&self.walls.faces, bin_size, reach);
+        let restored = std::mem::take(&mut self.pairs);
+        self.pairs = PairList::new(skin);
+        self.wall_listed_from.clear();
+        self.wall_candidates = WallCandidates::new();
+        self.pairs
+            .set_history_by_ids(restored.history_by_ids(&self.particles.id));
+        let pool = Arc::clone(&self.pool);
+        pool.install(|| self.compute_forces(0.0, 0.0, true, None));
+        self.wall_out
+            .store_springs(&mut self.particles.wall_springs);
+        self.ready = true;
+        Ok(())
+    }
+
+    fn check_initial_overlaps(&mut self) -> Result<(), StepError> {
+        let tol = self.props.particles.overlap_tolerance;
+        let p = &self.particles;
+        self.grid.rebuild(&p.pos, 2.0 * p.max_radius());
+        // a restarted particle's overlaps with others restarted are contacts
+        let restarted: Vec<bool> = self
+            .origins
+            .iter()
+            .map(|o| matches!(o, Origin::Restart { .. }))
+            .collect();
+        let mut worst: Option<(usize, usize, Real)> = None;
+        self.grid.for_each_candidate_pair(|i, j| {
+            if restarted[i] && restarted[j] {
+                return;
+            }
+            let allowed = 2.0 * tol * p.radius[i].min(p.radius[j]);
+            let overlap = p.radius[i] + p.radius[j] - (p.pos[i] - p.pos[j]).norm();
+            if overlap > allowed && worst.is_none_or(|w| overlap > w.2) {
+                worst = Some((i, j, overlap));
+            }
+        });
+        if let Some((i, j, overlap)) = worst {
+            let d = 2.0 * p.radius[i].min(p.radius[j]);
+            return Err(StepError::Setup(format!(
+                "initial particles overlap: particle {} ({}) and particle {} ({}) overlap by {:.3} % \
+                 of the smaller diameter; {}: particles.overlapTolerance allows {} %",
+                p.id[i], self.origins[i], p.id[j], self.origins[j],
+                100.0 * overlap / d, self.src.file, 100.0 * tol
+            )));
+        }
+        let bins = FaceBins::build(&self.walls.faces, 2.0 * p.max_radius());
+        let mut scratch = Vec::new();
+        let mut contacts = Vec::new();
+        for i in (0..p.len()).filter(|&i| !restarted[i]) {
+            let reach = Vec3::repeat(p.radius[i]);
+            bins.candidates(&(p.pos[i] - reach), &(p.pos[i] + reach), &mut scratch);
+            detect_wall_contacts(
+                &self.walls,
+                self.rigid.as_ref(),
+                self.glued.as_ref(),
+                &scratch,
+                &p.pos[i],
+                p.radius[i],
+                &mut contacts,
+            );
+            if let Some(c) = contacts
+                .iter()
+                .find(|c| c.overlap > 2.0 * tol * p.radius[i])
+            {
+                return Err(StepError::Setup(format!(
+                    "initial particle {} ({}) overlaps wall patch '{}' by {:.3} % of its diameter; \
+                     {}: particles.overlapTolerance allows {} %",
+                    p.id[i], self.origins[i], self.walls.patch_names[c.patch],
+                    100.0 * c.overlap / (2.0 * p.radius[i]), self.src.file, 100.0 * tol
+                )));
+            }
+            if let Some(f) = face_under_centre(&self.walls, &scratch, &p.pos[i], 1e-9 * p.radius[i])
+            {
+                return Err(StepError::Setup(format!(
+                    "initial particle {} ({}) has its centre on wall patch '{}': half of it is \
+                     inside the wall; move it at least one radius ({} m) away from the wall",
+                    p.id[i],
+                    self.origins[i],
+                    self.walls.patch_names[self.walls.faces[f as usize].patch],
+                    p.radius[i]
+                )));
+            }
+        }
+        Ok(())
+    }
+
+    /// Shortest contact time over the particle sizes present, pairs and walls.
+    fn choose_time_step(&mut self) -> Result<(), StepError> {
+        let p = &self.particles;
+        let (mut m_min, mut r_min) = (Real::INFINITY, Real::INFINITY);
+        for i in 0..p.len() {
+            if p.mass[i] < m_min {
+                m_min = p.mass[i];
+                r_min = p.radius[i];
+            }
+        }
+        // laws whose contact time depends on the impact speed (Hertz) take
+        // solution.impactSpeed; effective radius r/2 between two equal spheres
+        let speed = self.props.solution.impact_speed;
+        let pair =
+            self.pair_law
+                .contact_time(effective(m_min, m_min), effective(r_min, r_min), speed);
+        let wall = self.wall_law.contact_time(m_min, r_min, speed);
+        if !(pair.is_finite() && wall.is_finite() && pair > 0.0 && wall > 0.0) {
+            return Err(StepError::Setup(format!(
+                "{}: no finite contact time (pairs {pair:e} s, walls {wall:e} s): \
+                 check the contact laws' coefficients and solution.impactSpeed",
+                self.src.file
+            )));
+        }
+        self.contact_time = if pair <= wall {
+            (pair, "particle-particle contact of the lightest particles")
+        } else {
+            (wall, "particle-wall contact of the lightest particle")
+        };
+        let t_c = self.contact_time.0;
+        let bound = t_c / MIN_STEPS_PER_CONTACT;
+        self.dt = match self.props.solution.time_step {
+            Some(dt) if dt > bound => {
+                return Err(StepError::Config(self.src.bad_value(
+                    "solution.timeStep",
+                    format!(
+                        "{dt:e} s is beyond the stability bound {bound:e} s (t_c/{MIN_STEPS_PER_CONTACT}, \
+                         with the shortest contact time t_c = {t_c:e} s of the {}); \
+                         set at most {bound:e} or remove the entry for the default t_c*{}",
+                        self.contact_time.1, self.props.solution.time_step_fraction
+                    ),
+                )))
+            }
+            Some(dt) => dt,
+            None => self.props.solution.time_step_fraction * t_c,
+        };
+        Ok(())
+    }
+}

@@ -1,0 +1,327 @@
+//! Advancing a scene: `evolve` in equal DEM steps, the force passes of a
+//! step, the neighbour-list rebuilds and the listing of the wall faces near
+//! each particle.
+
+use super::{
+    detect_wall_contacts, nearest_face_first, wall_listing_travel, Scene, StepError, StepStats,
+    CANDIDATE_CHUNK, REORDER_EVERY,
+};
+use crate::coupling;
+use crate::forces::{PairStep, PairTally, WallCandidates, WallJob};
+use crate::integrate::{self, AfterForces};
+use crate::math::{Real, Vec3};
+use crate::particles::ParticleRun;
+use crate::wall::{near_faces, ContactPlane, WallContact};
+use rayon::prelude::*;
+use std::sync::Arc;
+use std::time::Instant;
+
+impl Scene {
+    /// Advance by `duration` [s] in equal steps no longer than the DEM time step.
+    pub fn evolve(&mut self, duration: Real) -> Result<(), StepError> {
+        if !self.ready {
+            return Err(StepError::Setup("evolve called before finalise".into()));
+        }
+        if !(duration > 0.0 && duration.is_finite()) {
+            return Err(StepError::Run {
+                time: self.time,
+                message: format!("duration {duration} must be > 0"),
+            });
+        }
+        if self.props.particles.fixed {
+            // a fixed bed: no motion, the gas's drag is taken by the fixture
+            for g in &mut self.particles.gas {
+                g.drag_impulse += g.drag_force * duration;
+            }
+            self.time += duration;
+            self.gas_interval += duration;
+            self.stats.steps = 0;
+            return Ok(());
+        }
+        let n = ((duration / self.dt) * (1.0 - 1e-12)).ceil().max(1.0) as usize;
+        let h = duration / n as Real;
+        self.patch_impulse.iter_mut().for_each(|x| *x = 0.0);
+        let pool = Arc::clone(&self.pool);
+        pool.install(|| self.steps(n, h));
+        for (load, imp) in self.patch_loads.iter_mut().zip(&self.patch_impulse) {
+            *load = imp / duration;
+        }
+        self.gas_interval += duration;
+        self.stats.steps = n;
+        if let Some(i) = (0..self.particles.len())
+            .find(|&i| !self.particles.pos[i].iter().all(|x| x.is_finite()))
+        {
+            return Err(StepError::Run {
+                time: self.time,
+                message: format!(
+                    "particle {} has a non-finite position: the DEM step {:e} s is too long for this scene",
+                    self.particles.id[i], self.dt
+                ),
+            });
+        }
+        Ok(())
+    }
+
+    /// `n` velocity-Verlet steps of length `h` [s]. The closing half kick of
+    /// each step and the opening half kick and drift of the next are one pass
+    /// over the particles (the same sums as two), done block by block at the
+    /// end of the pair pass, and the drift measures how far the particles
+    /// have moved since the pair list was built.
+    fn steps(&mut self, n: usize, h: Real) {
+        let start = Instant::now();
+        let mut kicks = integrate::HalfKicks::default();
+        kicks.set(&self.particles, h);
+        let mut moved =
+            integrate::kick_drift(&mut self.particles, &kicks, h, self.pairs.reference());
+        self.times.integrate += start.elapsed();
+        for s in 0..n {
+            // impulses count each half kick with the force that kick applies
+            // (the kicks count the particles' drag impulses)
+            for (imp, f) in self.patch_impulse.iter_mut().zip(&self.patch_now) {
+                *imp += f * (0.5 * h);
+            }
+            let then = if s + 1 < n {
+                AfterForces::KickKickDrift
+            } else {
+                AfterForces::Kick
+            };
+            // (the totals are read after the last step only)
+            moved = self.compute_forces(h, moved, s + 1 == n, Some((&mut kicks, then)));
+            for (imp, f) in self.patch_impulse.iter_mut().zip(&self.patch_now) {
+                *imp += f * (0.5 * h);
+            }
+            self.time += h;
+        }
+        // (between runs of steps the particles' list holds them)
+        self.wall_out
+            .store_springs(&mut self.particles.wall_springs);
+        self.times.steps += n as u64;
+    }
+
+    /// Gravity, pair contacts and wall contacts at the current state; `h` [s]
+    /// is the step over which the tangential springs advance (0: none).
+    /// Leaves the per-patch load of this instant in `patch_now`. `moved` is
+    /// the largest squared displacement since the pair list was built [m²].
+    /// The pair contacts are counted into the step's statistics if `tally`.
+    /// With `kick`, the half kicks (`kicks`, for steps of `h`) follow the
+    /// forces block by block; returns the largest squared displacement since
+    /// the pair list was built after them [m²] (zero without a drift).
+    pub(super) fn compute_forces(
+        &mut self,
+        h: Real,
+        moved: Real,
+        tally: bool,
+        kick: Option<(&mut integrate::HalfKicks, AfterForces)>,
+    ) -> Real {
+        let check = Instant::now();
+        let reordered =
+            self.pairs.needs_rebuild(self.particles.len(), moved) && self.rebuild_pairs();
+        let kick = kick.map(|(kicks, then)| {
+            if reordered {
+                kicks.set(&self.particles, h);
+            }
+            (&*kicks, then)
+        });
+        let start = Instant::now();
+        self.times.neighbour += start - check;
+        let p = &mut self.particles;
+        let (walls, rigid, glued) = (&self.walls, self.rigid.as_ref(), self.glued.as_ref());
+        let detect = |faces: &[u32], c: &Vec3, r: Real, out: &mut Vec<WallContact>| {
+            detect_wall_contacts(walls, rigid, glued, faces, c, r, out)
+        };
+        // each block of particles closed once its pair and wall forces are
+        // summed: the gas forces added, then the kicks
+        let close = |run: &mut ParticleRun<'_>| -> Real {
+            if !run.gas.is_empty() {
+                coupling::add_gas_forces(run.gas, run.vel, run.force);
+            }
+            kick.map_or(0.0, |(kicks, then)| {
+                integrate::kick_run(run, kicks, h, then)
+            })
+        };
+        let (totals, moved) = self.pair_law.pair_pass(
+            &mut self.pairs,
+            p,
+            PairStep {
+                dt: h,
+                gravity: self.gravity,
+                tally: match (tally, self.track_energy) {
+                    (false, _) => PairTally::Nothing,
+                    (true, false) => PairTally::Contacts,
+                    (true, true) => PairTally::ContactsAndEnergy,
+                },
+                rolling_friction: self.rolling_friction[0],
+                uniform: self.uniform_sizes,
+                deferred: &mut self.pair_deferred,
+                walls: Some(WallJob {
+                    law: &*self.wall_law,
+                    detect: &detect,
+                    motions: &self.motions,
+                    candidates: &self.wall_candidates,
+                    with_energy: self.track_energy,
+                    rolling_friction: self.rolling_friction[1],
+                    out: &mut self.wall_out,
+                }),
+                close: &close,
+                waits: &mut self.times.pair_waits,
+            },
+        );
+        let pair_done = Instant::now();
+        // (the wall chunks run beside the pair blocks: their share of the
+        // pass is the threads' time they took over the threads)
+        let wall = self.wall_out.thread_time() / self.threads().max(1) as u32;
+        let pass = pair_done - start;
+        self.times.wall += wall.min(pass);
+        self.times.pair += pass.saturating_sub(wall);
+        // totals, serially in index order
+        let mut stats = StepStats {
+            steps: self.stats.steps,
+            pair_contacts: totals.contacts,
+            elastic_energy: totals.energy,
+            max_overlap_fraction: totals.overlap_max,
+            ..StepStats::default()
+        };
+        if totals.contacts > 0 {
+            stats.mean_pair_overlap_fraction = totals.overlap_sum / totals.contacts as Real;
+        }
+        self.wall_out.patch_loads_into(&mut self.patch_now);
+        stats.elastic_energy += self.wall_out.energy();
+        stats.max_overlap_fraction = stats.max_overlap_fraction.max(self.wall_out.overlap_max());
+        stats.wall_contacts = self.wall_out.n_contacts();
+        self.stats = stats;
+        self.times.integrate += pair_done.elapsed();
+        moved
+    }
+
+    /// Rebuild the pair list; every [`REORDER_EVERY`]th time, first put the
+    /// particles in cell order so that neighbours sit close in memory
+    /// (history then follows the ids; otherwise it is merged by index). Then
+    /// renew the wall faces listed near the particles that need it.
+    /// Returns whether the particles were put in another order.
+    fn rebuild_pairs(&mut self) -> bool {
+        // (the particles near walls are listed anew, and may be renumbered)
+        self.wall_out
+            .store_springs(&mut self.particles.wall_springs);
+        let p = &mut self.particles;
+        // particles added or removed: indices mean other particles now
+        let renumbered = self.pairs.is_detached();
+        let reorder = self.pairs.builds.is_multiple_of(REORDER_EVERY) || renumbered;
+        if reorder {
+            self.pairs.detach(&p.id);
+            self.grid
+                .rebuild(&p.pos, 2.0 * p.max_radius() + self.pairs.skin());
+            let order = self.grid.cell_order().to_vec();
+            p.permute(&order);
+            if renumbered || self.wall_listed_from.len() != order.len() {
+                self.wall_listed_from.clear();
+                self.wall_candidates = WallCandidates::new();
+            } else {
+                self.wall_candidates = self.wall_candidates.permuted(&order);
+                self.wall_listed_from = order.iter().map(|&i| self.wall_listed_from[i]).collect();
+            }
+        }
+        self.pairs.rebuild(&mut self.grid, &p.pos, &p.radius, &p.id);
+        // (particles come and go only with a build)
+        self.uniform_sizes = p.uniform_sizes();
+        self.list_wall_faces();
+        reorder
+    }
+
+    /// List the wall faces near each particle that needs it; the others keep
+    /// theirs. A particle moves at most half a skin between two builds, and a
+    /// listing serves while its centre stays within the travel of where it
+    /// was made: a particle is listed again when the builds since its last
+    /// listing, or its distance from where it was, could take it beyond the
+    /// travel before the next build (all of them at the first build and after
+    /// particles were added or removed). Particles at rest near a wall are
+    /// then listed once for many builds.
+    fn list_wall_faces(&mut self) {
+        let listing = Instant::now();
+        let p = &self.particles;
+        let skin = self.pairs.skin();
+        let travel = wall_listing_travel(skin);
+        let build = self.pairs.builds as u32;
+        // glued spheres stand out of the faces by their radius
+        let beyond = travel + self.glued.as_ref().map_or(0.0, |g| g.radius());
+        let (walls, bins, rigid) = (&self.walls, &self.bins, self.rigid.as_ref());
+        let (pos, radius) = (&p.pos, &p.radius);
+        let fresh = self.wall_listed_from.len() != p.len();
+        if fresh {
+            self.wall_listed_from = vec![(Vec3::zeros(), 0); p.len()];
+        }
+        // builds a listing serves, and how far from it a centre may be to be
+        // kept for one more
+        let builds = (travel / (0.5 * skin)).round() as u32;
+        let keep2 = (travel - 0.5 * skin).max(0.0).powi(2);
+        let stays = |i: usize, &(from, at): &(Vec3, u32)| {
+            !fresh && (build.wrapping_sub(at) < builds || (pos[i] - from).norm_squared() < keep2)
+        };
+        let old = &self.wall_candidates;
+        // in threads by fixed chunks of particles, joined in chunk order: each
+        // chunk's old candidates, and its new ones where any changed
+        type Chunk = (std::ops::Range<usize>, Option<WallCandidates>);
+        let chunks: Vec<Chunk> = self
+            .wall_listed_from
+            .par_chunks_mut(CANDIDATE_CHUNK)
+            .enumerate()
+            .map(|(chunk, from)| {
+                let first = chunk * CANDIDATE_CHUNK;
+                let k0 = old.active.partition_point(|&a| (a as usize) < first);
+                let k1 = old
+                    .active
+                    .partition_point(|&a| (a as usize) < first + from.len());
+                if from.iter().enumerate().all(|(j, f)| stays(first + j, f)) {
+                    return (k0..k1, None);
+                }
+                let mut part = WallCandidates::new();
+                let (mut near, mut feet, mut planes) = (Vec::new(), Vec::new(), Vec::new());
+                // the old candidates walked in step, kept ones copied in runs
+                let (mut k, mut run) = (k0, k0);
+                for (i, from) in (first..).zip(from.iter_mut()) {
+                    while k < k1 && (old.active[k] as usize) < i {
+                        k += 1;
+                    }
+                    let had = k < k1 && old.active[k] as usize == i;
+                    if stays(i, from) {
+                        continue;
+                    }
+                    part.append(old, run..k);
+                    run = if had { k + 1 } else { k };
+                    *from = (pos[i], build);
+                    near_faces(walls, bins, &pos[i], radius[i] + beyond, &mut near);
+                    if let Some(surface) = rigid {
+                        surface.drop_idle_plane_faces(walls, &pos[i], radius[i], travel, &mut near);
+                    }
+                    if near.is_empty() {
+                        continue;
+                    }
+                    let fast = rigid.is_some_and(|surface| {
+                        nearest_face_first(walls, &pos[i], &mut near);
+                        surface.foot_faces(walls, &near, &pos[i], radius[i], travel, &mut feet)
+                    });
+                    planes.clear();
+                    if fast {
+                        // the planes are all it needs
+                        planes.extend(feet.iter().map(|&f| ContactPlane::of_face(walls, f)));
+                        part.push(i as u32, &[], &planes);
+                    } else {
+                        part.push(i as u32, &near, &[]);
+                    }
+                }
+                part.append(old, run..k1);
+                (k0..k1, Some(part))
+            })
+            .collect();
+        if chunks.iter().any(|(_, part)| part.is_some()) {
+            let mut listed = WallCandidates::new();
+            for (kept, part) in &chunks {
+                match part {
+                    Some(part) => listed.append(part, 0..part.active.len()),
+                    None => listed.append(old, kept.clone()),
+                }
+            }
+            self.wall_candidates = listed;
+        }
+        self.times.wall_listing += listing.elapsed();
+    }
+}
