@@ -7,12 +7,12 @@
 pub mod config;
 pub mod contact;
 pub mod coupling;
-pub mod forces;
 pub mod integrate;
 pub mod math;
 pub mod neighbour;
 pub mod particles;
 pub mod scene;
+pub mod step;
 pub mod wall;
 
 pub use config::{ConfigError, DictSource};

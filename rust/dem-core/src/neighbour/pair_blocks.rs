@@ -1,7 +1,7 @@
 //! The blocks of particles that the pair pass shares among threads.
 //!
 //! The pair pass sums each block's pair forces in one task and defers the
-//! forces owed to other blocks' particles (see [`crate::forces::pair_forces`]),
+//! forces owed to other blocks' particles (see [`crate::step::pair_forces`]),
 //! so the blocks fix the order of every addition: they are drawn from the
 //! particles and the pair list alone, never from the number of threads, and
 //! the result is the same to the last bit for any number of threads.

@@ -14,7 +14,7 @@ use std::f64::consts::PI;
 const PERMUTE_CHUNK: usize = 2048;
 
 /// The motion and forces of a run of consecutive particles, for the work
-/// that closes a step run by run (see [`crate::forces::pair_forces`]).
+/// that closes a step run by run (see [`crate::step::pair_forces`]).
 #[derive(Debug)]
 pub struct ParticleRun<'a> {
     /// Index of the first particle.

@@ -9,10 +9,10 @@
 use crate::config::{ConfigError, DemProperties, DictSource};
 use crate::contact::ContactLaw;
 use crate::coupling::GasCoupling;
-use crate::forces::{OwedForces, PassWaits, WallCandidates, WallOutput};
 use crate::math::{Real, Vec3};
 use crate::neighbour::{CellGrid, PairList};
 use crate::particles::{Origin, ParticleStore};
+use crate::step::{OwedForces, PassWaits, WallCandidates, WallOutput};
 use crate::wall::{
     face_interior_contacts, FaceBins, GluedSpheres, GluedSpheresSettings, RigidSurface,
     WallContact, WallMotion, WallSet,

@@ -9,11 +9,11 @@ use super::{
 use crate::config::{ConfigError, ConfigErrorKind, DemProperties, DictSource, Injector};
 use crate::contact::{effective, rolling, select_contact_law, ContactSide};
 use crate::coupling::GasCoupling;
-use crate::forces::{WallCandidates, WallOutput};
 use crate::math::{Real, Vec3};
 use crate::neighbour::{CellGrid, PairList};
 use crate::particles::injection::{fill_box, read_positions_file};
 use crate::particles::{InitialParticle, Origin, ParticleStore};
+use crate::step::{WallCandidates, WallOutput};
 use crate::wall::{
     face_under_centre, FaceBins, GluedSpheres, GluedSpheresSettings, RigidSurface, WallMotion,
     WallSet,

@@ -7,10 +7,10 @@ use super::{
     CANDIDATE_CHUNK, REORDER_EVERY,
 };
 use crate::coupling;
-use crate::forces::{PairStep, PairTally, WallCandidates, WallJob};
 use crate::integrate::{self, AfterForces};
 use crate::math::{Real, Vec3};
 use crate::particles::ParticleRun;
+use crate::step::{PairStep, PairTally, WallCandidates, WallJob};
 use crate::wall::{near_faces, ContactPlane, WallContact};
 use rayon::prelude::*;
 use std::sync::Arc;

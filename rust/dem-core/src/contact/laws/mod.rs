@@ -11,10 +11,10 @@ pub mod linear_spring_dashpot;
 use super::batch::{self, ContactBatch};
 use super::ContactKinematics;
 use crate::config::{ConfigError, ConfigErrorKind, DictSource};
-use crate::forces::{self, PairStep, PairTotals, WallInputs, WallPart, WallSum};
 use crate::math::{Real, Vec3};
 use crate::neighbour::PairList;
 use crate::particles::ParticleStore;
+use crate::step::{PairStep, PairTotals, WallInputs, WallPart, WallSum};
 use serde_json::Value;
 
 /// Whether a law acts between two particles or between a particle and a wall.
@@ -66,7 +66,7 @@ pub trait ContactLaw: Send + Sync + std::fmt::Debug {
     }
 
     /// The pair pass of a step with this law, each block of particles
-    /// closed by `step.close` (see [`crate::forces::pair_forces`]).
+    /// closed by `step.close` (see [`crate::step::pair_forces`]).
     // NOTE: a default method is compiled for each law's concrete type, so the
     // per-contact force calls inside are static and inlined.
     fn pair_pass(
@@ -75,11 +75,11 @@ pub trait ContactLaw: Send + Sync + std::fmt::Debug {
         p: &mut ParticleStore,
         step: PairStep<'_>,
     ) -> (PairTotals, Real) {
-        forces::pair_forces(list, p, self, step)
+        crate::step::pair_forces(list, p, self, step)
     }
 
     /// One chunk of the wall pass of a step with this law (see
-    /// [`crate::forces::wall_chunk`]); the pair pass runs the chunks beside
+    /// [`crate::step::wall_chunk`]); the pair pass runs the chunks beside
     /// its blocks.
     fn wall_chunk(
         &self,
@@ -88,7 +88,7 @@ pub trait ContactLaw: Send + Sync + std::fmt::Debug {
         sums: &mut [WallSum],
         part: &mut WallPart,
     ) {
-        forces::wall_chunk(self, inputs, chunk, sums, part)
+        crate::step::wall_chunk(self, inputs, chunk, sums, part)
     }
 }
 

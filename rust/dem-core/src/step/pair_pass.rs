@@ -1,0 +1,437 @@
+//! The pair pass: the listed pairs summed in fixed blocks of particles, the
+//! forces one block owes another's particles added block by block, each
+//! block closed (torques, wall and gas forces, the kicks and the drift).
+
+use super::*;
+
+/// Totals of the pair pass.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct PairTotals {
+    /// Touching pairs.
+    pub contacts: usize,
+    /// Sum of their overlaps over the smaller diameter [-].
+    pub overlap_sum: Real,
+    /// Largest of those [-].
+    pub overlap_max: Real,
+    /// Elastic energy in the pair contacts [J] (zero unless asked for).
+    pub energy: Real,
+}
+
+/// The particle arrays the pair pass reads.
+#[derive(Clone, Copy)]
+pub(super) struct PairStore<'a> {
+    pub(super) pos: &'a [Vec3],
+    pub(super) vel: &'a [Vec3],
+    pub(super) omega: &'a [Vec3],
+    pub(super) mass: &'a [Real],
+    pub(super) inertia: &'a [Real],
+}
+
+/// The threads' time outside the tasks of each round of the pair pass,
+/// summed over the threads: waiting for the others (a round ends with its
+/// last task) and taking the next task. Their busy time over their time in
+/// the round is how well the round is shared; on one thread it is the small
+/// cost of handing the tasks out.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct PassWaits {
+    /// In the first round (the blocks and the wall chunks).
+    pub first_round: Duration,
+    /// In the closing of the blocks (forces owed, kicks and drift).
+    pub closing: Duration,
+}
+
+/// What the pair pass counts beside the forces: its totals are read after a
+/// call of the scene's advance, so only its last step needs them.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PairTally {
+    /// Nothing: [`PairTotals`] comes back zero.
+    Nothing,
+    /// Contacts and their overlaps.
+    Contacts,
+    /// Contacts, overlaps and the elastic energy.
+    ContactsAndEnergy,
+}
+
+/// A pair force owed to a particle of another block.
+#[derive(Clone, Copy, Debug)]
+pub struct DeferredForce {
+    /// Index of the particle that receives it.
+    pub particle: u32,
+    /// Force on it [N].
+    pub force: Vec3,
+    /// n̂ × f of the pair [N].
+    pub arm: Vec3,
+}
+
+/// The pair forces one block owes the particles of other blocks, by
+/// receiving block, each list in the order owed; kept from step to step so
+/// that no step allocates.
+#[derive(Clone, Debug, Default)]
+pub struct OwedForces {
+    /// The forces owed to the particles of each block.
+    pub(super) to_block: Vec<Vec<DeferredForce>>,
+}
+
+impl OwedForces {
+    /// None owed, to any of `n_blocks` blocks.
+    fn clear(&mut self, n_blocks: usize) {
+        self.to_block.resize_with(n_blocks, Vec::new);
+        for owed in &mut self.to_block {
+            owed.clear();
+        }
+    }
+}
+
+/// What closes a block of particles once its forces are summed (the wall
+/// and gas forces added, the kicks): given the block's particles, it
+/// returns the largest squared displacement of one since the pair list was
+/// built [m²] (zero when they do not move).
+pub type CloseRun<'a> = &'a (dyn Fn(&mut ParticleRun<'_>) -> Real + Sync);
+
+/// The settings of a step's pair pass, and what it keeps and calls.
+pub struct PairStep<'a> {
+    /// Time step over which the springs advance [s].
+    pub dt: Real,
+    /// Gravity [m/s²].
+    pub gravity: Vec3,
+    /// What to count beside the forces.
+    pub tally: PairTally,
+    /// Rolling friction μ_r [-] (0: none).
+    pub rolling_friction: Real,
+    /// The radius [m] and mass [kg] of every particle when they are all
+    /// alike (see [`ParticleStore::uniform_sizes`]).
+    pub uniform: Option<(Real, Real)>,
+    /// The forces blocks owe each other, kept from step to step.
+    pub deferred: &'a mut Vec<OwedForces>,
+    /// The wall pass, run beside the blocks (none: no walls).
+    pub walls: Option<WallJob<'a>>,
+    /// What closes each block, after its wall forces are added.
+    pub close: CloseRun<'a>,
+    /// Where the threads' waiting in the pass is added.
+    pub waits: &'a mut PassWaits,
+}
+
+/// Gravity plus every listed pair's contact force and torque onto the
+/// particles, and the wall pass (`step.walls`) beside them, then each block
+/// of particles closed by `step.close` after its wall forces are added,
+/// while its data is still in its core's cache. Returns the pass's totals
+/// and the largest of what the closing returned.
+///
+/// Particles are split in the list's blocks of consecutive indices (see
+/// [`PairBlocks`]); pairs are sorted by their first particle, so each block
+/// owns a contiguous run of pairs. In the first round the blocks run in
+/// parallel and add each force onto both particles when both are theirs; a
+/// force owed to another block's particle is deferred. The wall pass's
+/// chunks are the round's last tasks, taken by the threads that finish
+/// their blocks first (the wall pass as a parallel pass of its own, before
+/// this one, left two threads 3 % slower on the dense 1e4 case). In the
+/// second round each block receives the forces deferred to it and is
+/// closed. The additions happen in the same order for any number of
+/// threads.
+///
+/// Generic over the law so that each law's pass is compiled with its force
+/// inlined; [`ContactLaw::pair_pass`] is the one dynamic call per step.
+pub fn pair_forces<L: ContactLaw + ?Sized>(
+    list: &mut PairList,
+    p: &mut ParticleStore,
+    law: &L,
+    step: PairStep<'_>,
+) -> (PairTotals, Real) {
+    // the options compiled in, so that a scene pays for none it does not use
+    use PairTally::*;
+    match (step.tally, step.rolling_friction > 0.0) {
+        (Nothing, false) => pair_forces_with::<L, false, false, false>(list, p, law, step),
+        (Contacts, false) => pair_forces_with::<L, true, false, false>(list, p, law, step),
+        (ContactsAndEnergy, false) => pair_forces_with::<L, true, true, false>(list, p, law, step),
+        (Nothing, true) => pair_forces_with::<L, false, false, true>(list, p, law, step),
+        (Contacts, true) => pair_forces_with::<L, true, false, true>(list, p, law, step),
+        (ContactsAndEnergy, true) => pair_forces_with::<L, true, true, true>(list, p, law, step),
+    }
+}
+
+/// [`pair_forces`] with the totals summed if `TALLY` (and the elastic energy
+/// if `ENERGY` too), and rolling resistance if `ROLLING`.
+pub(super) fn pair_forces_with<
+    L: ContactLaw + ?Sized,
+    const TALLY: bool,
+    const ENERGY: bool,
+    const ROLLING: bool,
+>(
+    list: &mut PairList,
+    p: &mut ParticleStore,
+    law: &L,
+    step: PairStep<'_>,
+) -> (PairTotals, Real) {
+    let PairStep {
+        dt,
+        gravity,
+        rolling_friction,
+        uniform,
+        deferred,
+        mut walls,
+        close,
+        waits,
+        ..
+    } = step;
+    let n = p.len();
+    let ListParts {
+        pairs,
+        run_start,
+        blocks: list_blocks,
+        reference,
+        history,
+        pass,
+    } = list.begin_pass();
+    // before the first build there are no runs (and no pairs)
+    let listed = run_start.len() == n + 1 && list_blocks.covers(n);
+    debug_assert!(listed || pairs.is_empty());
+    let equal_blocks;
+    let blocks = if listed {
+        list_blocks
+    } else {
+        equal_blocks = PairBlocks::equal(n);
+        &equal_blocks
+    };
+    let n_blocks = blocks.len();
+    deferred.resize_with(n_blocks, OwedForces::default);
+    let run_of = |a: usize| -> usize {
+        if listed {
+            run_start[a] as usize
+        } else {
+            0
+        }
+    };
+    // each block's pairs: the runs of its particles, contiguous
+    let mut runs = Vec::with_capacity(n_blocks);
+    let mut rest = history;
+    for blk in 0..n_blocks {
+        let range = blocks.range(blk);
+        let (first, end) = (run_of(range.start), run_of(range.end));
+        let (records, tail) = std::mem::take(&mut rest).split_at_mut(end - first);
+        runs.push((first, BlockSprings { records, pass }));
+        rest = tail;
+    }
+    // what the pass reads, beside the forces and torques it writes
+    let store = PairStore {
+        pos: &p.pos,
+        vel: &p.vel,
+        omega: &p.omega,
+        mass: &p.mass,
+        inertia: &p.inertia,
+    };
+    let (force, torque) = (&mut p.force, &mut p.torque);
+    let (p_radius, p_mass) = (&p.radius, &p.mass);
+    let tasks: Vec<Mutex<BlockTask<'_>>> = blocks
+        .split_mut(force)
+        .into_iter()
+        .zip(blocks.split_mut(torque))
+        .zip(runs)
+        .zip(deferred.iter_mut())
+        .map(|(((force, torque), (first, springs)), owed)| {
+            Mutex::new(BlockTask {
+                force,
+                torque,
+                first,
+                springs,
+                owed,
+                totals: PairTotals::default(),
+            })
+        })
+        .collect();
+    let pair_block = |blk: usize| {
+        let mut guard = tasks[blk].lock().unwrap_or_else(PoisonError::into_inner);
+        let task = &mut *guard;
+        task.owed.clear(n_blocks);
+        let mut sums = BlockSums {
+            lo: blocks.range(blk).start,
+            blocks,
+            force: &mut *task.force,
+            torque: &mut *task.torque,
+            owed: &mut *task.owed,
+            totals: PairTotals::default(),
+        };
+        let pass = PairPass {
+            pairs,
+            store: &store,
+            law,
+            dt,
+            gravity,
+            rolling_friction,
+        };
+        match uniform {
+            Some((radius, mass)) => pair_block::<L, AllAlike, TALLY, ENERGY, ROLLING>(
+                &pass,
+                AllAlike { radius, mass },
+                &mut sums,
+                task.first,
+                &mut task.springs,
+            ),
+            None => pair_block::<L, EachParticle<'_>, TALLY, ENERGY, ROLLING>(
+                &pass,
+                EachParticle {
+                    radius: &p_radius[..n],
+                    mass: &p_mass[..n],
+                },
+                &mut sums,
+                task.first,
+                &mut task.springs,
+            ),
+        }
+        task.totals = sums.totals;
+    };
+    // the first round: every block's pairs, then the wall pass in chunks
+    // of the particles near walls, its contacts found with the springs of
+    // the last pass (see `take_tasks`)
+    let order = block_order(n_blocks, rayon::current_num_threads());
+    let first_round = Instant::now();
+    let busy = match &mut walls {
+        None => take_tasks(n_blocks, n_blocks, |t| pair_block(order[t])).busy,
+        &mut Some(WallJob {
+            law: wall_law,
+            detect,
+            motions,
+            candidates,
+            with_energy,
+            rolling_friction: wall_rolling,
+            ref mut out,
+        }) => {
+            let (chunks, last_parts) = out.open_pass(candidates.active.len());
+            let inputs = WallInputs {
+                pos: &p.pos,
+                vel: &p.vel,
+                omega: &p.omega,
+                radius: &p.radius,
+                mass: &p.mass,
+                inertia: &p.inertia,
+                last_parts,
+                stored: &p.wall_springs,
+                detect,
+                motions,
+                candidates,
+                dt,
+                with_energy,
+                rolling_friction: wall_rolling,
+            };
+            let n_tasks = n_blocks + chunks.len().div_ceil(WALL_CHUNKS_A_TASK);
+            let times = take_tasks(n_tasks, n_blocks, |t| {
+                if t < n_blocks {
+                    return pair_block(order[t]);
+                }
+                let first = (t - n_blocks) * WALL_CHUNKS_A_TASK;
+                let taken = chunks.iter().enumerate().skip(first);
+                for (chunk, task) in taken.take(WALL_CHUNKS_A_TASK) {
+                    let mut guard = task.lock().unwrap_or_else(PoisonError::into_inner);
+                    let WallTask { sums, part } = &mut *guard;
+                    wall_law.wall_chunk(&inputs, chunk, sums, part);
+                }
+            });
+            drop(chunks);
+            out.close_pass(times.timed);
+            times.busy
+        }
+    };
+    waits.first_round += waiting(first_round.elapsed(), busy);
+    let block_totals: Vec<PairTotals> = tasks
+        .into_iter()
+        .map(|task| {
+            task.into_inner()
+                .unwrap_or_else(PoisonError::into_inner)
+                .totals
+        })
+        .collect();
+    // the forces owed, block by block in parallel, each from every block's
+    // list for it in block order: each particle receives them in the same
+    // order for any number of threads; then the arms become torques, the
+    // wall forces are added, and the block is closed
+    let deferred = &*deferred;
+    let walls = walls.as_ref().map(|job| (&*job.out, job.candidates));
+    let lengths = (0..n_blocks).map(|blk| blocks.range(blk).len());
+    let closing = Instant::now();
+    let busy = AtomicU64::new(0);
+    let moved = p
+        .runs_mut(lengths, reference)
+        .into_par_iter()
+        .enumerate()
+        .map(|(blk, run)| {
+            let start = Instant::now();
+            let lo = run.lo;
+            for owed in deferred {
+                for d in &owed.to_block[blk] {
+                    run.force[d.particle as usize - lo] += d.force;
+                    run.torque[d.particle as usize - lo] += d.arm;
+                }
+            }
+            busy.fetch_add(start.elapsed().as_nanos() as u64, Ordering::Relaxed);
+            close_in_pieces(run, walls, close, &busy)
+        })
+        .reduce(|| 0.0, Real::max);
+    let busy = Duration::from_nanos(busy.into_inner());
+    waits.closing += waiting(closing.elapsed(), busy);
+    let mut totals = PairTotals::default();
+    for b in &block_totals {
+        totals.contacts += b.contacts;
+        totals.overlap_sum += b.overlap_sum;
+        totals.overlap_max = totals.overlap_max.max(b.overlap_max);
+        totals.energy += b.energy;
+    }
+    (totals, moved)
+}
+
+/// Most particles closed in one task. The blocks are cut for equal pair
+/// work, not equal numbers of particles (at the free surface of a bed a
+/// block may hold twice the particles of another), and the closing's work
+/// goes with the particles: each block's is shared out in pieces.
+pub(super) const CLOSE_PIECE: usize = 1024;
+
+/// The run's sums of n̂ × f over its contacts turned into their
+/// torques, its wall forces added (from `walls`' sums), then the run closed
+/// by `close`, in parallel halves down to [`CLOSE_PIECE`] particles; returns
+/// the largest of what `close` returned. Each particle's closing is its
+/// own: the same bits for any pieces. The pieces' time is added to `busy`
+/// [ns] (a piece's, not a split's, which may wait for its other half).
+pub(super) fn close_in_pieces(
+    mut run: ParticleRun<'_>,
+    walls: Option<(&WallOutput, &WallCandidates)>,
+    close: CloseRun<'_>,
+    busy: &AtomicU64,
+) -> Real {
+    if run.len() > CLOSE_PIECE {
+        let half = run.len() / 2;
+        let (head, tail) = run.split_at(half);
+        let (a, b) = rayon::join(
+            || close_in_pieces(head, walls, close, busy),
+            || close_in_pieces(tail, walls, close, busy),
+        );
+        return a.max(b);
+    }
+    let start = Instant::now();
+    for (t, r) in as_flat_mut(run.torque).chunks_exact_mut(3).zip(run.radius) {
+        for c in t {
+            *c = -*c * *r;
+        }
+    }
+    if let Some((out, candidates)) = walls {
+        out.add_onto(candidates, &mut run);
+    }
+    let moved = close(&mut run);
+    busy.fetch_add(start.elapsed().as_nanos() as u64, Ordering::Relaxed);
+    moved
+}
+
+/// What every block of the pair pass reads.
+pub(super) struct PairPass<'a, L: ?Sized> {
+    pub(super) pairs: &'a [[u32; 2]],
+    pub(super) store: &'a PairStore<'a>,
+    pub(super) law: &'a L,
+    pub(super) dt: Real,
+    pub(super) gravity: Vec3,
+    pub(super) rolling_friction: Real,
+}
+
+impl<L: ?Sized> Clone for PairPass<'_, L> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+
+impl<L: ?Sized> Copy for PairPass<'_, L> {}
