@@ -7,6 +7,7 @@
 pub mod config;
 pub mod contact;
 pub mod coupling;
+pub mod geom;
 pub mod integrate;
 pub mod math;
 pub mod neighbour;

@@ -9,8 +9,8 @@
 //! not two: candidates whose points coincide (to 1e-6 R) are merged.
 
 use super::face_bins::FaceBins;
-use super::rigid::closest_point_on_triangle;
 use super::wall_set::WallSet;
+use crate::geom::triangle::closest_point_on_triangle;
 use crate::math::{Real, Vec3};
 
 /// One sphere–wall contact.
@@ -222,8 +222,8 @@ fn inside_triangle(p: &Vec3, a: &Vec3, b: &Vec3, c: &Vec3, n: &Vec3) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::geom::triangle::closest_point_on_triangle;
     use crate::math::SplitMix64;
-    use crate::wall::rigid::closest_point_on_triangle;
     use crate::wall::WallFace;
 
     /// The quick reach test against the exact distance to the face (its fan

@@ -1,0 +1,3 @@
+//! Geometric queries on primitives, free of the engine's types.
+
+pub mod triangle;
