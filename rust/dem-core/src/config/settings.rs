@@ -1,7 +1,7 @@
 //! The typed form of `constant/demProperties`.
 //!
 //! Each struct maps one dictionary; entry names are OpenFOAM-style camelCase.
-//! The tutorials' READMEs document every entry for users; the `///` lines
+//! `docs/demProperties.md` documents every entry for users; the `///` lines
 //! here are the reference for developers.
 
 use super::{ConfigError, ConfigErrorKind, DictSource};
@@ -152,7 +152,7 @@ impl Injector {
     }
 }
 
-/// Particles listed one per line in a file (see the tutorial's README for the format).
+/// Particles listed one per line in a file (format: `docs/demProperties.md`).
 #[derive(Clone, Debug, Deserialize)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
 pub struct FileInjector {
