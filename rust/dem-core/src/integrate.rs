@@ -10,10 +10,9 @@ use crate::particles::{ParticleRun, ParticleStore};
 use rayon::prelude::*;
 
 /// Particles per parallel task. Each particle's update is its own, so the
-/// result does not depend on it; small enough that 1e4 particles give two
-/// threads an even share (20 tasks; with tasks of the pair pass's 2048 there
-/// were 5, and the pass took 0.138–0.155 s against 0.128–0.132 s per 1000
-/// dense steps on two threads, the same on one).
+/// result does not depend on it; small enough that 1e4 particles make 20
+/// tasks, an even share for two threads (the pair pass's blocks of 2048 would
+/// make 5).
 pub(crate) const CHUNK: usize = 512;
 
 /// h / 2m and h / 2I of every particle, for steps of length h: worked out

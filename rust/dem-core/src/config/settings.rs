@@ -48,10 +48,9 @@ pub struct SolutionSettings {
     #[serde(default = "default_skin")]
     pub skin: f64,
     /// Threads of the DEM (0: all cores, or RAYON_NUM_THREADS) (default 1).
-    // NOTE: default 1, so that a case takes a second core only when asked.
-    // Two threads are 1.3-1.7 times one on the peers' dense 1e4 spheres and
-    // 1.26 times on the 24,750-sphere Goldschmidt bed (gas included); a scene
-    // of fewer than two pair blocks (2 x 2048 particles) gains little.
+    // NOTE: default 1, so that a case takes a second core only when asked;
+    // a scene of fewer than two pair blocks (2 x 2048 particles) gains little
+    // from more (docs/benchmarks.md has the measured scaling).
     #[serde(default = "one")]
     pub threads: usize,
 }

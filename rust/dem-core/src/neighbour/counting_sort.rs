@@ -1,9 +1,8 @@
 //! A stable counting sort, in threads by ranges of keys.
 //!
 //! The pair list's build sorts the pairs found by their first particle.
-//! Done serially, that sort and the runs' sort by partner were a tenth of a
-//! two-thread build of the dense 1e4 case, and no faster than on one
-//! thread. Here each task owns a range of keys: it counts, then places, the
+//! Done serially, that sort and the runs' sort by partner would not share
+//! between threads at all. Here each task owns a range of keys: it counts, then places, the
 //! items whose keys fall in its range, reading only the parts of the input
 //! whose keys can reach it (each part's lowest and highest key are found
 //! first; the search's parts hold neighbouring particles). The items come

@@ -8,16 +8,14 @@
 //!
 //! Blocks of equal numbers of particles are not equal work: at the free
 //! surface of a bed, or in a freeboard, particles have fewer neighbours and
-//! fewer contacts (the dense 1e4 case's last block of 2500 took a third of
-//! the time of the others, and two threads reached 1.6 times one). So the
-//! blocks are cut where the estimated cost of the pass is shared equally.
+//! fewer contacts, and a thread given such a block waits for the others. So
+//! the blocks are cut where the estimated cost of the pass is shared equally.
 
 use crate::math::{Real, Vec3};
 use rayon::prelude::*;
 
-/// About how many particles a block takes. (Blocks of n/16 or n/8 particles
-/// for 1e4 particles: more pairs cross blocks, 12 % and 6 % slower on one
-/// thread.)
+/// About how many particles a block takes: in smaller blocks more pairs
+/// cross blocks (their forces are owed and added in a second round).
 pub const PAIR_BLOCK: usize = 2048;
 
 /// The fewest particles a block takes on average when there are several.
@@ -25,15 +23,10 @@ const MIN_PAIR_BLOCK: usize = 512;
 
 /// Relative costs in the pair pass of a particle (its gravity and torque), of
 /// a listed pair (its screen) and of a touching pair (gather, law, sums),
-/// chosen by the time of each block of the pass on one thread, in the dense
-/// 1e4 case and in the peers' settling case (particles falling onto a
-/// growing bed, where the contacts change between builds). Weights of 1, 1
-/// and 4 left the settling case's first block (the bed) twice as long as
-/// its last (the falling particles), and the dense case's last block (the
-/// free surface, twice the particles and fewer contacts) 9 % short; with
-/// these the settling blocks are within 9 % of each other, the dense within
-/// 4 %. (Fitted to the dense blocks alone, 1, 10 and 48, the settling case's
-/// last block took 1.6 times its first.)
+/// fitted to the time of each block of the pass on one thread in two kinds
+/// of scene at once: a dense bed, and particles falling onto a growing bed
+/// (where the contacts change between builds). Weights fitted to one kind
+/// alone leave the other's blocks far from equal.
 const PARTICLE_COST: u32 = 1;
 const LISTED_COST: u32 = 3;
 const TOUCHING_COST: u32 = 15;

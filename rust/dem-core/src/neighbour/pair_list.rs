@@ -52,7 +52,7 @@ pub struct PairList {
     /// ended contact otherwise), with the number of the last pass in which
     /// the pair touched (or, when it was built or carried over, the pass
     /// before the build). One record for both: the touching pairs' pass
-    /// streams one array, not two (best runs 0.7-1.7 % faster).
+    /// streams one array, not two.
     pub history: Vec<SpringRecord>,
     /// Pair passes so far (wrapping: only equality with the last is asked).
     passes: u32,
@@ -211,9 +211,8 @@ impl PairList {
         self.run_start = run_start;
         self.blocks = PairBlocks::for_list(&self.pairs, &self.run_start, pos, radius);
         // every spring carried over (or zero) is the next pass's to take; the
-        // records written in threads (one serial pass to clear them first
-        // cost a tenth of the build on two threads), each the same whichever
-        // thread writes it
+        // records written in threads (a serial pass to clear them first
+        // would not share), each the same whichever thread writes it
         let pairs = &self.pairs;
         let passes = self.passes;
         let carried = |xi: Option<Vec3>| SpringRecord {

@@ -123,8 +123,8 @@ pub struct PairStep<'a> {
 /// parallel and add each force onto both particles when both are theirs; a
 /// force owed to another block's particle is deferred. The wall pass's
 /// chunks are the round's last tasks, taken by the threads that finish
-/// their blocks first (the wall pass as a parallel pass of its own, before
-/// this one, left two threads 3 % slower on the dense 1e4 case). In the
+/// their blocks first (a parallel wall pass of its own, before this one,
+/// would make the threads wait for each other once more). In the
 /// second round each block receives the forces deferred to it and is
 /// closed. The additions happen in the same order for any number of
 /// threads.

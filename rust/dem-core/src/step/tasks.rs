@@ -11,8 +11,7 @@ pub(super) const WALL_TASK: usize = 64;
 
 /// Chunks of the wall pass in one task of the pair pass's first round
 /// (about 15 µs of work): each task taken costs a shared count that may
-/// have to come from the other core's cache (~0.3 µs on this project's
-/// machines).
+/// have to come from the other core's cache.
 pub(super) const WALL_CHUNKS_A_TASK: usize = 4;
 
 /// What a block of the pair pass's first round works on, and its totals.
@@ -50,8 +49,8 @@ pub(super) struct TaskTimes {
 /// Which thread runs a task does not change what it computes: the order
 /// only spreads the work. Taken so, the last tasks (small ones) go to the
 /// threads that finish first, whether a thread was slower because of its
-/// tasks or because the machine slowed its core (on this project's shared
-/// machines one core at times ran a third slower than the other for seconds).
+/// tasks or because the machine slowed its core (shared virtual machines do,
+/// for seconds at a time).
 pub(super) fn take_tasks(count: usize, timed_from: usize, run: impl Fn(usize) + Sync) -> TaskTimes {
     let next = AtomicUsize::new(0);
     let (timed, busy) = (AtomicU64::new(0), AtomicU64::new(0));

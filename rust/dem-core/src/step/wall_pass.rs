@@ -64,9 +64,8 @@ pub struct WallSum {
 /// the particles near walls are the same, each task of the next pass reads
 /// the springs its chunk left in the pass before, and only when the list of
 /// those particles is made anew (at a pair-list build) or the step's work is
-/// done are they put in the particles' list ([`Self::store_springs`]). Every
-/// step used to copy them there, a parallel pass of its own that cost as
-/// much as a tenth of the wall pass on two threads.
+/// done are they put in the particles' list ([`Self::store_springs`]):
+/// copying them there every step would be a pass of its own.
 #[derive(Clone, Debug, Default)]
 pub struct WallOutput {
     /// One for each entry of [`WallCandidates::active`].
@@ -554,8 +553,7 @@ pub fn wall_chunk<L: ContactLaw + ?Sized>(
         if planes.is_empty() {
             detect(candidates.faces_of(k), &pos[i], radius[i], contacts);
         } else {
-            // (a loop of pushes: `extend` over a filter of unknown length
-            // took a tenth of the wall pass's time)
+            // (a loop of pushes: faster here than `extend` over a filter)
             contacts.clear();
             for plane in planes {
                 if let Some(c) = plane.contact(&pos[i], radius[i]) {
