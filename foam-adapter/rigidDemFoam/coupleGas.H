@@ -1,16 +1,8 @@
 // The gas phase's part of a fluid step, after the DEM sub-steps and the
 // tracking: void fraction, drag source, PIMPLE, implicit drag back to the
-// particles, and the momentum and solid-volume balances for the log.
+// particles, and the momentum and solid-volume balances for the log. Each
+// part's run time is the laps of rigidDemFoam.C's clock it takes.
 {
-    auto clock = std::chrono::steady_clock::now();
-    const auto lap = [&clock]()
-    {
-        const auto now = std::chrono::steady_clock::now();
-        const scalar s = std::chrono::duration<double>(now - clock).count();
-        clock = now;
-        return s;
-    };
-
     watchdog.enter("the void fraction and the drag source");
     gas->updateVoidFraction(cloud);
     gas->setDragSource

@@ -62,6 +62,23 @@ public:
     std::abort();   // not reached: exit(FatalError) does not return
 }
 
+//- One call into the engine: floating-point traps off while it runs, and
+//  an engine error reported as OpenFOAM's fatal error naming the stage
+template<class Call>
+auto engineCall(const char* stage, Call&& call) -> decltype(call())
+{
+    const engineFpEnvironment fpEnvironment;
+    try
+    {
+        return call();
+    }
+    catch (const rust::Error& e)
+    {
+        engineFailed(stage, e);
+    }
+}
+
+
 rust::Slice<const double> flat(const Foam::UList<Foam::vector>& v)
 {
     return rust::Slice<const double>
@@ -105,18 +122,13 @@ Foam::demEngine::demEngine(const dictionary& dict, const fileName& dictFile)
 {
     const std::string tree = dictionaryToJson(dict);
     const std::string lines = dictionaryEntryLines(dict);
-    const engineFpEnvironment fpEnvironment;
-    try
+    engineCall("reading the scene dictionary", [&]
     {
         handle_.reset
         (
             new handle(dem::new_engine(dictFile, tree, lines))
         );
-    }
-    catch (const rust::Error& e)
-    {
-        engineFailed("reading the scene dictionary", e);
-    }
+    });
 }
 
 
@@ -143,8 +155,7 @@ void Foam::demEngine::addWallPatch(const polyPatch& patch)
         offsets[facei + 1] = int32_t(labels.size());
     }
 
-    const engineFpEnvironment fpEnvironment;
-    try
+    engineCall("handing the wall patches to the engine", [&]
     {
         handle_->engine->add_wall_patch
         (
@@ -153,40 +164,26 @@ void Foam::demEngine::addWallPatch(const polyPatch& patch)
             rust::Slice<const int32_t>(offsets.data(), offsets.size()),
             rust::Slice<const int32_t>(labels.data(), labels.size())
         );
-    }
-    catch (const rust::Error& e)
-    {
-        engineFailed("handing the wall patches to the engine", e);
-    }
+    });
 }
 
 
 void Foam::demEngine::setGravity(const vector& g)
 {
     const double xyz[3] = {g.x(), g.y(), g.z()};
-    const engineFpEnvironment fpEnvironment;
-    try
+    engineCall("setting gravity", [&]
     {
         handle_->engine->set_gravity(rust::Slice<const double>(xyz, 3));
-    }
-    catch (const rust::Error& e)
-    {
-        engineFailed("setting gravity", e);
-    }
+    });
 }
 
 
 Foam::label Foam::demEngine::inject(const fileName& caseDir)
 {
-    const engineFpEnvironment fpEnvironment;
-    try
+    return engineCall("creating the initial particles", [&]
     {
         return label(handle_->engine->inject(caseDir));
-    }
-    catch (const rust::Error& e)
-    {
-        engineFailed("creating the initial particles", e);
-    }
+    });
 }
 
 
@@ -200,8 +197,7 @@ void Foam::demEngine::addParticles
 )
 {
     std::vector<int64_t> id64(ids.begin(), ids.end());
-    const engineFpEnvironment fpEnvironment;
-    try
+    engineCall("reading the restart cloud", [&]
     {
         handle_->engine->add_particles
         (
@@ -211,39 +207,25 @@ void Foam::demEngine::addParticles
             flat(velocities),
             flat(angularVelocities)
         );
-    }
-    catch (const rust::Error& e)
-    {
-        engineFailed("reading the restart cloud", e);
-    }
+    });
 }
 
 
 void Foam::demEngine::finalise()
 {
-    const engineFpEnvironment fpEnvironment;
-    try
+    engineCall("checking the initial state", [&]
     {
         handle_->engine->finalise();
-    }
-    catch (const rust::Error& e)
-    {
-        engineFailed("checking the initial state", e);
-    }
+    });
 }
 
 
 void Foam::demEngine::evolve(const scalar deltaT)
 {
-    const engineFpEnvironment fpEnvironment;
-    try
+    engineCall("advancing the DEM", [&]
     {
         handle_->engine->evolve(deltaT);
-    }
-    catch (const rust::Error& e)
-    {
-        engineFailed("advancing the DEM", e);
-    }
+    });
 }
 
 
@@ -436,8 +418,7 @@ void Foam::demEngine::setContactHistory
 {
     const std::vector<int64_t> pairs64(pairIds.begin(), pairIds.end());
     const std::vector<int64_t> walls64(wallIds.begin(), wallIds.end());
-    const engineFpEnvironment fpEnvironment;
-    try
+    engineCall("reading the contact history of the restart", [&]
     {
         handle_->engine->set_contact_history
         (
@@ -447,11 +428,7 @@ void Foam::demEngine::setContactHistory
             flat(wallNormals),
             flat(wallSprings)
         );
-    }
-    catch (const rust::Error& e)
-    {
-        engineFailed("reading the contact history of the restart", e);
-    }
+    });
 }
 
 
@@ -487,15 +464,10 @@ Foam::scalar Foam::demEngine::voidFractionSmoothingLength() const
 
 void Foam::demEngine::setGasProperties(const scalar rho, const scalar mu)
 {
-    const engineFpEnvironment fpEnvironment;
-    try
+    engineCall("setting the gas properties", [&]
     {
         handle_->engine->set_gas_properties(rho, mu);
-    }
-    catch (const rust::Error& e)
-    {
-        engineFailed("setting the gas properties", e);
-    }
+    });
 }
 
 
@@ -506,8 +478,7 @@ void Foam::demEngine::setGasState
     const UList<scalar>& voidFraction
 )
 {
-    const engineFpEnvironment fpEnvironment;
-    try
+    engineCall("handing the gas state to the particles", [&]
     {
         handle_->engine->set_gas_state
         (
@@ -519,11 +490,7 @@ void Foam::demEngine::setGasState
                 size_t(voidFraction.size())
             )
         );
-    }
-    catch (const rust::Error& e)
-    {
-        engineFailed("handing the gas state to the particles", e);
-    }
+    });
 }
 
 
@@ -552,15 +519,10 @@ void Foam::demEngine::applyDragCorrection
     const scalar dt
 )
 {
-    const engineFpEnvironment fpEnvironment;
-    try
+    engineCall("applying the implicit drag", [&]
     {
         handle_->engine->apply_drag_correction(flat(dU), dt);
-    }
-    catch (const rust::Error& e)
-    {
-        engineFailed("applying the implicit drag", e);
-    }
+    });
 }
 
 

@@ -107,6 +107,16 @@ int main(int argc, char *argv[])
     vector gasLostTotal(Zero);
     vector particlesReceivedTotal(Zero);
 
+    // Seconds since the last lap: each part's run time is the laps it takes
+    auto clock = std::chrono::steady_clock::now();
+    const auto lap = [&clock]()
+    {
+        const auto now = std::chrono::steady_clock::now();
+        const scalar s = std::chrono::duration<double>(now - clock).count();
+        clock = now;
+        return s;
+    };
+
     while (runTime.run())
     {
         if (gas.valid())
@@ -118,25 +128,21 @@ int main(int argc, char *argv[])
 
         ++runTime;
         watchdog.beginStep(runTime.value());
+        lap();
 
-        auto clock = std::chrono::steady_clock::now();
         if (gas.valid())
         {
             watchdog.enter("setting the gas at the particles");
             gas->setParticleGas(cloud, engine);
         }
-
-        partTimes[timeCoupling] += std::chrono::duration<double>
-        (
-            std::chrono::steady_clock::now() - clock
-        ).count();
+        partTimes[timeCoupling] += lap();
 
         // (the engine times its own passes)
         watchdog.enter("the engine's DEM sub-steps");
         engine.evolve(runTime.deltaTValue());
+        lap();
 
         // What the gas gave each particle, before tracking removes any
-        clock = std::chrono::steady_clock::now();
         labelList idsAfterDem;
         scalarField dragK;
         vectorField dragImpulse;
@@ -146,19 +152,12 @@ int main(int argc, char *argv[])
             dragK = engine.dragCoefficients();
             dragImpulse = engine.dragImpulses();
         }
-        partTimes[timeCoupling] += std::chrono::duration<double>
-        (
-            std::chrono::steady_clock::now() - clock
-        ).count();
+        partTimes[timeCoupling] += lap();
 
-        clock = std::chrono::steady_clock::now();
         watchdog.enter("tracking the parcels to the engine's positions");
         DynamicList<label> removedIds;
         #include "trackParcels.H"
-        partTimes[timeTracking] += std::chrono::duration<double>
-        (
-            std::chrono::steady_clock::now() - clock
-        ).count();
+        partTimes[timeTracking] += lap();
 
         if (gas.valid())
         {
