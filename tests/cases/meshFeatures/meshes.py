@@ -164,23 +164,23 @@ def poly_floor():
 
     faces = []
     done = set()
+
+    def split_through(v, squares):
+        """Split each square in two by its diagonal through vertex v."""
+        for (i, j) in squares:
+            c = sq(i, j)
+            k = c.index(v)
+            a, b, o, d = c[k], c[(k + 1) % 4], c[(k + 2) % 4], c[(k + 3) % 4]
+            faces.extend([[a, b, o], [a, o, d]])
+            done.add((i, j))
+
     # the 7-vertex at (3, 3) (15 mm): squares (2,2) (3,2) (2,3) split through it, (3,3) not
     v7 = (6, 6)
-    for (i, j) in [(2, 2), (3, 2), (2, 3)]:
-        c = sq(i, j)
-        k = c.index(v7)
-        a, b, o, d = c[k], c[(k + 1) % 4], c[(k + 2) % 4], c[(k + 3) % 4]
-        faces += [[a, b, o], [a, o, d]]
-        done.add((i, j))
+    split_through(v7, [(2, 2), (3, 2), (2, 3)])
     # the 9-vertex at (5, 5) (25 mm): (4,4) (5,4) (4,5) split through it in
     # two, (5,5) in three with a vertex half-way along its far edge (6,5)-(6,6)
     v9 = (10, 10)
-    for (i, j) in [(4, 4), (5, 4), (4, 5)]:
-        c = sq(i, j)
-        k = c.index(v9)
-        a, b, o, d = c[k], c[(k + 1) % 4], c[(k + 2) % 4], c[(k + 3) % 4]
-        faces += [[a, b, o], [a, o, d]]
-        done.add((i, j))
+    split_through(v9, [(4, 4), (5, 4), (4, 5)])
     m = (12, 11)                           # on the edge x = 30 mm, y 25..30 mm
     faces += [[(10, 10), (12, 10), m], [(10, 10), m, (12, 12)], [(10, 10), (12, 12), (10, 12)]]
     done.add((5, 5))
