@@ -541,22 +541,19 @@ Foam::vector Foam::demEngine::momentum() const
 }
 
 
-Foam::List<Foam::scalar> Foam::demEngine::passTimes() const
+Foam::demPassTimes Foam::demEngine::passTimes() const
 {
-    const rust::Vec<double> t(handle_->engine->pass_times_s());
-    List<scalar> result(label(t.size()));
-    forAll(result, i)
-    {
-        result[i] = t[i];
-    }
+    const dem::PassTimes t(handle_->engine->pass_times());
+    demPassTimes result;
+    result.neighbourLists = t.neighbour_s;
+    result.pairs = t.pairs_s;
+    result.walls = t.walls_s;
+    result.stepTotals = t.totals_s;
+    result.waiting = t.waiting_s;
+    result.threads = label(t.threads);
+    result.steps = label(t.steps);
+    result.builds = label(t.builds);
     return result;
-}
-
-
-Foam::labelPair Foam::demEngine::stepCounts() const
-{
-    const rust::Vec<uint64_t> n(handle_->engine->step_counts());
-    return labelPair(label(n[0]), label(n[1]));
 }
 
 

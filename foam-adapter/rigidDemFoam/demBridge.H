@@ -36,6 +36,20 @@ SourceFiles
 namespace Foam
 {
 
+//- Run time of the engine's DEM passes so far [s], and the steps they took
+struct demPassTimes
+{
+    scalar neighbourLists;      //!< neighbour-list builds
+    scalar pairs;               //!< the pair pass, with the kicks
+    scalar walls;               //!< the wall pass
+    scalar stepTotals;          //!< the step totals
+    scalar waiting;             //!< threads waiting in the pair pass, summed
+    label threads;              //!< DEM threads
+    label steps;                //!< DEM steps
+    label builds;               //!< neighbour-list builds among them
+};
+
+
 /*---------------------------------------------------------------------------*                          Class demEngine Declaration
 \*---------------------------------------------------------------------------*/
 
@@ -197,14 +211,8 @@ public:
             //- Total momentum of the particles [kg m/s]
             vector momentum() const;
 
-            //- Run time of the DEM passes [s]: neighbour lists, pairs
-            //  (with the kicks), walls, the step totals; then the DEM
-            //  threads' time waiting in the pair pass (summed over the
-            //  threads) and their number
-            List<scalar> passTimes() const;
-
-            //- DEM steps taken so far, and neighbour-list builds among them
-            labelPair stepCounts() const;
+            //- Run time of the DEM passes so far, and the steps they took
+            demPassTimes passTimes() const;
 };
 
 

@@ -14,6 +14,27 @@ use std::path::Path;
 
 #[cxx::bridge(namespace = "dem")]
 mod ffi {
+    /// Run time of the DEM passes so far, and the steps they took.
+    struct PassTimes {
+        /// Neighbour-list builds [s].
+        neighbour_s: f64,
+        /// The pair pass, with the kicks [s].
+        pairs_s: f64,
+        /// The wall pass [s].
+        walls_s: f64,
+        /// The step totals [s].
+        totals_s: f64,
+        /// The DEM threads' time waiting for each other in the pair pass,
+        /// summed over the threads [s].
+        waiting_s: f64,
+        /// DEM threads.
+        threads: u32,
+        /// DEM steps taken so far.
+        steps: u64,
+        /// Neighbour-list builds among them.
+        builds: u64,
+    }
+
     extern "Rust" {
         /// The DEM engine of one rank: owns the particles and walls.
         type Engine;
@@ -133,12 +154,8 @@ mod ffi {
         fn gas_momentum_n_s(self: &Engine) -> Vec<f64>;
         /// Total momentum of the particles [kg m/s] (3).
         fn momentum_kg_m_per_s(self: &Engine) -> Vec<f64>;
-        /// Run time of the DEM passes so far [s]: neighbour lists, pairs (with
-        /// the kicks), walls, the step totals; then the DEM threads' time
-        /// waiting in the pair pass (summed over the threads) and their number.
-        fn pass_times_s(self: &Engine) -> Vec<f64>;
-        /// DEM steps taken so far, and neighbour-list builds among them.
-        fn step_counts(self: &Engine) -> Vec<u64>;
+        /// Run time of the DEM passes so far, and the steps they took.
+        fn pass_times(self: &Engine) -> PassTimes;
     }
 }
 
@@ -474,22 +491,17 @@ impl Engine {
         vec![m.x, m.y, m.z]
     }
 
-    fn pass_times_s(&self) -> Vec<f64> {
+    fn pass_times(&self) -> ffi::PassTimes {
         let t = self.scene.pass_times();
-        vec![
-            t.neighbour.as_secs_f64(),
-            t.pair.as_secs_f64(),
-            t.wall.as_secs_f64(),
-            t.integrate.as_secs_f64(),
-            (t.pair_waits.first_round + t.pair_waits.closing).as_secs_f64(),
-            self.scene.threads() as f64,
-        ]
-    }
-
-    fn step_counts(&self) -> Vec<u64> {
-        vec![
-            self.scene.pass_times().steps,
-            self.scene.neighbour_builds() as u64,
-        ]
+        ffi::PassTimes {
+            neighbour_s: t.neighbour.as_secs_f64(),
+            pairs_s: t.pair.as_secs_f64(),
+            walls_s: t.wall.as_secs_f64(),
+            totals_s: t.integrate.as_secs_f64(),
+            waiting_s: (t.pair_waits.first_round + t.pair_waits.closing).as_secs_f64(),
+            threads: self.scene.threads() as u32,
+            steps: t.steps,
+            builds: self.scene.neighbour_builds() as u64,
+        }
     }
 }
