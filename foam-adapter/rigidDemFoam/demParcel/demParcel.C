@@ -30,26 +30,6 @@ namespace Foam
 Foam::demParcel::demParcel
 (
     const polyMesh& mesh,
-    const vector& position,
-    const label celli,
-    const label id,
-    const scalar d,
-    const vector& U,
-    const vector& omega
-)
-:
-    particle(mesh, position, celli),
-    d_(d),
-    U_(U),
-    omega_(omega)
-{
-    origId() = id;
-}
-
-
-Foam::demParcel::demParcel
-(
-    const polyMesh& mesh,
     const barycentric& coordinates,
     const label celli,
     const label tetFacei,

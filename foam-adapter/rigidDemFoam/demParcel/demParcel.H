@@ -173,18 +173,6 @@ public:
 
     // Constructors
 
-        //- Construct at a position in a known cell, with the engine's id
-        demParcel
-        (
-            const polyMesh& mesh,
-            const vector& position,
-            const label celli,
-            const label id,
-            const scalar d,
-            const vector& U,
-            const vector& omega
-        );
-
         //- Construct in a known tet of a known cell, with the engine's id
         demParcel
         (
