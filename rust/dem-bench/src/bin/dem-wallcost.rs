@@ -12,6 +12,7 @@
 
 use dem_core::math::{Real, Vec3};
 use dem_core::particles::Origin;
+use dem_core::wall::flat_polygons;
 use dem_core::{DictSource, Scene};
 use serde_json::{json, Value};
 use std::time::Instant;
@@ -38,13 +39,7 @@ fn scene(settings: &Value, patches: &[Patch]) -> Scene {
     let mut s =
         Scene::from_tree(settings, DictSource::unnamed("dem-wallcost")).expect("valid settings");
     for (name, pts, faces) in patches {
-        let flat: Vec<Real> = pts.iter().flatten().copied().collect();
-        let mut offsets = vec![0];
-        let mut labels = Vec::new();
-        for f in faces {
-            labels.extend_from_slice(f);
-            offsets.push(labels.len() as i32);
-        }
+        let (flat, offsets, labels) = flat_polygons(pts, faces);
         s.add_wall_patch(name, &flat, &offsets, &labels)
             .expect("valid patch");
     }

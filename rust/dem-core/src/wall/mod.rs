@@ -16,4 +16,4 @@ pub use wall_contact::{
     face_interior_contacts, face_under_centre, find_face_interior_contacts, near_faces,
     ContactPlane, WallContact,
 };
-pub use wall_set::{WallFace, WallSet};
+pub use wall_set::{flat_polygons, WallFace, WallSet};

@@ -48,6 +48,23 @@ impl std::fmt::Display for WallError {
     }
 }
 
+/// A patch given as polygons (points [m], and each face's point labels) in
+/// the flat form [`WallSet::add_patch`] and the bridge take: xyz per point,
+/// CSR offsets (faces + 1) into the labels.
+pub fn flat_polygons<F: AsRef<[i32]>>(
+    points: &[[Real; 3]],
+    faces: &[F],
+) -> (Vec<Real>, Vec<i32>, Vec<i32>) {
+    let flat: Vec<Real> = points.iter().flatten().copied().collect();
+    let mut offsets = vec![0];
+    let mut labels = Vec::new();
+    for f in faces {
+        labels.extend_from_slice(f.as_ref());
+        offsets.push(labels.len() as i32);
+    }
+    (flat, offsets, labels)
+}
+
 impl WallSet {
     /// Add a patch from flat arrays: `points` (xyz per point), and faces as
     /// CSR `offsets` (length faces + 1) into `labels` (point indices).

@@ -4,6 +4,7 @@
 
 use crate::common::*;
 use dem_core::math::{Real, Vec3};
+use dem_core::wall::flat_polygons;
 use dem_core::{DictSource, Scene};
 use serde_json::Value;
 
@@ -23,13 +24,7 @@ type Patch = (&'static str, Vec<[Real; 3]>, Vec<Vec<i32>>);
 fn scene(settings: &Value, patches: &[Patch]) -> Scene {
     let mut s = Scene::from_tree(settings, DictSource::unnamed("test")).expect("valid");
     for (name, pts, faces) in patches {
-        let flat: Vec<Real> = pts.iter().flatten().copied().collect();
-        let mut offsets = vec![0];
-        let mut labels = Vec::new();
-        for f in faces {
-            labels.extend_from_slice(f);
-            offsets.push(labels.len() as i32);
-        }
+        let (flat, offsets, labels) = flat_polygons(pts, faces);
         s.add_wall_patch(name, &flat, &offsets, &labels)
             .expect("valid patch");
     }

@@ -5,13 +5,7 @@ use super::*;
 use crate::wall::{face_interior_contacts, wall_contact::WallContact, ContactPlane};
 
 fn patch(w: &mut WallSet, name: &str, pts: &[[Real; 3]], faces: &[&[i32]]) {
-    let flat: Vec<Real> = pts.iter().flatten().copied().collect();
-    let mut offsets = vec![0];
-    let mut labels = Vec::new();
-    for f in faces {
-        labels.extend_from_slice(f);
-        offsets.push(labels.len() as i32);
-    }
+    let (flat, offsets, labels) = crate::wall::flat_polygons(pts, faces);
     w.add_patch(name, &flat, &offsets, &labels)
         .expect("valid patch");
 }
