@@ -51,16 +51,25 @@ Foam::demParcel::demParcel
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-Foam::scalar Foam::demParcel::roundOff() const
+Foam::scalar Foam::demParcel::roundOff
+(
+    const point& here,
+    const scalar cellSize
+)
 {
     // Positions come from barycentric coordinates: their round-off (a few
     // units in the last place) scales with the tet's size and with the
     // coordinates' magnitude; a thousand times that
-    return 1e-13*(cbrt(mesh().cellVolumes()[cell()]) + mag(position()));
+    return 1e-13*(cellSize + mag(here));
 }
 
 
-bool Foam::demParcel::clearTrack(const vector& displacement) const
+bool Foam::demParcel::clearTrack
+(
+    const point& here,
+    const vector& displacement,
+    const scalar tiny
+) const
 {
     // Most parcels move a small part of a tet per step: a track that starts
     // and ends strictly inside the current tet touches none of its faces
@@ -70,7 +79,7 @@ bool Foam::demParcel::clearTrack(const vector& displacement) const
         cmptMin(coordinates()) > margin
      && tetTracking::insideTet
         (
-            mesh(), currentTetIndices(), position() + displacement, margin
+            mesh(), currentTetIndices(), here + displacement, margin
         )
     )
     {
@@ -79,7 +88,7 @@ bool Foam::demParcel::clearTrack(const vector& displacement) const
 
     return !tetTracking::runsInTetFace
     (
-        mesh(), cell(), position(), displacement, roundOff()
+        mesh(), cell(), here, displacement, tiny
     );
 }
 
@@ -95,17 +104,20 @@ Foam::demParcel::legEnd Foam::demParcel::trackLeg
 {
     for (label nFaces = 0; nFaces <= maxFaceCrossings; ++nFaces)
     {
-        vector displacement = aim - position();
+        const point here = position();
+        const scalar cellSize = cbrt(mesh().cellVolumes()[cell()]);
+        const scalar tiny = roundOff(here, cellSize);
+        vector displacement = aim - here;
 
         // A track that ends on a face leaves a remainder of round-off, in
         // any direction, after the crossing: following it would cross the
         // face back and forth
-        if (mag(displacement) <= roundOff())
+        if (mag(displacement) <= tiny)
         {
             return legEnd::reached;
         }
 
-        if (!clearTrack(displacement))
+        if (!clearTrack(here, displacement, tiny))
         {
             if (!mayAimOff)
             {
@@ -115,8 +127,7 @@ Foam::demParcel::legEnd Foam::demParcel::trackLeg
             // Aim off the face, by a length far above round-off and far
             // below anything the physics or the output can see
             const scalar length =
-                tetTracking::aimOffsetLength
-               *max(cbrt(mesh().cellVolumes()[cell()]), mag(displacement));
+                tetTracking::aimOffsetLength*max(cellSize, mag(displacement));
             const point aim0 = aim;
             label k = 0;
             do
@@ -126,8 +137,8 @@ Foam::demParcel::legEnd Foam::demParcel::trackLeg
                     return legEnd::stuck;
                 }
                 aim = aim0 + tetTracking::aimOffset(k++, length);
-                displacement = aim - position();
-            } while (!clearTrack(displacement));
+                displacement = aim - here;
+            } while (!clearTrack(here, displacement, tiny));
 
             ++td.nAimedOff;
         }

@@ -143,16 +143,23 @@ private:
         //- How a leg of a track ended
         enum class legEnd { reached, leftRank, stuck };
 
-        //- The round-off of the parcel's position [m]: a displacement
-        //  below it needs no tracking (a sphere at rest; what is left of a
-        //  track after it ended on a face, in any direction), and a track
-        //  across a plane by less than it runs in the plane
-        scalar roundOff() const;
+        //- The round-off of a parcel's position here, in a cell of the
+        //  given size [m]: a displacement below it needs no tracking (a
+        //  sphere at rest; what is left of a track after it ended on a
+        //  face, in any direction), and a track across a plane by less than
+        //  it runs in the plane
+        static scalar roundOff(const point& here, const scalar cellSize);
 
-        //- Whether the straight track along displacement from here is
-        //  decided by geometry: it stays inside the current tet, or it
-        //  runs in no tet face of the current cell
-        bool clearTrack(const vector& displacement) const;
+        //- Whether the straight track along displacement from here (the
+        //  parcel's position, of round-off tiny) is decided by
+        //  geometry: it stays inside the current tet, or it runs in no tet
+        //  face of the current cell
+        bool clearTrack
+        (
+            const point& here,
+            const vector& displacement,
+            const scalar tiny
+        ) const;
 
         //- Track to aim face by face. With mayAimOff, a track that would
         //  run inside a tet face moves aim off it (aim is changed);

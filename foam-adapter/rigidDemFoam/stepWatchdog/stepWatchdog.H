@@ -115,12 +115,6 @@ public:
 
         //- The step ended
         void endStep();
-
-        //- Limit of the next step [s]
-        scalar limit() const
-        {
-            return limit_.load();
-        }
 };
 
 

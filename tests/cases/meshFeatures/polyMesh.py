@@ -1,57 +1,32 @@
-"""Read an OpenFOAM polyMesh written in ascii: points, faces, owner,
-neighbour and the boundary's patches, as plain Python and numpy data."""
+"""An OpenFOAM polyMesh written in ascii (points, faces, owner, neighbour,
+the boundary's patches) as plain Python and numpy data, read with the
+tutorials' readers (tutorials/common/plotCloud.py), and the distance of
+points from a set of faces."""
 import os
-import re
+import sys
 
 import numpy as np
 
-
-def _body(path):
-    """The text after the FoamFile header, comments removed."""
-    text = open(path).read()
-    text = re.sub(r"/\*.*?\*/", "", text, flags=re.S)
-    text = re.sub(r"//[^\n]*", "", text)
-    head = text.index("FoamFile")
-    return text[text.index("}", head) + 1:]
-
-
-def _list(path):
-    """The items of the file's top-level list, as strings."""
-    body = _body(path)
-    start = body.index("(")
-    n = int(body[:start].split()[-1])
-    return body[start + 1:body.rindex(")")], n
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "../../../tutorials/common"))
+from plotCloud import find_file, read_boundary, read_faces, read_field  # noqa: E402
 
 
 def points(mesh):
-    text, n = _list(os.path.join(mesh, "points"))
-    pts = np.array([[float(v) for v in m.split()] for m in re.findall(r"\(([^()]*)\)", text)])
-    assert len(pts) == n, "points: expected %d, read %d" % (n, len(pts))
-    return pts
+    return read_field(find_file(os.path.join(mesh, "points")), 3)
 
 
 def faces(mesh):
-    text, n = _list(os.path.join(mesh, "faces"))
-    fs = [[int(v) for v in m.split()] for m in re.findall(r"\d+\s*\(([^()]*)\)", text)]
-    assert len(fs) == n, "faces: expected %d, read %d" % (n, len(fs))
-    return fs
+    labels, offsets = read_faces(find_file(os.path.join(mesh, "faces")))
+    return [labels[a:b].tolist() for a, b in zip(offsets[:-1], offsets[1:])]
 
 
 def labels(mesh, name):
-    text, n = _list(os.path.join(mesh, name))
-    ls = [int(v) for v in text.split()]
-    assert len(ls) == n, "%s: expected %d, read %d" % (name, n, len(ls))
-    return ls
+    return read_field(find_file(os.path.join(mesh, name)), 1)[:, 0].astype(int).tolist()
 
 
 def patches(mesh):
     """[(name, type, startFace, nFaces)] from the boundary file."""
-    body = _body(os.path.join(mesh, "boundary"))
-    out = []
-    for m in re.finditer(r"(\w+)\s*\{([^{}]*)\}", body):
-        entries = dict(re.findall(r"(\w+)\s+([^;]+);", m.group(2)))
-        out.append((m.group(1), entries["type"].strip(), int(entries["startFace"]), int(entries["nFaces"])))
-    return out
+    return read_boundary(find_file(os.path.join(mesh, "boundary")))
 
 
 class Mesh:
