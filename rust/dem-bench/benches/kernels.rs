@@ -3,8 +3,9 @@
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use dem_core::contact::laws::ContactSide;
-use dem_core::contact::{select_contact_law, ContactKinematics};
+use dem_core::contact::ContactKinematics;
 use dem_core::math::Vec3;
+use dem_core::models::select_contact_law;
 use dem_core::DictSource;
 use serde_json::json;
 

@@ -408,13 +408,13 @@ impl Engine {
     fn gas_interpolation(&self) -> String {
         self.scene
             .gas()
-            .map_or(String::new(), |g| g.settings.interpolation.clone())
+            .map_or(String::new(), |g| g.settings.interpolation.to_string())
     }
 
     fn void_fraction_method(&self) -> String {
-        self.scene
-            .gas()
-            .map_or(String::new(), |g| g.settings.void_fraction.method.clone())
+        self.scene.gas().map_or(String::new(), |g| {
+            g.settings.void_fraction.method.to_string()
+        })
     }
 
     fn void_fraction_minimum(&self) -> f64 {

@@ -10,6 +10,7 @@ pub mod coupling;
 pub mod geom;
 pub mod integrate;
 pub mod math;
+pub mod models;
 pub mod neighbour;
 pub mod particles;
 pub mod scene;

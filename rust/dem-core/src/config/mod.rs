@@ -7,11 +7,17 @@
 
 use serde::Deserialize;
 
+mod allowed;
+mod choice;
 mod error;
+mod gas;
 mod settings;
 mod source;
 
+pub use allowed::{Allowed, Limit};
+pub(crate) use choice::choice;
 pub use error::{ConfigError, ConfigErrorKind};
+pub use gas::{DragModel, GasSettings, Interpolation, VoidFractionMethod, VoidFractionSettings};
 pub use settings::{
     BoxInjector, DemProperties, FileInjector, Injector, SolutionSettings, WallSettings,
 };

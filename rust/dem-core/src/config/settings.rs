@@ -4,7 +4,6 @@
 //! `docs/demProperties.md` documents every entry for users; the `///` lines
 //! here are the reference for developers.
 
-use super::{ConfigError, ConfigErrorKind, DictSource};
 use serde::Deserialize;
 use serde_json::Value;
 use std::collections::BTreeMap;
@@ -28,7 +27,7 @@ pub struct DemProperties {
     pub injection: BTreeMap<String, Value>,
     /// The gas phase and its coupling; absent: DEM only, no gas solved.
     #[serde(default)]
-    pub gas: Option<crate::coupling::GasSettings>,
+    pub gas: Option<super::GasSettings>,
 }
 
 /// DEM time-step control.
@@ -127,30 +126,6 @@ pub enum Injector {
     Box(BoxInjector),
 }
 
-/// Injector types, by dictionary name.
-const INJECTOR_TYPES: &[&str] = &["box", "file"];
-
-impl Injector {
-    /// Read the injector at `path` from its tree: `type` picks the kind.
-    // NOTE: not a serde-tagged enum: serde_path_to_error cannot see inside
-    // one, and every error here must name its entry.
-    pub fn from_tree(tree: &Value, path: &str, src: &DictSource) -> Result<Self, ConfigError> {
-        let (kind, rest) = src.split_type(tree, path, "{ type box; ... }")?;
-        let type_path = format!("{path}.type");
-        match kind.as_str() {
-            "box" => Ok(Injector::Box(src.parse(&rest, path)?)),
-            "file" => Ok(Injector::File(src.parse(&rest, path)?)),
-            _ => Err(src.error(
-                &type_path,
-                ConfigErrorKind::UnknownModel {
-                    name: kind,
-                    valid: INJECTOR_TYPES.iter().map(|s| s.to_string()).collect(),
-                },
-            )),
-        }
-    }
-}
-
 /// Particles listed one per line in a file (format: `docs/demProperties.md`).
 #[derive(Clone, Debug, Deserialize)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
@@ -193,29 +168,4 @@ fn default_jitter() -> f64 {
 }
 fn default_seed() -> u64 {
     1
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use serde_json::json;
-
-    #[test]
-    fn injector_errors_name_the_entry() {
-        let src = DictSource::unnamed("constant/demProperties");
-        let tree = json!({"type": "box", "min": [0, 0, 0], "max": [1, 1, 1], "diameter": 0.1, "number": -5});
-        let e = Injector::from_tree(&tree, "injection.bed", &src).unwrap_err();
-        assert_eq!(e.path, "injection.bed.number");
-        assert!(
-            e.to_string().contains("expected a whole number >= 0"),
-            "{e}"
-        );
-        let e = Injector::from_tree(&json!({"type": "sphere"}), "injection.bed", &src).unwrap_err();
-        assert_eq!(
-            e.to_string(),
-            "constant/demProperties: injection.bed.type: unknown type 'sphere'; valid: (box file)"
-        );
-        let e = Injector::from_tree(&json!({"file": "x"}), "injection.f", &src).unwrap_err();
-        assert_eq!(e.path, "injection.f.type");
-    }
 }

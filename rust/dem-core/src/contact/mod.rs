@@ -16,7 +16,7 @@ pub mod tangential;
 
 use crate::math::{Real, Vec3};
 
-pub use laws::{select_contact_law, ContactLaw, ContactSide, CONTACT_LAWS};
+pub use laws::{ContactLaw, ContactSide};
 
 /// The geometry and motion of one contact, computed once and used by the laws.
 #[derive(Clone, Copy, Debug)]

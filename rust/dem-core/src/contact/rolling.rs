@@ -12,8 +12,7 @@
 //! rolling stays at rest instead of rocking.
 //! A sphere rolling on a plane then decelerates at (5/7) μ_r g.
 
-use crate::config::{ConfigError, DictSource};
-use crate::contact::laws::check_range;
+use crate::config::{Allowed, ConfigError, DictSource};
 use crate::math::{Real, Vec3};
 use serde_json::Value;
 
@@ -29,15 +28,7 @@ pub fn read_coefficient(tree: &Value, path: &str, src: &DictSource) -> Result<Re
             let mu = v
                 .as_f64()
                 .ok_or_else(|| src.bad_value(&entry, "must be a number"))?;
-            check_range(
-                src,
-                &entry,
-                mu,
-                0.0,
-                false,
-                Real::INFINITY,
-                "the rolling friction coefficient",
-            )?;
+            src.check(&entry, mu, Allowed::NON_NEGATIVE, "")?;
             Ok(mu)
         }
     }

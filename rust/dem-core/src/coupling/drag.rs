@@ -10,6 +10,7 @@
 //! The particle Reynolds number is based on the superficial slip velocity,
 //! `Re = eps rho |u − v| d / mu`, in all three laws.
 
+pub use crate::config::DragModel;
 use crate::math::Real;
 use std::f64::consts::PI;
 
@@ -21,26 +22,6 @@ pub struct GasProperties {
     /// Dynamic viscosity [Pa s].
     pub viscosity: Real,
 }
-
-/// The drag laws, by dictionary name (`gas.dragModel`).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum DragModel {
-    /// Ergun (1952) below eps = 0.8, Wen & Yu (1966) above: the Gidaspow
-    /// switch as used by Bokkers et al. (2004).
-    ErgunWenYu,
-    /// Di Felice (1994): single-sphere drag times eps^(−chi), chi(Re).
-    DiFelice,
-    /// Beetstra, van der Hoef & Kuipers (2007), from lattice-Boltzmann
-    /// simulations of monodisperse arrays (extends Koch & Hill 2001).
-    Beetstra,
-}
-
-/// Dictionary names of the drag laws.
-pub const DRAG_MODELS: &[(&str, DragModel)] = &[
-    ("Beetstra", DragModel::Beetstra),
-    ("DiFelice", DragModel::DiFelice),
-    ("ErgunWenYu", DragModel::ErgunWenYu),
-];
 
 /// Void fraction where Ergun gives way to Wen & Yu.
 const ERGUN_WEN_YU_SWITCH: Real = 0.8;
@@ -56,14 +37,6 @@ pub fn schiller_naumann(re: Real) -> Real {
 }
 
 impl DragModel {
-    /// The name used in the dictionary.
-    pub fn name(self) -> &'static str {
-        DRAG_MODELS
-            .iter()
-            .find(|(_, m)| *m == self)
-            .map_or("", |(n, _)| n)
-    }
-
     /// Drag coefficient K [kg/s] of a sphere of diameter `d` [m] at void
     /// fraction `eps` (0 < eps <= 1) and slip speed `slip` = |u − v| [m/s].
     /// Finite and >= 0 for every slip, including zero (the Stokes limit).

@@ -14,78 +14,11 @@
 
 pub mod drag;
 
-pub use drag::{DragModel, GasProperties, DRAG_MODELS};
+pub use drag::{DragModel, GasProperties};
 
-use crate::config::{ConfigError, ConfigErrorKind, DictSource};
+use crate::config::{Allowed, ConfigError, ConfigErrorKind, DictSource, Limit};
+pub use crate::config::{GasSettings, Interpolation, VoidFractionMethod, VoidFractionSettings};
 use crate::math::{Real, Vec3};
-use serde::Deserialize;
-
-/// The `gas` dictionary of `constant/demProperties`: its presence switches
-/// the gas phase on.
-#[derive(Clone, Debug, Deserialize)]
-#[serde(rename_all = "camelCase", deny_unknown_fields)]
-pub struct GasSettings {
-    /// Drag law: `ErgunWenYu`, `DiFelice` or `Beetstra`.
-    pub drag_model: String,
-    /// Whether particles feel `−V_p grad p` (default yes; it carries buoyancy).
-    #[serde(default = "yes", deserialize_with = "crate::config::switch")]
-    pub pressure_gradient_force: bool,
-    /// How the gas velocity reaches a particle: `cell` (host-cell value) or
-    /// `cellPoint` (OpenFOAM's cell-point interpolation, as DPMFoam uses for
-    /// U) (default cellPoint). The pressure gradient and the void fraction
-    /// are always the host cell's (the gas equation's own split of grad p).
-    #[serde(default = "default_interpolation")]
-    pub interpolation: String,
-    /// How particle volume becomes a void-fraction field.
-    #[serde(default)]
-    pub void_fraction: VoidFractionSettings,
-}
-
-/// The `gas.voidFraction` dictionary.
-#[derive(Clone, Debug, Deserialize)]
-#[serde(rename_all = "camelCase", deny_unknown_fields)]
-pub struct VoidFractionSettings {
-    /// `hostCell` (each particle's volume in the cell holding its centre) or
-    /// `diffusion` (then smoothed by implicit diffusion over `smoothingLength`)
-    /// (default hostCell).
-    #[serde(default = "default_void_method")]
-    pub method: String,
-    /// Smallest void fraction allowed [-]; solid volume beyond it is moved to
-    /// neighbouring cells, conserving it (default 0.3).
-    #[serde(default = "default_minimum")]
-    pub minimum: Real,
-    /// Diffusion length [m] of method `diffusion` (required there).
-    #[serde(default)]
-    pub smoothing_length: Option<Real>,
-}
-
-impl Default for VoidFractionSettings {
-    fn default() -> Self {
-        Self {
-            method: default_void_method(),
-            minimum: default_minimum(),
-            smoothing_length: None,
-        }
-    }
-}
-
-fn yes() -> bool {
-    true
-}
-fn default_interpolation() -> String {
-    "cellPoint".into()
-}
-fn default_void_method() -> String {
-    "hostCell".into()
-}
-fn default_minimum() -> Real {
-    0.3
-}
-
-/// Interpolation schemes for gas quantities at particles.
-pub const INTERPOLATIONS: &[&str] = &["cell", "cellPoint"];
-/// Void-fraction methods.
-pub const VOID_FRACTION_METHODS: &[&str] = &["diffusion", "hostCell"];
 
 /// The checked `gas` settings.
 #[derive(Clone, Debug)]
@@ -98,67 +31,30 @@ pub struct GasCoupling {
     pub properties: Option<GasProperties>,
 }
 
-fn unknown(src: &DictSource, path: &str, name: &str, valid: &[&str]) -> ConfigError {
-    src.error(
-        path,
-        ConfigErrorKind::UnknownModel {
-            name: name.to_string(),
-            valid: valid.iter().map(|s| s.to_string()).collect(),
-        },
-    )
-}
-
 impl GasCoupling {
     /// Check the `gas` dictionary.
     pub fn from_settings(settings: GasSettings, src: &DictSource) -> Result<Self, ConfigError> {
-        let drag = DRAG_MODELS
-            .iter()
-            .find(|(n, _)| *n == settings.drag_model)
-            .map(|(_, m)| *m)
-            .ok_or_else(|| {
-                let names: Vec<&str> = DRAG_MODELS.iter().map(|(n, _)| *n).collect();
-                unknown(src, "gas.dragModel", &settings.drag_model, &names)
-            })?;
-        if !INTERPOLATIONS.contains(&settings.interpolation.as_str()) {
-            return Err(unknown(
-                src,
-                "gas.interpolation",
-                &settings.interpolation,
-                INTERPOLATIONS,
-            ));
-        }
         let vf = &settings.void_fraction;
-        if !VOID_FRACTION_METHODS.contains(&vf.method.as_str()) {
-            return Err(unknown(
-                src,
-                "gas.voidFraction.method",
-                &vf.method,
-                VOID_FRACTION_METHODS,
-            ));
-        }
-        if !(vf.minimum > 0.0 && vf.minimum < 1.0) {
-            return Err(src.bad_value(
-                "gas.voidFraction.minimum",
-                format!(
-                    "{} is not allowed: it must be in (0, 1) (random close packing is about 0.36)",
-                    vf.minimum
-                ),
-            ));
-        }
-        match (vf.method.as_str(), vf.smoothing_length) {
-            ("diffusion", None) => {
+        src.check(
+            "gas.voidFraction.minimum",
+            vf.minimum,
+            Allowed::between(Limit::Open(0.0), Limit::Open(1.0)),
+            " (random close packing is about 0.36)",
+        )?;
+        match (vf.method, vf.smoothing_length) {
+            (VoidFractionMethod::Diffusion, None) => {
                 return Err(src.error(
                     "gas.voidFraction.smoothingLength",
                     ConfigErrorKind::MissingEntry,
                 ))
             }
-            ("diffusion", Some(l)) if !(l > 0.0 && l.is_finite()) => {
-                return Err(src.bad_value(
-                    "gas.voidFraction.smoothingLength",
-                    format!("{l} is not allowed: it must be > 0 [m]"),
-                ))
-            }
-            ("hostCell", Some(_)) => {
+            (VoidFractionMethod::Diffusion, Some(l)) => src.check(
+                "gas.voidFraction.smoothingLength",
+                l,
+                Allowed::POSITIVE,
+                " [m]",
+            )?,
+            (VoidFractionMethod::HostCell, Some(_)) => {
                 return Err(src.bad_value(
                     "gas.voidFraction.smoothingLength",
                     "is used by method diffusion only; remove it or set method diffusion",
@@ -167,7 +63,7 @@ impl GasCoupling {
             _ => {}
         }
         Ok(Self {
-            drag,
+            drag: settings.drag_model,
             settings,
             properties: None,
         })

@@ -10,7 +10,9 @@
 //! Position [m], diameter [m], velocity [m/s] (default 0), angular velocity
 //! [rad/s] (default 0).
 
-use crate::config::{BoxInjector, ConfigError, ConfigErrorKind, DictSource, FileInjector};
+use crate::config::{
+    Allowed, BoxInjector, ConfigError, ConfigErrorKind, DictSource, FileInjector, Limit,
+};
 use crate::math::{Real, SplitMix64, Vec3};
 use std::fmt;
 use std::path::Path;
@@ -137,25 +139,16 @@ pub fn fill_box(
     path: &str,
     src: &DictSource,
 ) -> Result<Vec<InitialParticle>, ConfigError> {
-    let bad = |entry: &str, m: String| src.bad_value(&format!("{path}.{entry}"), m);
-    if !(b.diameter > 0.0 && b.diameter.is_finite()) {
-        return Err(bad(
-            "diameter",
-            format!("{} is not allowed: it must be > 0 [m]", b.diameter),
-        ));
-    }
-    if !(b.spacing >= 1.0 && b.spacing.is_finite()) {
-        return Err(bad(
-            "spacing",
-            format!("{} is not allowed: it must be >= 1", b.spacing),
-        ));
-    }
-    if !(0.0..=1.0).contains(&b.jitter) {
-        return Err(bad(
-            "jitter",
-            format!("{} is not allowed: it must be in [0, 1]", b.jitter),
-        ));
-    }
+    let at = |entry: &str| format!("{path}.{entry}");
+    let bad = |entry: &str, m: String| src.bad_value(&at(entry), m);
+    src.check(&at("diameter"), b.diameter, Allowed::POSITIVE, " [m]")?;
+    src.check(&at("spacing"), b.spacing, Allowed::at_least(1.0), "")?;
+    src.check(
+        &at("jitter"),
+        b.jitter,
+        Allowed::between(Limit::Closed(0.0), Limit::Closed(1.0)),
+        "",
+    )?;
     let lo = Vec3::from(b.min);
     let hi = Vec3::from(b.max);
     let pitch = b.spacing * b.diameter;

@@ -7,15 +7,14 @@
 //! particles the flow solver removed.
 
 use crate::config::{ConfigError, DemProperties, DictSource};
-use crate::contact::ContactLaw;
 use crate::coupling::GasCoupling;
 use crate::math::{Real, Vec3};
 use crate::neighbour::{CellGrid, PairList};
 use crate::particles::{Origin, ParticleStore};
-use crate::step::{OwedForces, PassWaits, WallCandidates, WallOutput};
+use crate::step::{LawPasses, OwedForces, PassWaits, WallCandidates, WallOutput};
 use crate::wall::{
     face_interior_contacts, FaceBins, GluedSpheres, GluedSpheresSettings, RigidSurface,
-    WallContact, WallMotion, WallSet,
+    WallContact, WallMethod, WallMotion, WallSet,
 };
 use std::fmt;
 use std::sync::Arc;
@@ -59,25 +58,6 @@ pub type PairSpring = ((i64, i64), Vec3);
 
 /// The tangential spring of a wall contact: particle id, contact normal, ξ [m].
 pub type WallSpring = (i64, Vec3, Vec3);
-
-/// How walls are detected.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum WallMethod {
-    /// Face interiors only (exact inside concave boundaries; misses convex
-    /// edges and vertices): the naive baseline.
-    FaceInterior,
-    /// RIGID: faces, edges and vertices, contacts at the local minima of the
-    /// distance to the wall surface (see `wall::rigid`).
-    Rigid,
-    /// Spheres glued on the faces: the traditional baseline (see `wall::glued_spheres`).
-    GluedSpheres,
-}
-
-const WALL_METHODS: &[(&str, WallMethod)] = &[
-    ("faceInterior", WallMethod::FaceInterior),
-    ("gluedSpheres", WallMethod::GluedSpheres),
-    ("rigid", WallMethod::Rigid),
-];
 
 /// Contacts of a sphere with the wall faces near it: RIGID when its surface
 /// is given, glued spheres when they are, face interiors otherwise.
@@ -184,9 +164,9 @@ pub struct Scene {
     /// Particle state.
     pub particles: ParticleStore,
     /// Particle–particle contact law.
-    pair_law: Box<dyn ContactLaw>,
+    pair_law: Box<dyn LawPasses>,
     /// Particle–wall contact law.
-    wall_law: Box<dyn ContactLaw>,
+    wall_law: Box<dyn LawPasses>,
     /// Rolling friction μ_r of pairs and of walls [-] (0: no rolling resistance).
     rolling_friction: [Real; 2],
     /// Wall detection method.
@@ -333,10 +313,7 @@ impl Scene {
             .fold((Real::INFINITY, 0.0_f64), |(a, b), r| {
                 (a.min(2.0 * r), b.max(2.0 * r))
             });
-        let method = WALL_METHODS
-            .iter()
-            .find(|(_, m)| *m == self.wall_method)
-            .map_or("", |(n, _)| n);
+        let method = self.wall_method.name();
         let rolling = |mu: Real| {
             if mu > 0.0 {
                 format!(", rolling friction {mu}")

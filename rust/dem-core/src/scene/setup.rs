@@ -4,23 +4,67 @@
 
 use super::{
     detect_wall_contacts, wall_listing_travel, PassTimes, Scene, StepError, StepStats, WallMethod,
-    MIN_STEPS_PER_CONTACT, WALL_METHODS,
+    MIN_STEPS_PER_CONTACT,
 };
-use crate::config::{ConfigError, ConfigErrorKind, DemProperties, DictSource, Injector};
-use crate::contact::{effective, rolling, select_contact_law, ContactSide};
+use crate::config::{
+    Allowed, ConfigError, ConfigErrorKind, DemProperties, DictSource, Injector, Limit,
+};
+use crate::contact::{effective, rolling, ContactSide};
 use crate::coupling::GasCoupling;
 use crate::math::{Real, Vec3};
+use crate::models::{read_injector, read_wall_motion, select_contact_law};
 use crate::neighbour::{CellGrid, PairList};
 use crate::particles::injection::{fill_box, read_positions_file};
 use crate::particles::{InitialParticle, Origin, ParticleStore};
 use crate::step::{WallCandidates, WallOutput};
 use crate::wall::{
-    face_under_centre, FaceBins, GluedSpheres, GluedSpheresSettings, RigidSurface, WallMotion,
-    WallSet,
+    face_under_centre, FaceBins, GluedSpheres, GluedSpheresSettings, RigidSurface, WallSet,
 };
 use serde_json::Value;
 use std::path::Path;
 use std::sync::Arc;
+
+/// The ranges of `particles` and `solution`.
+fn check_solution_and_particles(
+    props: &DemProperties,
+    src: &DictSource,
+) -> Result<(), ConfigError> {
+    let p = &props.particles;
+    src.check(
+        "particles.density",
+        p.density,
+        Allowed::POSITIVE,
+        " [kg/m^3]",
+    )?;
+    src.check(
+        "particles.overlapTolerance",
+        p.overlap_tolerance,
+        Allowed::between(Limit::Closed(0.0), Limit::Open(0.5)),
+        "",
+    )?;
+    let s = &props.solution;
+    src.check(
+        "solution.timeStepFraction",
+        s.time_step_fraction,
+        Allowed::between(Limit::Open(0.0), Limit::Closed(1.0 / MIN_STEPS_PER_CONTACT)),
+        &format!(" (at least {MIN_STEPS_PER_CONTACT} steps per contact)"),
+    )?;
+    if let Some(dt) = s.time_step {
+        src.check("solution.timeStep", dt, Allowed::POSITIVE, " [s]")?;
+    }
+    src.check(
+        "solution.impactSpeed",
+        s.impact_speed,
+        Allowed::POSITIVE,
+        " [m/s]",
+    )?;
+    src.check(
+        "solution.skin",
+        s.skin,
+        Allowed::between(Limit::Closed(0.0), Limit::Closed(1.0)),
+        " (fraction of the largest diameter)",
+    )
+}
 
 impl Scene {
     /// Scene from the settings tree (`settings_json`) of `file`, with the
@@ -43,57 +87,8 @@ impl Scene {
     /// Scene from a settings tree and its source.
     pub fn from_tree(tree: &Value, src: DictSource) -> Result<Self, ConfigError> {
         let props: DemProperties = src.parse(tree, "")?;
-        let p = &props.particles;
-        if !(p.density > 0.0 && p.density.is_finite()) {
-            return Err(src.bad_value(
-                "particles.density",
-                format!("{} is not allowed: it must be > 0 [kg/m^3]", p.density),
-            ));
-        }
-        if !(0.0..0.5).contains(&p.overlap_tolerance) {
-            return Err(src.bad_value(
-                "particles.overlapTolerance",
-                format!(
-                    "{} is not allowed: it must be in [0, 0.5)",
-                    p.overlap_tolerance
-                ),
-            ));
-        }
+        check_solution_and_particles(&props, &src)?;
         let s = &props.solution;
-        if !(s.time_step_fraction > 0.0 && s.time_step_fraction <= 1.0 / MIN_STEPS_PER_CONTACT) {
-            return Err(src.bad_value(
-                "solution.timeStepFraction",
-                format!(
-                    "{} is not allowed: it must be in (0, {}] (at least {} steps per contact)",
-                    s.time_step_fraction,
-                    1.0 / MIN_STEPS_PER_CONTACT,
-                    MIN_STEPS_PER_CONTACT
-                ),
-            ));
-        }
-        if let Some(dt) = s.time_step {
-            if !(dt > 0.0 && dt.is_finite()) {
-                return Err(src.bad_value(
-                    "solution.timeStep",
-                    format!("{dt} is not allowed: it must be > 0 [s]"),
-                ));
-            }
-        }
-        if !(s.impact_speed > 0.0 && s.impact_speed.is_finite()) {
-            return Err(src.bad_value(
-                "solution.impactSpeed",
-                format!("{} is not allowed: it must be > 0 [m/s]", s.impact_speed),
-            ));
-        }
-        if !(s.skin >= 0.0 && s.skin <= 1.0) {
-            return Err(src.bad_value(
-                "solution.skin",
-                format!(
-                    "{} is not allowed: it must be in [0, 1] (fraction of the largest diameter)",
-                    s.skin
-                ),
-            ));
-        }
         let pool = rayon::ThreadPoolBuilder::new()
             .num_threads(s.threads)
             .build()
@@ -110,7 +105,7 @@ impl Scene {
             ));
         }
         for (name, tree) in &props.injection {
-            Injector::from_tree(tree, &format!("injection.{name}"), &src)?;
+            read_injector(tree, &format!("injection.{name}"), &src)?;
         }
         let pair_law = select_contact_law(
             &props.collision,
@@ -132,20 +127,7 @@ impl Scene {
         ];
         let wall_method = match props.walls.tree.get("method") {
             None => WallMethod::Rigid,
-            Some(Value::String(name)) => WALL_METHODS
-                .iter()
-                .find(|(n, _)| n == name)
-                .map(|(_, m)| *m)
-                .ok_or_else(|| {
-                    src.error(
-                        "walls.method",
-                        ConfigErrorKind::UnknownModel {
-                            name: name.clone(),
-                            valid: WALL_METHODS.iter().map(|(n, _)| n.to_string()).collect(),
-                        },
-                    )
-                })?,
-            Some(_) => return Err(src.bad_value("walls.method", "must be a word")),
+            Some(word) => src.parse(word, "walls.method")?,
         };
         let glued_settings = match (wall_method, props.walls.tree.get("gluedSpheres")) {
             (WallMethod::GluedSpheres, Some(tree)) => Some(GluedSpheresSettings::from_tree(
@@ -170,7 +152,7 @@ impl Scene {
             for (name, m) in dict {
                 motions.push((
                     name.clone(),
-                    WallMotion::from_tree(m, &format!("walls.motion.{name}"), &src)?,
+                    read_wall_motion(m, &format!("walls.motion.{name}"), &src)?,
                 ));
             }
         }
@@ -248,7 +230,7 @@ impl Scene {
         let mut all: Vec<InitialParticle> = Vec::new();
         for (name, tree) in &self.props.injection {
             let path = format!("injection.{name}");
-            match Injector::from_tree(tree, &path, &self.src)? {
+            match read_injector(tree, &path, &self.src)? {
                 Injector::File(f) => {
                     all.extend(read_positions_file(case_dir, &f, &path, &self.src)?)
                 }

@@ -32,6 +32,52 @@ pub use wall_pass::{
     WallPart, WallSum,
 };
 // (each part reaches the others' items through `use super::*`)
+
+/// The force passes of a step with one contact law. Every law has them, so a
+/// scene holds its laws as `Box<dyn LawPasses>`: one dynamic call per pair
+/// pass and per wall chunk, while inside the pass the law's per-contact force
+/// calls are static and inlined (the pass is compiled for each law's type).
+pub trait LawPasses: ContactLaw {
+    /// The pair pass of a step, each block of particles closed by
+    /// `step.close` (see [`pair_forces`]).
+    fn pair_pass(
+        &self,
+        list: &mut PairList,
+        p: &mut ParticleStore,
+        step: PairStep<'_>,
+    ) -> (PairTotals, Real);
+
+    /// One chunk of the wall pass of a step (see [`wall_chunk`]); the pair
+    /// pass runs the chunks beside its blocks.
+    fn wall_chunk(
+        &self,
+        inputs: &WallInputs<'_>,
+        chunk: usize,
+        sums: &mut [WallSum],
+        part: &mut WallPart,
+    );
+}
+
+impl<L: ContactLaw> LawPasses for L {
+    fn pair_pass(
+        &self,
+        list: &mut PairList,
+        p: &mut ParticleStore,
+        step: PairStep<'_>,
+    ) -> (PairTotals, Real) {
+        pair_forces(list, p, self, step)
+    }
+
+    fn wall_chunk(
+        &self,
+        inputs: &WallInputs<'_>,
+        chunk: usize,
+        sums: &mut [WallSum],
+        part: &mut WallPart,
+    ) {
+        wall_chunk(self, inputs, chunk, sums, part)
+    }
+}
 use pair_block::*;
 use pair_pass::*;
 use tasks::*;

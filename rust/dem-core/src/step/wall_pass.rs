@@ -8,7 +8,7 @@ use super::*;
 /// [`pair_forces`]): the walls' law and faces, and where their forces go.
 pub struct WallJob<'a> {
     /// The law of the particle–wall contacts.
-    pub law: &'a dyn ContactLaw,
+    pub law: &'a dyn LawPasses,
     /// The contacts of a particle with its listed faces.
     pub detect: WallDetector<'a>,
     /// The motion of each patch.

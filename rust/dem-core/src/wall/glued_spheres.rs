@@ -12,7 +12,7 @@
 
 use super::wall_contact::WallContact;
 use super::wall_set::WallSet;
-use crate::config::{ConfigError, DictSource};
+use crate::config::{Allowed, ConfigError, DictSource};
 use crate::math::{Real, Vec3};
 use serde::Deserialize;
 use std::collections::HashMap;
@@ -36,12 +36,7 @@ impl GluedSpheresSettings {
     ) -> Result<Self, ConfigError> {
         let s: Self = src.parse(tree, path)?;
         for (name, v) in [("radius", s.radius), ("spacing", s.spacing)] {
-            if !(v > 0.0 && v.is_finite()) {
-                return Err(src.bad_value(
-                    &format!("{path}.{name}"),
-                    format!("{v} is not allowed: it must be > 0 [m]"),
-                ));
-            }
+            src.check(&format!("{path}.{name}"), v, Allowed::POSITIVE, " [m]")?;
         }
         Ok(s)
     }

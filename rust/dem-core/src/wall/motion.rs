@@ -9,7 +9,7 @@
 //!                           belt { type translation; velocity (0.5 0 0); } } ... }`
 
 use super::wall_set::WallSet;
-use crate::config::{ConfigError, ConfigErrorKind, DictSource};
+use crate::config::{ConfigError, DictSource};
 use crate::math::{Real, Vec3};
 use serde::Deserialize;
 use serde_json::Value;
@@ -72,36 +72,29 @@ impl WallMotion {
         }
     }
 
-    /// Read the motion of one patch from its tree at `path` (`type translation|rotation`).
-    pub fn from_tree(tree: &Value, path: &str, src: &DictSource) -> Result<Self, ConfigError> {
-        let (kind, rest) = src.split_type(tree, path, "{ type rotation; ... }")?;
-        let type_path = format!("{path}.type");
-        match kind.as_str() {
-            "translation" => {
-                let t: TranslationSettings = src.parse(&rest, path)?;
-                Ok(WallMotion::Translation {
-                    velocity: Vec3::from(t.velocity),
-                })
-            }
-            "rotation" => {
-                let r: RotationSettings = src.parse(&rest, path)?;
-                let axis = Vec3::from(r.axis)
-                    .try_normalize(0.0)
-                    .ok_or_else(|| src.bad_value(&format!("{path}.axis"), "must not be zero"))?;
-                Ok(WallMotion::Rotation {
-                    origin: Vec3::from(r.origin),
-                    axis,
-                    omega: r.omega,
-                })
-            }
-            _ => Err(src.error(
-                &type_path,
-                ConfigErrorKind::UnknownModel {
-                    name: kind,
-                    valid: vec!["rotation".into(), "translation".into()],
-                },
-            )),
-        }
+    /// A translation from its entries `rest` (all but `type`) at `path`.
+    pub fn read_translation(
+        rest: &Value,
+        path: &str,
+        src: &DictSource,
+    ) -> Result<Self, ConfigError> {
+        let t: TranslationSettings = src.parse(rest, path)?;
+        Ok(WallMotion::Translation {
+            velocity: Vec3::from(t.velocity),
+        })
+    }
+
+    /// A rotation from its entries `rest` (all but `type`) at `path`.
+    pub fn read_rotation(rest: &Value, path: &str, src: &DictSource) -> Result<Self, ConfigError> {
+        let r: RotationSettings = src.parse(rest, path)?;
+        let axis = Vec3::from(r.axis)
+            .try_normalize(0.0)
+            .ok_or_else(|| src.bad_value(&format!("{path}.axis"), "must not be zero"))?;
+        Ok(WallMotion::Rotation {
+            origin: Vec3::from(r.origin),
+            axis,
+            omega: r.omega,
+        })
     }
 }
 

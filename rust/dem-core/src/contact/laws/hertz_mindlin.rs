@@ -23,8 +23,8 @@
 //!
 //! Example: `hertzMindlinCoeffs { youngsModulus 1e8; poissonsRatio 0.3; restitution 0.9; friction 0.3; }`
 
-use super::{check_range, ContactLaw, ContactSide};
-use crate::config::{ConfigError, DictSource};
+use super::{ContactLaw, ContactSide, POISSONS_RATIO, RESTITUTION};
+use crate::config::{Allowed, ConfigError, DictSource};
 use crate::contact::batch::{self, ContactBatch, LANES};
 use crate::contact::{tangential, ContactKinematics};
 use crate::math::{Real, Vec3};
@@ -68,14 +68,14 @@ pub struct HertzMindlin {
 }
 
 /// Build the law from its `Coeffs` tree.
-pub fn new(
+pub fn read(
     tree: &Value,
     path: &str,
     side: ContactSide,
     src: &DictSource,
-) -> Result<Box<dyn ContactLaw>, ConfigError> {
+) -> Result<HertzMindlin, ConfigError> {
     let c: HertzMindlinCoeffs = src.parse(tree, path)?;
-    Ok(Box::new(HertzMindlin::from_coeffs(&c, side, path, src)?))
+    HertzMindlin::from_coeffs(&c, side, path, src)
 }
 
 impl HertzMindlin {
@@ -87,43 +87,15 @@ impl HertzMindlin {
         src: &DictSource,
     ) -> Result<Self, ConfigError> {
         let at = |e: &str| format!("{path}.{e}");
-        let inf = Real::INFINITY;
-        check_range(
-            src,
+        src.check(
             &at("youngsModulus"),
             c.youngs_modulus,
-            0.0,
-            true,
-            inf,
-            "Young's modulus [Pa]",
+            Allowed::POSITIVE,
+            " [Pa]",
         )?;
-        check_range(
-            src,
-            &at("poissonsRatio"),
-            c.poissons_ratio,
-            -1.0,
-            true,
-            0.5,
-            "Poisson's ratio",
-        )?;
-        check_range(
-            src,
-            &at("restitution"),
-            c.restitution,
-            0.0,
-            true,
-            1.0,
-            "the restitution",
-        )?;
-        check_range(
-            src,
-            &at("friction"),
-            c.friction,
-            0.0,
-            false,
-            inf,
-            "the friction coefficient",
-        )?;
+        src.check(&at("poissonsRatio"), c.poissons_ratio, POISSONS_RATIO, "")?;
+        src.check(&at("restitution"), c.restitution, RESTITUTION, "")?;
+        src.check(&at("friction"), c.friction, Allowed::NON_NEGATIVE, "")?;
         let (e, nu) = (c.youngs_modulus, c.poissons_ratio);
         let g = e / (2.0 * (1.0 + nu));
         let (e_eff, g_eff) = match side {
@@ -143,27 +115,11 @@ impl HertzMindlin {
             }
             ContactSide::Wall => {
                 let nu_w = c.wall_poissons_ratio.unwrap_or(nu);
-                check_range(
-                    src,
-                    &at("wallPoissonsRatio"),
-                    nu_w,
-                    -1.0,
-                    true,
-                    0.5,
-                    "Poisson's ratio",
-                )?;
+                src.check(&at("wallPoissonsRatio"), nu_w, POISSONS_RATIO, "")?;
                 match c.wall_youngs_modulus {
                     None => (e / (1.0 - nu * nu), g / (2.0 - nu)),
                     Some(e_w) => {
-                        check_range(
-                            src,
-                            &at("wallYoungsModulus"),
-                            e_w,
-                            0.0,
-                            true,
-                            inf,
-                            "Young's modulus [Pa]",
-                        )?;
+                        src.check(&at("wallYoungsModulus"), e_w, Allowed::POSITIVE, " [Pa]")?;
                         let g_w = e_w / (2.0 * (1.0 + nu_w));
                         (
                             1.0 / ((1.0 - nu * nu) / e + (1.0 - nu_w * nu_w) / e_w),

@@ -14,8 +14,8 @@
 //!
 //! Example: `linearSpringDashpotCoeffs { stiffness 5000; restitution 0.5; friction 0.3; }`
 
-use super::{check_range, ContactLaw, ContactSide};
-use crate::config::{ConfigError, DictSource};
+use super::{ContactLaw, ContactSide, RESTITUTION};
+use crate::config::{Allowed, ConfigError, DictSource};
 use crate::contact::batch::{self, ContactBatch, LANES};
 use crate::contact::{tangential, ContactKinematics};
 use crate::math::{Real, Vec3};
@@ -70,14 +70,14 @@ pub fn damping_ratio(restitution: Real) -> Real {
 }
 
 /// Build the law from its `Coeffs` tree.
-pub fn new(
+pub fn read(
     tree: &Value,
     path: &str,
     _side: ContactSide,
     src: &DictSource,
-) -> Result<Box<dyn ContactLaw>, ConfigError> {
+) -> Result<LinearSpringDashpot, ConfigError> {
     let c: LinearSpringDashpotCoeffs = src.parse(tree, path)?;
-    Ok(Box::new(LinearSpringDashpot::from_coeffs(&c, path, src)?))
+    LinearSpringDashpot::from_coeffs(&c, path, src)
 }
 
 impl LinearSpringDashpot {
@@ -88,51 +88,16 @@ impl LinearSpringDashpot {
         src: &DictSource,
     ) -> Result<Self, ConfigError> {
         let at = |e: &str| format!("{path}.{e}");
-        check_range(
-            src,
-            &at("stiffness"),
-            c.stiffness,
-            0.0,
-            true,
-            Real::INFINITY,
-            "the stiffness [N/m]",
-        )?;
-        check_range(
-            src,
-            &at("restitution"),
-            c.restitution,
-            0.0,
-            true,
-            1.0,
-            "the restitution",
-        )?;
-        check_range(
-            src,
-            &at("friction"),
-            c.friction,
-            0.0,
-            false,
-            Real::INFINITY,
-            "the friction coefficient",
-        )?;
+        src.check(&at("stiffness"), c.stiffness, Allowed::POSITIVE, " [N/m]")?;
+        src.check(&at("restitution"), c.restitution, RESTITUTION, "")?;
+        src.check(&at("friction"), c.friction, Allowed::NON_NEGATIVE, "")?;
         let k_t = c.tangential_stiffness.unwrap_or(2.0 / 7.0 * c.stiffness);
-        check_range(
-            src,
-            &at("tangentialStiffness"),
-            k_t,
-            0.0,
-            true,
-            Real::INFINITY,
-            "the tangential stiffness [N/m]",
-        )?;
-        check_range(
-            src,
+        src.check(&at("tangentialStiffness"), k_t, Allowed::POSITIVE, " [N/m]")?;
+        src.check(
             &at("tangentialDamping"),
             c.tangential_damping,
-            0.0,
-            false,
-            Real::INFINITY,
-            "the tangential damping",
+            Allowed::NON_NEGATIVE,
+            "",
         )?;
         Ok(Self {
             stiffness: c.stiffness,
