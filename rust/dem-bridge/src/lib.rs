@@ -9,6 +9,7 @@
 use dem_core::coupling::GasProperties;
 use dem_core::math::{as_flat, vec_at};
 use dem_core::particles::Origin;
+use dem_core::scene::{PairSpring, WallSpring};
 use dem_core::Scene;
 use std::path::Path;
 
@@ -323,7 +324,7 @@ impl Engine {
             .contact_history()
             .0
             .iter()
-            .flat_map(|((a, b), _)| [*a, *b])
+            .flat_map(|s| [s.ids.0, s.ids.1])
             .collect()
     }
 
@@ -332,7 +333,7 @@ impl Engine {
             .contact_history()
             .0
             .iter()
-            .flat_map(|(_, xi)| [xi.x, xi.y, xi.z])
+            .flat_map(|s| [s.xi.x, s.xi.y, s.xi.z])
             .collect()
     }
 
@@ -341,7 +342,7 @@ impl Engine {
             .contact_history()
             .1
             .iter()
-            .map(|(id, _, _)| *id)
+            .map(|s| s.particle)
             .collect()
     }
 
@@ -350,7 +351,7 @@ impl Engine {
             .contact_history()
             .1
             .iter()
-            .flat_map(|(_, n, _)| [n.x, n.y, n.z])
+            .flat_map(|s| [s.normal.x, s.normal.y, s.normal.z])
             .collect()
     }
 
@@ -359,7 +360,7 @@ impl Engine {
             .contact_history()
             .1
             .iter()
-            .flat_map(|(_, _, xi)| [xi.x, xi.y, xi.z])
+            .flat_map(|s| [s.xi.x, s.xi.y, s.xi.z])
             .collect()
     }
 
@@ -380,20 +381,16 @@ impl Engine {
         three("contact history: wall normals", wall_normals, m)?;
         three("contact history: wall springs", wall_springs_m, m)?;
         let pairs = (0..n)
-            .map(|k| {
-                (
-                    (pair_ids[2 * k], pair_ids[2 * k + 1]),
-                    vec_at(pair_springs_m, k),
-                )
+            .map(|k| PairSpring {
+                ids: (pair_ids[2 * k], pair_ids[2 * k + 1]),
+                xi: vec_at(pair_springs_m, k),
             })
             .collect();
         let walls: Vec<_> = (0..m)
-            .map(|k| {
-                (
-                    wall_ids[k],
-                    vec_at(wall_normals, k),
-                    vec_at(wall_springs_m, k),
-                )
+            .map(|k| WallSpring {
+                particle: wall_ids[k],
+                normal: vec_at(wall_normals, k),
+                xi: vec_at(wall_springs_m, k),
             })
             .collect();
         self.scene

@@ -25,23 +25,11 @@ runs as many one-thread copies side by side as the most threads: what they do
 together over what one does alone is the most that this machine gives that
 many threads at that moment (no code shares less), and our threads' ratio is
 printed against it too, with our threads' time waiting for each other in
-the pair pass (dem-settle counts it). With two threads, each round also runs
-dem-lockstep: two threads of a small program meeting at the end of each of
-500 phases as long as our one-thread steps of that round, against one thread
-doing all of it: arithmetic in registers (no data), in 8 chains bound by
-their latency and in 48 bound by what the core can issue (which slows when
-another thread shares the physical core, as our contact batches do);
-streaming over an array of 6 MB (about our particles' bytes), each thread its
-half; and streaming with the threads taking each other's half every phase
-(every line last written by the other core, as when blocks change threads).
-Our step mixes these kinds of work, so their ratios are what the machine
-allows it at that moment; on this project's shared machines they fall when
-the host is busy, the throughput-bound arithmetic and the streaming most, and
-change from one second to the next. Last, the engine's speed targets as this
-run measured them (dense 1e4: one thread at 2 times LAMMPS by the best runs
-and by the median of each round's ratio; two threads at 1.8 times one by the
-median of the scaling rounds), met or not, beside what the machine gave the
-lock-step arithmetic in the same rounds.
+the pair pass (dem-settle counts it). Last, the engine's speed targets as
+this run measured them (dense 1e4: one thread at 2 times LAMMPS by the best
+runs and by the median of each round's ratio; two threads at 1.8 times one by
+the median of the scaling rounds), met or not, beside the machine's ceiling
+of the same rounds.
 """
 import argparse
 import hashlib
@@ -135,17 +123,6 @@ def ours(data, steps, threads, faces_per_side=1):
 
 # the ceiling above which a round's cores count as alike (see the scaling)
 EVEN_CEILING = 1.9
-
-# the lock-step reference beside dem-settle (see the scaling)
-LOCKSTEP = os.path.join(os.path.dirname(os.path.abspath(args.engine)), "dem-lockstep")
-
-
-def lockstep(work, phase_seconds):
-    """Two threads' ratio over one of dem-lockstep's `work` in phases of `phase_seconds`."""
-    out = run([LOCKSTEP, work, "--phases", "500", "--phase-seconds", "%.4e" % phase_seconds, "--bytes", "6e6"])
-    words = out.split()
-    return float(words[words.index("ratio") + 1])
-
 
 def ours_side_by_side(data, steps, copies):
     """Loop times of `copies` one-thread runs started together."""
@@ -244,10 +221,10 @@ for name, _, _, st, _, _ in table:
 
 # thread scaling: runs seconds apart, one thread then the most, round after round
 threads = [int(t) for t in args.threads.split(",")]
-ratios, probes = [], []
+ratios, ceilings = [], []
 if 1 in threads and max(threads) > 1 and args.scaling_rounds > 0:
     steps, most = NDENSE // 4, max(threads)
-    turns, ceilings, probes, waits = [], [], [], []
+    turns, ceilings, waits = [], [], []
     for _ in range(args.scaling_rounds):
         one = ours("dense.N10k.data", steps, 1)[0]
         many, many_stats = ours("dense.N10k.data", steps, most)
@@ -255,9 +232,6 @@ if 1 in threads and max(threads) > 1 and args.scaling_rounds > 0:
         waits.append(many_stats["waits"])
         # the machine's ceiling this round: the copies' work together over one's alone
         ceilings.append(sum(one / t for t in ours_side_by_side("dense.N10k.data", steps, most)))
-        if most == 2:
-            probes.append(tuple(lockstep(w, one / steps)
-                                for w in ("arithmetic", "throughput", "streaming", "shared-streaming")))
 
     def spread(xs):
         xs = sorted(xs)
@@ -294,32 +268,17 @@ if 1 in threads and max(threads) > 1 and args.scaling_rounds > 0:
     if len(ratios) >= 4 and slow and fast:
         print("    in the rounds below the median ratio %.1f %%, in the others %.1f %% (medians)" % (
             statistics.median(slow), statistics.median(fast)))
-    if probes:
-        print("  a small program, 2 threads in lock step vs 1 (dem-lockstep, 500 phases as long as"
-              " our one-thread steps):")
-        print("    arithmetic in registers, 8 chains (latency):      %s" % spread(p[0] for p in probes))
-        print("    arithmetic in registers, 48 chains (throughput):  %s" % spread(p[1] for p in probes))
-        print("    streaming over 6 MB, each thread its half:        %s" % spread(p[2] for p in probes))
-        print("    streaming, each half last written by the other:   %s" % spread(p[3] for p in probes))
-        # (the machine's speed changes within a second and a round's runs are
-        # seconds apart: a round's ratios are not tied, so the medians over
-        # the rounds are compared)
-        print("  our 2 threads' median ratio over the arithmetic programs' medians:"
-              " latency %.2f, throughput %.2f" % tuple(
-                  statistics.median(ratios) / statistics.median(p[k] for p in probes) for k in (0, 1)))
 
-# the engine's speed targets, as this run measured them, beside what the
-# machine gave a program with no data in the same rounds
+# the engine's speed targets, as this run measured them, beside the
+# machine's ceiling in the same rounds
 print("\nspeed targets, this run (dense 1e4):")
 if ours_per_round_dense is not None:
     one_vs_lammps = ours_rows[0][2] / ref[2]
     print("  one thread: %.2fx LAMMPS by the best runs, %.2fx by the median of each round's ratio"
           " (target 2x): %s" % (one_vs_lammps, ours_per_round_dense,
                                 "met" if min(one_vs_lammps, ours_per_round_dense) >= 2.0 else "not met"))
-if probes:
+if ratios and max(threads) == 2:
     scaling = statistics.median(ratios)
     print("  two threads: %.2fx one thread by the median of the scaling rounds (target 1.8x): %s;"
-          " in the same rounds the machine gave two threads of a program with no data %.2fx"
-          " (bound by what a core can issue) and %.2fx (bound by latency)" % (
-              scaling, "met" if scaling >= 1.8 else "not met",
-              statistics.median(p[1] for p in probes), statistics.median(p[0] for p in probes)))
+          " in the same rounds two one-thread runs side by side got %.2fx one alone (the machine's ceiling)" % (
+              scaling, "met" if scaling >= 1.8 else "not met", statistics.median(ceilings)))

@@ -19,7 +19,7 @@ pub(crate) use choice::choice;
 pub use error::{ConfigError, ConfigErrorKind};
 pub use gas::{DragModel, GasSettings, Interpolation, VoidFractionMethod, VoidFractionSettings};
 pub use settings::{
-    BoxInjector, DemProperties, FileInjector, Injector, SolutionSettings, WallSettings,
+    BoxInjector, DemProperties, FileInjector, Injector, ParticleSettings, SolutionSettings,
 };
 pub use source::DictSource;
 

@@ -17,13 +17,15 @@ pub struct DemProperties {
     pub solution: SolutionSettings,
     /// Particle material and initial-state checks.
     pub particles: ParticleSettings,
-    /// Particle–particle contact: `contactModel` and its `<model>Coeffs`.
-    /// Kept as a tree here; the contact-law registry reads it.
+    /// Particle–particle contact: `contactModel`, its `<model>Coeffs` and
+    /// `rollingFriction`. A tree here: the law it names says which entries
+    /// it reads (see `crate::scene::settings`, which reads it).
     pub collision: Value,
-    /// Particle–wall contact.
-    pub walls: WallSettings,
-    /// Named sources of initial particles (at least one), each a tree with a
-    /// `type` entry; [`Injector::from_tree`] reads them.
+    /// Particle–wall contact: as `collision`, and `method`, `gluedSpheres`
+    /// and `motion`.
+    pub walls: Value,
+    /// Named sources of initial particles (at least one), each a tree whose
+    /// `type` picks the injector (`crate::models::INJECTORS`).
     pub injection: BTreeMap<String, Value>,
     /// The gas phase and its coupling; absent: DEM only, no gas solved.
     #[serde(default)]
@@ -100,21 +102,6 @@ pub struct ParticleSettings {
 
 fn default_overlap_tolerance() -> f64 {
     0.01
-}
-
-/// Particle–wall contact: the contact law and how walls are detected.
-#[derive(Clone, Debug)]
-pub struct WallSettings {
-    /// The whole `walls` tree: `contactModel`, `<model>Coeffs`, `method`.
-    pub tree: Value,
-}
-
-impl<'de> Deserialize<'de> for WallSettings {
-    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        Ok(Self {
-            tree: Value::deserialize(d)?,
-        })
-    }
 }
 
 /// One source of initial particles, chosen by its `type` entry.

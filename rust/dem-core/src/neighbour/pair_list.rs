@@ -18,6 +18,16 @@ use super::{CellGrid, PairBlocks};
 use crate::math::{Real, Vec3};
 use rayon::prelude::*;
 
+/// The tangential spring of a particle pair's contact, by the particles'
+/// global ids: the form that survives a reordering, a removal or a restart.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PairSpring {
+    /// Global ids of the two particles, the smaller first.
+    pub ids: (i64, i64),
+    /// The spring ξ on the first particle [m].
+    pub xi: Vec3,
+}
+
 /// Pairs (or particles) per task of the list build.
 const BUILD_CHUNK: usize = 1024;
 
@@ -66,7 +76,7 @@ pub struct PairList {
     /// Positions when the list was built [m].
     ref_pos: Vec<Vec3>,
     /// History kept by id pair while the list is invalid (after removals).
-    detached: Option<Vec<((i64, i64), Vec3)>>,
+    detached: Option<Vec<PairSpring>>,
     /// Skin distance [m].
     skin: Real,
     /// Number of builds so far.
@@ -151,7 +161,7 @@ impl PairList {
     }
 
     /// Tangential springs by id pair (id_a < id_b), for a restart file.
-    pub fn history_by_ids(&self, ids: &[i64]) -> Vec<((i64, i64), Vec3)> {
+    pub fn history_by_ids(&self, ids: &[i64]) -> Vec<PairSpring> {
         match &self.detached {
             Some(keyed) => keyed.clone(),
             None => self.keyed_history(ids),
@@ -159,8 +169,8 @@ impl PairList {
     }
 
     /// Springs by id pair from a restart: used by the next build.
-    pub fn set_history_by_ids(&mut self, mut keyed: Vec<((i64, i64), Vec3)>) {
-        keyed.sort_unstable_by_key(|x| x.0);
+    pub fn set_history_by_ids(&mut self, mut keyed: Vec<PairSpring>) {
+        keyed.sort_unstable_by_key(|x| x.ids);
         self.pairs.clear();
         self.history.clear();
         self.run_start.clear();
@@ -181,15 +191,18 @@ impl PairList {
         })
     }
 
-    fn keyed_history(&self, ids: &[i64]) -> Vec<((i64, i64), Vec3)> {
-        let mut keyed: Vec<((i64, i64), Vec3)> = self
+    fn keyed_history(&self, ids: &[i64]) -> Vec<PairSpring> {
+        let mut keyed: Vec<PairSpring> = self
             .pairs
             .iter()
             .zip(self.springs())
             .filter(|(_, xi)| *xi != Vec3::zeros())
-            .map(|(&[a, b], xi)| ((ids[a as usize], ids[b as usize]), xi))
+            .map(|(&[a, b], xi)| PairSpring {
+                ids: (ids[a as usize], ids[b as usize]),
+                xi,
+            })
             .collect();
-        keyed.par_sort_unstable_by_key(|x| x.0);
+        keyed.par_sort_unstable_by_key(|x| x.ids);
         keyed
     }
 
@@ -224,8 +237,8 @@ impl PairList {
             Some(old) => new_pairs
                 .map(|&[a, b]| {
                     let key = (ids[a as usize], ids[b as usize]);
-                    let k = old.binary_search_by(|x| x.0.cmp(&key));
-                    carried(k.ok().map(|k| old[k].1))
+                    let k = old.binary_search_by(|x| x.ids.cmp(&key));
+                    carried(k.ok().map(|k| old[k].xi))
                 })
                 .collect_into_vec(&mut self.history),
             // one merge of the two sorted lists: each task walks the old one
@@ -321,7 +334,7 @@ mod tests {
         for (k, s) in list.history.iter_mut().enumerate() {
             s.xi = Vec3::new(k as Real, 0.0, 0.0);
         }
-        let before: Vec<((i64, i64), Vec3)> = list.keyed_history(&ids);
+        let before: Vec<PairSpring> = list.keyed_history(&ids);
         // reorder the particles: history follows the ids
         let order: Vec<usize> = (0..200).rev().collect();
         list.detach(&ids);

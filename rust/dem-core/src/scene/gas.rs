@@ -115,7 +115,7 @@ impl Scene {
         }
         for (i, du) in gas_velocity_change.iter().enumerate() {
             let impulse = du * (p.gas[i].drag_coefficient * dt);
-            if !self.props.particles.fixed {
+            if !self.settings.particles.fixed {
                 p.vel[i] += impulse / p.mass[i];
             }
             p.gas[i].drag_impulse += impulse;

@@ -1,8 +1,20 @@
 //! What a restart and a removal need: the contacts' tangential springs by
 //! particle ids, read and set, and particles removed by id.
 
-use super::{PairSpring, Scene, StepError, WallSpring};
+use super::{Scene, StepError};
 use crate::math::Vec3;
+pub use crate::neighbour::pair_list::PairSpring;
+
+/// The tangential spring of a wall contact, by the particle's global id.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WallSpring {
+    /// Global id of the particle.
+    pub particle: i64,
+    /// The contact normal, from the wall to the particle [-].
+    pub normal: Vec3,
+    /// The spring ξ on the particle [m].
+    pub xi: Vec3,
+}
 
 impl Scene {
     /// Remove particles by global id (those that left the domain). Returns how many.
@@ -24,13 +36,17 @@ impl Scene {
     }
 
     /// The tangential springs of every contact, for a restart file:
-    /// pairs as (id_a, id_b, ξ) with id_a < id_b, walls as (id, normal, ξ).
+    /// pairs and wall contacts by particle ids.
     pub fn contact_history(&self) -> (Vec<PairSpring>, Vec<WallSpring>) {
         let p = &self.particles;
         let pairs = self.pairs.history_by_ids(&p.id);
         let w = &p.wall_springs;
         let walls = (0..w.len())
-            .map(|k| (p.id[w.particle[k] as usize], w.normal[k], w.xi[k]))
+            .map(|k| WallSpring {
+                particle: p.id[w.particle[k] as usize],
+                normal: w.normal[k],
+                xi: w.xi[k],
+            })
             .collect();
         (pairs, walls)
     }
@@ -38,8 +54,8 @@ impl Scene {
     /// Restore the springs written by [`Scene::contact_history`] (before finalise).
     pub fn set_contact_history(
         &mut self,
-        pairs: Vec<((i64, i64), Vec3)>,
-        walls: &[(i64, Vec3, Vec3)],
+        pairs: Vec<PairSpring>,
+        walls: &[WallSpring],
     ) -> Result<(), StepError> {
         let index: std::collections::HashMap<i64, usize> = self
             .particles
@@ -49,7 +65,12 @@ impl Scene {
             .map(|(i, &id)| (id, i))
             .collect();
         let mut restored = Vec::with_capacity(walls.len());
-        for &(id, normal, xi) in walls {
+        for &WallSpring {
+            particle: id,
+            normal,
+            xi,
+        } in walls
+        {
             let i = *index.get(&id).ok_or_else(|| {
                 StepError::Setup(format!(
                     "contact history: wall contact of particle {id}, which is not in the cloud"

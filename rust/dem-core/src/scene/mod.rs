@@ -6,16 +6,17 @@
 //! [`Scene::evolve`] as often as needed, with [`Scene::remove_ids`] for
 //! particles the flow solver removed.
 
-use crate::config::{ConfigError, DemProperties, DictSource};
+use crate::config::{ConfigError, DictSource};
 use crate::coupling::GasCoupling;
 use crate::math::{Real, Vec3};
 use crate::neighbour::{CellGrid, PairList};
 use crate::particles::{Origin, ParticleStore};
-use crate::step::{LawPasses, OwedForces, PassWaits, WallCandidates, WallOutput};
+use crate::step::{OwedForces, PassWaits, WallCandidates, WallOutput};
 use crate::wall::{
-    face_interior_contacts, FaceBins, GluedSpheres, GluedSpheresSettings, RigidSurface,
-    WallContact, WallMethod, WallMotion, WallSet,
+    face_interior_contacts, FaceBins, GluedSpheres, RigidSurface, WallContact, WallMethod,
+    WallMotion, WallSet,
 };
+use settings::SceneSettings;
 use std::fmt;
 use std::sync::Arc;
 use std::time::Duration;
@@ -52,12 +53,6 @@ impl From<ConfigError> for StepError {
         StepError::Config(e)
     }
 }
-
-/// The tangential spring of a particle pair: (id_a, id_b) with id_a < id_b, ξ on a [m].
-pub type PairSpring = ((i64, i64), Vec3);
-
-/// The tangential spring of a wall contact: particle id, contact normal, ξ [m].
-pub type WallSpring = (i64, Vec3, Vec3);
 
 /// Contacts of a sphere with the wall faces near it: RIGID when its surface
 /// is given, glued spheres when they are, face interiors otherwise.
@@ -159,30 +154,18 @@ pub struct PassTimes {
 pub struct Scene {
     /// Where the settings came from (for messages).
     src: DictSource,
-    /// Typed settings.
-    props: DemProperties,
+    /// The settings, read and checked.
+    settings: SceneSettings,
     /// Particle state.
     pub particles: ParticleStore,
-    /// Particle–particle contact law.
-    pair_law: Box<dyn LawPasses>,
-    /// Particle–wall contact law.
-    wall_law: Box<dyn LawPasses>,
-    /// Rolling friction μ_r of pairs and of walls [-] (0: no rolling resistance).
-    rolling_friction: [Real; 2],
-    /// Wall detection method.
-    wall_method: WallMethod,
     /// Wall faces.
     walls: WallSet,
     /// Broad phase for walls.
     bins: FaceBins,
     /// The wall surface with its edge and vertex adjacency (method rigid).
     rigid: Option<RigidSurface>,
-    /// Glued-sphere settings (method gluedSpheres).
-    glued_settings: Option<GluedSpheresSettings>,
     /// The glued spheres (method gluedSpheres).
     glued: Option<GluedSpheres>,
-    /// Motions of wall patches by name, as read (`walls.motion`).
-    motion_settings: Vec<(String, WallMotion)>,
     /// Motion of each wall patch (set by finalise).
     motions: Vec<WallMotion>,
     /// Broad phase for pairs.
@@ -313,7 +296,7 @@ impl Scene {
             .fold((Real::INFINITY, 0.0_f64), |(a, b), r| {
                 (a.min(2.0 * r), b.max(2.0 * r))
             });
-        let method = self.wall_method.name();
+        let method = self.settings.wall.method.name();
         let rolling = |mu: Real| {
             if mu > 0.0 {
                 format!(", rolling friction {mu}")
@@ -321,7 +304,10 @@ impl Scene {
                 String::new()
             }
         };
-        let [rolling_pair, rolling_wall] = self.rolling_friction;
+        let (rolling_pair, rolling_wall) = (
+            self.settings.pair.rolling_friction,
+            self.settings.wall.contact.rolling_friction,
+        );
         format!(
             "DEM scene ({})\n    particles          : {} (diameter {:e} .. {:e} m, density {} kg/m^3)\n    \
              pair contact       : {}{}\n    wall contact       : {} with {}{}\n    \
@@ -331,9 +317,9 @@ impl Scene {
              gas phase          : {}\n    \
              models off         : {}cohesion{}{}{}",
             self.src.file,
-            p.len(), dmin, dmax, self.props.particles.density,
-            self.pair_law.describe(), rolling(rolling_pair),
-            method, self.wall_law.describe(), rolling(rolling_wall),
+            p.len(), dmin, dmax, self.settings.particles.density,
+            self.settings.pair.law.describe(), rolling(rolling_pair),
+            method, self.settings.wall.contact.law.describe(), rolling(rolling_wall),
             self.walls.patch_names.join(" "), self.walls.faces.len(),
             self.gravity.x, self.gravity.y, self.gravity.z,
             self.dt, self.contact_time.0 / MIN_STEPS_PER_CONTACT, self.contact_time.0, self.contact_time.1,
@@ -341,14 +327,16 @@ impl Scene {
             self.gas.as_ref().map_or("off (DEM only)".to_string(), |g| g.describe()),
             if rolling_pair > 0.0 || rolling_wall > 0.0 { "" } else { "rolling resistance, " },
             if self.gas.is_some() { "" } else { ", gas phase" },
-            if self.pair_law.has_friction() || self.wall_law.has_friction() { "" } else { ", friction" },
-            if self.props.particles.fixed { "\n    particles fixed    : yes (a fixed bed: no DEM steps)" } else { "" },
+            if self.settings.pair.law.has_friction() || self.settings.wall.contact.law.has_friction() { "" } else { ", friction" },
+            if self.settings.particles.fixed { "\n    particles fixed    : yes (a fixed bed: no DEM steps)" } else { "" },
         )
     }
 }
 
 mod gas;
 mod history;
+pub use history::{PairSpring, WallSpring};
+mod settings;
 mod setup;
 mod stepping;
 #[cfg(test)]

@@ -2,69 +2,23 @@
 //! injection and added particles, then `finalise`: the initial overlaps
 //! with particles and walls, and the DEM time step from the contact laws.
 
+use super::settings::SceneSettings;
 use super::{
     detect_wall_contacts, wall_listing_travel, PassTimes, Scene, StepError, StepStats, WallMethod,
     MIN_STEPS_PER_CONTACT,
 };
-use crate::config::{
-    Allowed, ConfigError, ConfigErrorKind, DemProperties, DictSource, Injector, Limit,
-};
-use crate::contact::{effective, rolling, ContactSide};
+use crate::config::{ConfigError, ConfigErrorKind, DemProperties, DictSource, Injector};
+use crate::contact::effective;
 use crate::coupling::GasCoupling;
 use crate::math::{Real, Vec3};
-use crate::models::{read_injector, read_wall_motion, select_contact_law};
 use crate::neighbour::{CellGrid, PairList};
 use crate::particles::injection::{fill_box, read_positions_file};
 use crate::particles::{InitialParticle, Origin, ParticleStore};
 use crate::step::{WallCandidates, WallOutput};
-use crate::wall::{
-    face_under_centre, FaceBins, GluedSpheres, GluedSpheresSettings, RigidSurface, WallSet,
-};
+use crate::wall::{face_under_centre, FaceBins, GluedSpheres, RigidSurface, WallSet};
 use serde_json::Value;
 use std::path::Path;
 use std::sync::Arc;
-
-/// The ranges of `particles` and `solution`.
-fn check_solution_and_particles(
-    props: &DemProperties,
-    src: &DictSource,
-) -> Result<(), ConfigError> {
-    let p = &props.particles;
-    src.check(
-        "particles.density",
-        p.density,
-        Allowed::POSITIVE,
-        " [kg/m^3]",
-    )?;
-    src.check(
-        "particles.overlapTolerance",
-        p.overlap_tolerance,
-        Allowed::between(Limit::Closed(0.0), Limit::Open(0.5)),
-        "",
-    )?;
-    let s = &props.solution;
-    src.check(
-        "solution.timeStepFraction",
-        s.time_step_fraction,
-        Allowed::between(Limit::Open(0.0), Limit::Closed(1.0 / MIN_STEPS_PER_CONTACT)),
-        &format!(" (at least {MIN_STEPS_PER_CONTACT} steps per contact)"),
-    )?;
-    if let Some(dt) = s.time_step {
-        src.check("solution.timeStep", dt, Allowed::POSITIVE, " [s]")?;
-    }
-    src.check(
-        "solution.impactSpeed",
-        s.impact_speed,
-        Allowed::POSITIVE,
-        " [m/s]",
-    )?;
-    src.check(
-        "solution.skin",
-        s.skin,
-        Allowed::between(Limit::Closed(0.0), Limit::Closed(1.0)),
-        " (fraction of the largest diameter)",
-    )
-}
 
 impl Scene {
     /// Scene from the settings tree (`settings_json`) of `file`, with the
@@ -87,93 +41,33 @@ impl Scene {
     /// Scene from a settings tree and its source.
     pub fn from_tree(tree: &Value, src: DictSource) -> Result<Self, ConfigError> {
         let props: DemProperties = src.parse(tree, "")?;
-        check_solution_and_particles(&props, &src)?;
-        let s = &props.solution;
+        let settings = SceneSettings::read(&props, &src)?;
+        let threads = settings.solution.threads;
         let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(s.threads)
+            .num_threads(threads)
             .build()
             .map_err(|e| {
                 src.bad_value(
                     "solution.threads",
-                    format!("cannot start {} threads: {e}", s.threads),
+                    format!("cannot start {threads} threads: {e}"),
                 )
             })?;
-        if props.injection.is_empty() {
-            return Err(src.bad_value(
-                "injection",
-                "gives no injector: add at least one (type file or box)",
-            ));
-        }
-        for (name, tree) in &props.injection {
-            read_injector(tree, &format!("injection.{name}"), &src)?;
-        }
-        let pair_law = select_contact_law(
-            &props.collision,
-            "collision",
-            ContactSide::Pair,
-            &[rolling::ENTRY],
-            &src,
-        )?;
-        let wall_law = select_contact_law(
-            &props.walls.tree,
-            "walls",
-            ContactSide::Wall,
-            &["method", "gluedSpheres", "motion", rolling::ENTRY],
-            &src,
-        )?;
-        let rolling_friction = [
-            rolling::read_coefficient(&props.collision, "collision", &src)?,
-            rolling::read_coefficient(&props.walls.tree, "walls", &src)?,
-        ];
-        let wall_method = match props.walls.tree.get("method") {
-            None => WallMethod::Rigid,
-            Some(word) => src.parse(word, "walls.method")?,
-        };
-        let glued_settings = match (wall_method, props.walls.tree.get("gluedSpheres")) {
-            (WallMethod::GluedSpheres, Some(tree)) => Some(GluedSpheresSettings::from_tree(
-                tree,
-                "walls.gluedSpheres",
-                &src,
-            )?),
-            (WallMethod::GluedSpheres, None) => {
-                return Err(src.error("walls.gluedSpheres", ConfigErrorKind::MissingEntry))
-            }
-            _ => None,
-        };
         let gas = match &props.gas {
-            Some(settings) => Some(GasCoupling::from_settings(settings.clone(), &src)?),
+            Some(gas) => Some(GasCoupling::from_settings(gas.clone(), &src)?),
             None => None,
         };
-        let mut motions = Vec::new();
-        if let Some(tree) = props.walls.tree.get("motion") {
-            let dict = tree.as_object().ok_or_else(|| {
-                src.bad_value("walls.motion", "must be a dictionary of patch names")
-            })?;
-            for (name, m) in dict {
-                motions.push((
-                    name.clone(),
-                    read_wall_motion(m, &format!("walls.motion.{name}"), &src)?,
-                ));
-            }
-        }
         let mut particles = ParticleStore::default();
         if gas.is_some() {
             particles.enable_gas();
         }
         Ok(Self {
             src,
-            props,
+            settings,
             particles,
-            pair_law,
-            wall_law,
-            rolling_friction,
-            wall_method,
             walls: WallSet::default(),
             bins: FaceBins::default(),
             rigid: None,
-            glued_settings,
             glued: None,
-            motion_settings: motions,
             motions: Vec::new(),
             grid: CellGrid::default(),
             pairs: PairList::default(),
@@ -228,13 +122,13 @@ impl Scene {
     /// Returns how many were added.
     pub fn inject(&mut self, case_dir: &Path) -> Result<usize, StepError> {
         let mut all: Vec<InitialParticle> = Vec::new();
-        for (name, tree) in &self.props.injection {
+        for (name, injector) in &self.settings.injectors {
             let path = format!("injection.{name}");
-            match read_injector(tree, &path, &self.src)? {
+            match injector {
                 Injector::File(f) => {
-                    all.extend(read_positions_file(case_dir, &f, &path, &self.src)?)
+                    all.extend(read_positions_file(case_dir, f, &path, &self.src)?)
                 }
-                Injector::Box(b) => all.extend(fill_box(name, &b, &path, &self.src)?),
+                Injector::Box(b) => all.extend(fill_box(name, b, &path, &self.src)?),
             }
         }
         let n = all.len();
@@ -252,7 +146,7 @@ impl Scene {
             0.5 * p.diameter,
             p.vel,
             p.omega,
-            self.props.particles.density,
+            self.settings.particles.density,
         );
         self.origins.push(p.origin);
         self.next_id = self.next_id.max(id + 1);
@@ -306,18 +200,21 @@ impl Scene {
                 "the mesh has no wall patch: rigidDemFoam needs at least one boundary patch of type wall".into(),
             ));
         }
-        if self.wall_method == WallMethod::Rigid {
+        if self.settings.wall.method == WallMethod::Rigid {
             // the clearances are asked up to a radius plus a listing's travel,
             // less than this
-            let skin = self.props.solution.skin * 2.0 * self.particles.max_radius();
+            let skin = self.settings.solution.skin * 2.0 * self.particles.max_radius();
             self.rigid = Some(RigidSurface::build_with_reach(
                 &self.walls,
                 self.particles.max_radius() + wall_listing_travel(skin) + skin,
             ));
         }
-        self.motions =
-            crate::wall::motion::check_motions(&self.walls, &self.motion_settings, &self.src)?;
-        if let Some(settings) = self.glued_settings {
+        self.motions = crate::wall::motion::check_motions(
+            &self.walls,
+            &self.settings.wall.motions,
+            &self.src,
+        )?;
+        if let Some(settings) = self.settings.wall.glued {
             self.glued = Some(GluedSpheres::build(
                 &self.walls,
                 settings,
@@ -327,7 +224,7 @@ impl Scene {
         self.check_initial_overlaps()?;
         self.choose_time_step()?;
         let bin_size = 2.0 * self.particles.max_radius();
-        let skin = self.props.solution.skin * 2.0 * self.particles.max_radius();
+        let skin = self.settings.solution.skin * 2.0 * self.particles.max_radius();
         // the farthest a particle's wall candidates are looked for (see
         // rebuild_pairs): the bin of its centre then lists them all
         // (a hair more, for the round-off of the same sum in another order)
@@ -351,7 +248,7 @@ impl Scene {
     }
 
     fn check_initial_overlaps(&mut self) -> Result<(), StepError> {
-        let tol = self.props.particles.overlap_tolerance;
+        let tol = self.settings.particles.overlap_tolerance;
         let p = &self.particles;
         self.grid.rebuild(&p.pos, 2.0 * p.max_radius());
         // a restarted particle's overlaps with others restarted are contacts
@@ -433,11 +330,18 @@ impl Scene {
         }
         // laws whose contact time depends on the impact speed (Hertz) take
         // solution.impactSpeed; effective radius r/2 between two equal spheres
-        let speed = self.props.solution.impact_speed;
-        let pair =
-            self.pair_law
-                .contact_time(effective(m_min, m_min), effective(r_min, r_min), speed);
-        let wall = self.wall_law.contact_time(m_min, r_min, speed);
+        let speed = self.settings.solution.impact_speed;
+        let pair = self.settings.pair.law.contact_time(
+            effective(m_min, m_min),
+            effective(r_min, r_min),
+            speed,
+        );
+        let wall = self
+            .settings
+            .wall
+            .contact
+            .law
+            .contact_time(m_min, r_min, speed);
         if !(pair.is_finite() && wall.is_finite() && pair > 0.0 && wall > 0.0) {
             return Err(StepError::Setup(format!(
                 "{}: no finite contact time (pairs {pair:e} s, walls {wall:e} s): \
@@ -452,7 +356,7 @@ impl Scene {
         };
         let t_c = self.contact_time.0;
         let bound = t_c / MIN_STEPS_PER_CONTACT;
-        self.dt = match self.props.solution.time_step {
+        self.dt = match self.settings.solution.time_step {
             Some(dt) if dt > bound => {
                 return Err(StepError::Config(self.src.bad_value(
                     "solution.timeStep",
@@ -460,12 +364,12 @@ impl Scene {
                         "{dt:e} s is beyond the stability bound {bound:e} s (t_c/{MIN_STEPS_PER_CONTACT}, \
                          with the shortest contact time t_c = {t_c:e} s of the {}); \
                          set at most {bound:e} or remove the entry for the default t_c*{}",
-                        self.contact_time.1, self.props.solution.time_step_fraction
+                        self.contact_time.1, self.settings.solution.time_step_fraction
                     ),
                 )))
             }
             Some(dt) => dt,
-            None => self.props.solution.time_step_fraction * t_c,
+            None => self.settings.solution.time_step_fraction * t_c,
         };
         Ok(())
     }

@@ -28,7 +28,7 @@ impl Scene {
                 message: format!("duration {duration} must be > 0"),
             });
         }
-        if self.props.particles.fixed {
+        if self.settings.particles.fixed {
             // a fixed bed: no motion, the gas's drag is taken by the fixture
             for g in &mut self.particles.gas {
                 g.drag_impulse += g.drag_force * duration;
@@ -139,7 +139,7 @@ impl Scene {
                 integrate::kick_run(run, kicks, h, then)
             })
         };
-        let (totals, moved) = self.pair_law.pair_pass(
+        let (totals, moved) = self.settings.pair.law.pair_pass(
             &mut self.pairs,
             p,
             PairStep {
@@ -150,16 +150,16 @@ impl Scene {
                     (true, false) => PairTally::Contacts,
                     (true, true) => PairTally::ContactsAndEnergy,
                 },
-                rolling_friction: self.rolling_friction[0],
+                rolling_friction: self.settings.pair.rolling_friction,
                 uniform: self.uniform_sizes,
                 deferred: &mut self.pair_deferred,
                 walls: Some(WallJob {
-                    law: &*self.wall_law,
+                    law: &*self.settings.wall.contact.law,
                     detect: &detect,
                     motions: &self.motions,
                     candidates: &self.wall_candidates,
                     with_energy: self.track_energy,
-                    rolling_friction: self.rolling_friction[1],
+                    rolling_friction: self.settings.wall.contact.rolling_friction,
                     out: &mut self.wall_out,
                 }),
                 close: &close,

@@ -158,7 +158,7 @@ fn wall_springs_carried_by_the_tasks_are_those_stored() {
     let (walls_at_once, walls_one_by_one) =
         (at_once.contact_history().1, one_by_one.contact_history().1);
     // (frictional contacts at the end, with springs that slid)
-    let sliding = walls_at_once.iter().filter(|w| w.2.norm() > 0.0).count();
+    let sliding = walls_at_once.iter().filter(|w| w.xi.norm() > 0.0).count();
     assert!(sliding >= 5, "{sliding} wall springs");
     assert_eq!(walls_at_once, walls_one_by_one);
 }
