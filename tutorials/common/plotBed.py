@@ -3,6 +3,7 @@
 
     plotBed.py RUN TIME [TIME ...] [--output FILE.png] [--slab WIDTH] [--cloud NAME]
                [--also RUN2 CLOUD2] [--labels LABEL LABEL2] [--dpi DPI]
+               [--mesh] [--window Y0 Y1 Z0 Z1] [--panel WIDTH HEIGHT]
 
 RUN is a case on a blockMesh box whose blockMeshDict defines x0 x1 y0 y1
 height nDepth nWidth nHeight (the bubblingBed and tubeBed tutorials), or any
@@ -129,14 +130,17 @@ def row(run, cloud_name, times, slab_width):
     return grid, panels
 
 
-def draw_panel(ax, grid, run, panel, speed_max, top, title=None):
+def draw_panel(ax, grid, run, panel, speed_max, top, title=None, mesh=False, window=None):
     """One panel on `ax`: the void fraction, the spheres by speed on the scale
-    0 to speed_max, the walls; the bed up to 1.4 `top` + 20 mm. Returns the
-    spheres' collection (for a colour bar)."""
+    0 to speed_max, the walls; the bed up to 1.4 `top` + 20 mm, or the
+    `window` (y0, y1, z0, z1). With `mesh`, the cells' edges (a mesh one cell
+    deep). Returns the spheres' collection (for a colour bar)."""
     t, eps, pos, d, speed, _ = panel
     if isinstance(grid, CellLayer):
         # the cells' own edges in their colour, so no seam shows between them
-        cells = PolyCollection(grid.polygons, cmap="Greys_r", edgecolors="face", linewidths=0.3)
+        # (or in grey: the mesh)
+        cells = PolyCollection(grid.polygons, cmap="Greys_r", edgecolors="0.6" if mesh else "face",
+                               linewidths=0.5 if mesh else 0.3)
         cells.set_array(eps)
         cells.set_clim(0.3, 1.0)
         ax.add_collection(cells)
@@ -154,9 +158,13 @@ def draw_panel(ax, grid, run, panel, speed_max, top, title=None):
     else:
         for ty, tz, tr in tubes(run):
             ax.add_patch(Circle((ty, tz), tr, fill=False, color="k", lw=1))
-    ax.set_xlim(grid.y0, grid.y1)
-    # the bed and some freeboard
-    ax.set_ylim(0, min(grid.height, 1.4 * top + 0.02))
+    if window:
+        ax.set_xlim(window[0], window[1])
+        ax.set_ylim(window[2], window[3])
+    else:
+        ax.set_xlim(grid.y0, grid.y1)
+        # the bed and some freeboard
+        ax.set_ylim(0, min(grid.height, 1.4 * top + 0.02))
     ax.set_aspect("equal")
     ax.set_title(title or "t = %s s" % t, fontsize=9)
     ax.set_xticks([])
@@ -174,16 +182,21 @@ def main():
                     help="a second row: another run of the same bed at the same times")
     ap.add_argument("--labels", nargs="+", default=None, help="one label per row")
     ap.add_argument("--dpi", type=float, default=110, help="resolution of the PNG (110)")
+    ap.add_argument("--mesh", action="store_true", help="draw the cells' edges (a mesh one cell deep)")
+    ap.add_argument("--window", nargs=4, type=float, default=None, metavar=("Y0", "Y1", "Z0", "Z1"),
+                    help="show only this part of the plane [m]")
+    ap.add_argument("--panel", nargs=2, type=float, default=(2.0, 4.5), metavar=("WIDTH", "HEIGHT"),
+                    help="size of a panel [inches] (2 4.5)")
     a = ap.parse_args()
     runs = [(a.run, a.cloud)] + [tuple(x) for x in a.also]
     rows = [row(run, cloud, a.times, a.slab) for run, cloud in runs]
     speed_max = max(np.percentile(p[4], 99) for _, panels in rows for p in panels if len(p[4]))
     top = max(p[5] for _, panels in rows for p in panels)
     fig, axes = plt.subplots(len(rows), len(a.times), squeeze=False, sharey=True,
-                             figsize=(2.0 * len(a.times) + 1.5, 4.5 * len(rows)))
+                             figsize=(a.panel[0] * len(a.times) + 1.5, a.panel[1] * len(rows)))
     for r, ((grid, panels), (run, _)) in enumerate(zip(rows, runs)):
         for ax, panel in zip(axes[r], panels):
-            circles = draw_panel(ax, grid, run, panel, speed_max, top)
+            circles = draw_panel(ax, grid, run, panel, speed_max, top, mesh=a.mesh, window=a.window)
         label = a.labels[r] if a.labels and r < len(a.labels) else ""
         axes[r][0].set_ylabel(("%s\n" % label if label else "") + "height [m]")
     fig.colorbar(circles, ax=axes.ravel().tolist(), label="sphere speed [m/s]", shrink=0.8)
