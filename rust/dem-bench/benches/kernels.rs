@@ -2,10 +2,10 @@
 //! (pairs, walls, integration), and the contact laws alone.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
-use dem_core::contact::laws::ContactSide;
-use dem_core::contact::ContactKinematics;
+use dem_core::kernels::select_contact_law;
+use dem_core::kernels::ContactKinematics;
+use dem_core::kernels::ContactSide;
 use dem_core::math::Vec3;
-use dem_core::models::select_contact_law;
 use dem_core::DictSource;
 use serde_json::json;
 

@@ -13,7 +13,7 @@
 //! usage: dem-settle DATAFILE NSTEPS [--threads N] [--faces-per-side K]
 
 use dem_core::math::{Real, Vec3};
-use dem_core::particles::Origin;
+use dem_core::Origin;
 use dem_core::{DictSource, Scene};
 use serde_json::json;
 use std::f64::consts::PI;

@@ -6,11 +6,11 @@
 //! (the solver turns it into a FatalError); nothing here panics.
 #![allow(unsafe_code)] // the code cxx generates; no hand-written unsafe below
 
-use dem_core::coupling::GasProperties;
 use dem_core::math::{as_flat, vec_at};
-use dem_core::particles::Origin;
-use dem_core::scene::{PairSpring, WallSpring};
+use dem_core::GasProperties;
+use dem_core::Origin;
 use dem_core::Scene;
+use dem_core::{PairSpring, WallSpring};
 use std::path::Path;
 
 #[cxx::bridge(namespace = "dem")]

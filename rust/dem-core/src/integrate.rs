@@ -226,6 +226,7 @@ pub fn kick_drift(
     kicks_and_drift::<1, true>(p, kicks, h, reference)
 }
 
+#[cfg(test)]
 /// Second half of a step: half kick with the new forces.
 pub fn kick(p: &mut ParticleStore, kicks: &HalfKicks, h: Real) {
     kicks_and_drift::<1, false>(p, kicks, h, None);

@@ -9,9 +9,9 @@
 //! - wall motions ([`WALL_MOTIONS`], `type` of each `walls.motion` entry).
 //!
 //! A choice without coefficients of its own is an enum that serde reads (see
-//! [`crate::config::choice`]): the drag law ([`DragModel`]), the gas
-//! interpolation ([`Interpolation`]), the void-fraction method
-//! ([`VoidFractionMethod`]) and the wall method ([`WallMethod`]).
+//! `crate::config::choice`): the drag law (`config::DragModel`), the gas
+//! interpolation (`config::Interpolation`), the void-fraction method
+//! (`config::VoidFractionMethod`) and the wall method (`wall::WallMethod`).
 
 use crate::config::{
     BoxInjector, ConfigError, ConfigErrorKind, DictSource, FileInjector, Injector,
@@ -21,9 +21,6 @@ use crate::contact::ContactSide;
 use crate::step::LawPasses;
 use crate::wall::WallMotion;
 use serde_json::Value;
-
-pub use crate::coupling::{DragModel, Interpolation, VoidFractionMethod};
-pub use crate::wall::WallMethod;
 
 /// A contact law from the `<name>Coeffs` tree found at `path`.
 pub type NewContactLaw =

@@ -10,9 +10,9 @@
 //! Prints one line per method: method, glued radius / R, roll error, roll
 //! time [s], groove error, groove time [s].
 
+use dem_core::flat_polygons;
 use dem_core::math::{Real, Vec3};
-use dem_core::particles::Origin;
-use dem_core::wall::flat_polygons;
+use dem_core::Origin;
 use dem_core::{DictSource, Scene};
 use serde_json::{json, Value};
 use std::time::Instant;

@@ -11,8 +11,7 @@ use super::{ConfigError, ConfigErrorKind, DictSource};
 use serde_json::Value;
 
 /// An enum of named choices, read from the dictionary by its words: each
-/// variant is written `Variant = "word"`; `NAMES` lists the words and
-/// `name()` gives a variant's word back (for the log and the adapter).
+/// variant is written `Variant = "word"`; `name()` gives a variant's word back (for the log and the adapter).
 macro_rules! choice {
     (
         $(#[$meta:meta])*
@@ -27,9 +26,6 @@ macro_rules! choice {
         }
 
         impl $name {
-            /// Every word of this choice, as the dictionary spells it.
-            pub const NAMES: &'static [&'static str] = &[$($word),+];
-
             /// The dictionary word of this choice.
             pub fn name(self) -> &'static str {
                 match self {
@@ -102,7 +98,6 @@ mod tests {
         let c: Colour = src.parse(&serde_json::json!("darkBlue"), "colour").unwrap();
         assert_eq!(c, Colour::DarkBlue);
         assert_eq!(c.name(), "darkBlue");
-        assert_eq!(Colour::NAMES, ["red", "darkBlue"]);
         let e = src
             .parse::<Colour>(&serde_json::json!("blue"), "colour")
             .unwrap_err();

@@ -17,7 +17,7 @@ mod source;
 pub use allowed::{Allowed, Limit};
 pub(crate) use choice::choice;
 pub use error::{ConfigError, ConfigErrorKind};
-pub use gas::{DragModel, GasSettings, Interpolation, VoidFractionMethod, VoidFractionSettings};
+pub use gas::{DragModel, GasSettings, VoidFractionMethod};
 pub use settings::{
     BoxInjector, DemProperties, FileInjector, Injector, ParticleSettings, SolutionSettings,
 };

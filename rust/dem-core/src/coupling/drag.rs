@@ -26,6 +26,7 @@ pub struct GasProperties {
 /// Void fraction where Ergun gives way to Wen & Yu.
 const ERGUN_WEN_YU_SWITCH: Real = 0.8;
 
+#[cfg(test)]
 /// Drag coefficient of a single sphere, Schiller & Naumann (1933), with the
 /// Newton-regime plateau 0.44 above Re = 1000.
 pub fn schiller_naumann(re: Real) -> Real {

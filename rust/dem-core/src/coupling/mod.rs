@@ -17,7 +17,7 @@ pub mod drag;
 pub use drag::{DragModel, GasProperties};
 
 use crate::config::{Allowed, ConfigError, ConfigErrorKind, DictSource, Limit};
-pub use crate::config::{GasSettings, Interpolation, VoidFractionMethod, VoidFractionSettings};
+pub use crate::config::{GasSettings, VoidFractionMethod};
 use crate::math::{Real, Vec3};
 
 /// The checked `gas` settings.

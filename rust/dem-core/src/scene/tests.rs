@@ -43,7 +43,7 @@ fn gridded_box(s: &mut Scene, l: Real, h: Real, n: usize) {
 fn assert_listed_contacts_are_those_of_every_face(s: &Scene) -> usize {
     let all: Vec<u32> = (0..s.walls.faces.len() as u32).collect();
     let mut full = Vec::new();
-    let listed: Vec<&crate::step::WallContactOutput> = s.wall_out.contacts().collect();
+    let listed: Vec<_> = s.wall_out.contacts().collect();
     let p = &s.particles;
     let surface = s.rigid.as_ref().expect("rigid walls");
     let mut n_full = 0;

@@ -25,11 +25,10 @@ mod tests;
 mod wall_pass;
 
 pub use pair_pass::{
-    pair_forces, CloseRun, DeferredForce, OwedForces, PairStep, PairTally, PairTotals, PassWaits,
+    pair_forces, DeferredForce, OwedForces, PairStep, PairTally, PairTotals, PassWaits,
 };
 pub use wall_pass::{
-    wall_chunk, WallCandidates, WallContactOutput, WallDetector, WallInputs, WallJob, WallOutput,
-    WallPart, WallSum,
+    wall_chunk, WallCandidates, WallInputs, WallJob, WallOutput, WallPart, WallSum,
 };
 // (each part reaches the others' items through `use super::*`)
 

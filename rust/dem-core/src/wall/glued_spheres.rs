@@ -118,14 +118,10 @@ impl GluedSpheres {
         self.face.push(face);
     }
 
+    #[cfg(test)]
     /// Number of glued spheres.
-    pub fn len(&self) -> usize {
+    pub fn sphere_count(&self) -> usize {
         self.centres.len()
-    }
-
-    /// Whether there are none.
-    pub fn is_empty(&self) -> bool {
-        self.centres.is_empty()
     }
 
     /// Radius of the glued spheres [m].
@@ -190,7 +186,7 @@ mod tests {
             },
             0.1,
         );
-        assert_eq!(g.len(), 121);
+        assert_eq!(g.sphere_count(), 121);
         let mut out = Vec::new();
         // over a glued sphere: one contact, straight up
         g.contacts(&Vec3::new(0.5, 0.5, 0.14), 0.1, &mut out);

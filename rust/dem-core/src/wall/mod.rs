@@ -29,7 +29,6 @@ pub use glued_spheres::{GluedSpheres, GluedSpheresSettings};
 pub use motion::WallMotion;
 pub use rigid::RigidSurface;
 pub use wall_contact::{
-    face_interior_contacts, face_under_centre, find_face_interior_contacts, near_faces,
-    ContactPlane, WallContact,
+    face_interior_contacts, face_under_centre, near_faces, ContactPlane, WallContact,
 };
-pub use wall_set::{flat_polygons, WallFace, WallSet};
+pub use wall_set::{flat_polygons, WallSet};

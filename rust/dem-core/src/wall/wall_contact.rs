@@ -95,6 +95,7 @@ pub(crate) fn contact_at(
     })
 }
 
+#[cfg(test)]
 /// Contacts of the sphere (`centre`, `radius`) with the walls, into `out`
 /// (cleared first); `scratch` is reused between calls to avoid allocation.
 pub fn find_face_interior_contacts(
@@ -224,7 +225,7 @@ mod tests {
     use super::*;
     use crate::geom::triangle::closest_point_on_triangle;
     use crate::math::SplitMix64;
-    use crate::wall::WallFace;
+    use crate::wall::wall_set::WallFace;
 
     /// The quick reach test against the exact distance to the face (its fan
     /// triangles), for random flat and warped polygons and random spheres:

@@ -3,9 +3,9 @@
 //! gas settles at the terminal velocity of its drag law.
 
 use crate::common::boxed_scene;
-use dem_core::coupling::GasProperties;
 use dem_core::math::{Real, Vec3};
-use dem_core::particles::Origin;
+use dem_core::GasProperties;
+use dem_core::Origin;
 use dem_core::Scene;
 use serde_json::json;
 use std::f64::consts::PI;

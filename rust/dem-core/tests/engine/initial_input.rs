@@ -5,7 +5,7 @@
 
 use crate::common::{floor_scene, linear_settings};
 use dem_core::math::{Real, Vec3};
-use dem_core::particles::Origin;
+use dem_core::Origin;
 
 /// A floor scene with one sphere of 2 mm with its centre at height z.
 fn one_sphere_at(z: Real) -> Result<(), String> {

@@ -6,7 +6,7 @@
 
 use crate::common::{floor_scene, linear_settings};
 use dem_core::math::Vec3;
-use dem_core::particles::Origin;
+use dem_core::Origin;
 
 /// Two spheres of 2 mm overlapping by 2 % of the diameter, resting on the
 /// floor with 3 % overlap, each with `origin(k)`; a third, `third`, apart.

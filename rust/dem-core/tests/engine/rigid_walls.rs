@@ -3,8 +3,8 @@
 //! load as statics says.
 
 use crate::common::*;
+use dem_core::flat_polygons;
 use dem_core::math::{Real, Vec3};
-use dem_core::wall::flat_polygons;
 use dem_core::{DictSource, Scene};
 use serde_json::Value;
 

@@ -2,7 +2,7 @@
 
 use crate::common::floor_scene;
 use dem_core::math::{Real, Vec3};
-use dem_core::particles::Origin;
+use dem_core::Origin;
 use serde_json::json;
 use std::f64::consts::PI;
 

@@ -112,6 +112,7 @@ impl RigidSurface {
         out.sort_by_key(|c| c.face);
     }
 
+    #[cfg(test)]
     /// The same contacts found through every face's triangle fan (any face,
     /// warped or not): the general path, and the reference for the polygon one.
     pub fn contacts_by_triangles(

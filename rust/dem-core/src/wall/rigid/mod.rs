@@ -119,6 +119,7 @@ pub(super) fn edge_insides(face: &WallFace, q: Vec3) -> impl Iterator<Item = (Re
 }
 
 impl RigidSurface {
+    #[cfg(test)]
     /// Build from the wall faces. Coincident points of different faces are
     /// merged (to 1e-9 of the surface's extent) so that faces of different
     /// patches share their edges.

@@ -95,7 +95,7 @@ pub fn add_sized_gas(
             },
             vel,
             Vec3::zeros(),
-            dem_core::particles::Origin::Box {
+            dem_core::Origin::Box {
                 name: "gas".into(),
                 index: i,
             },
@@ -198,7 +198,7 @@ pub fn add(s: &mut Scene, id: i64, pos: Vec3, d: Real, vel: Vec3, omega: Vec3) {
         d,
         vel,
         omega,
-        dem_core::particles::Origin::Box {
+        dem_core::Origin::Box {
             name: "test".into(),
             index: id as usize,
         },
