@@ -4,27 +4,24 @@
 // part's run time is the laps of rigidDemFoam.C's clock it takes.
 {
     watchdog.enter("the void fraction and the drag source");
-    gas->updateVoidFraction(cloud);
-    gas->setDragSource
-    (
-        idsAfterDem, dragK, dragImpulse, removedIds, runTime.deltaTValue()
-    );
+    coupling->updateVoidFraction(cloud);
+    coupling->setDragSource(removedIds, runTime.deltaTValue());
     partTimes[timeVoidFraction] += lap();
 
     watchdog.enter("the gas solve (PIMPLE)");
-    gas->solve();
+    gas->solve(coupling->dragK(), coupling->dragSu());
     partTimes[timeGasSolve] += lap();
 
     watchdog.enter("the drag back to the particles");
-    const gasPhase::exchange exch =
-        gas->correctParticles(engine, runTime.deltaTValue());
+    const demCoupling::exchange exch =
+        coupling->correctParticles(engine, runTime.deltaTValue());
     partTimes[timeCoupling] += lap();
 
     gasLostTotal += exch.gasLost;
     particlesReceivedTotal += exch.particlesReceived;
 
     scalar solidParticles, solidField, solidUnplaced;
-    gas->solidVolumes(solidParticles, solidField, solidUnplaced);
+    coupling->solidVolumes(solidParticles, solidField, solidUnplaced);
 
     const scalar scale = max(mag(exch.gasLost), VSMALL);
     Info<< "Gas: Courant " << gas->courantNumber()

@@ -1,10 +1,12 @@
-// The gas phase, when constant/demProperties has a gas dictionary; a
-// DEM-only scene reads and solves no gas fields at all.
+// The gas phase and its coupling to the particles, when constant/demProperties
+// has a gas dictionary; a DEM-only scene reads and solves no gas fields at all.
 autoPtr<gasPhase> gas;
+autoPtr<demCoupling> coupling;
 if (engine.gasActive())
 {
     Info<< "Creating the gas phase" << nl << endl;
-    gas.reset(new gasPhase(mesh, g, engine));
+    gas.reset(new gasPhase(mesh, g));
+    coupling.reset(new demCoupling(gas(), engine));
     engine.setGasProperties(gas->rho().value(), gas->mu());
-    gas->updateVoidFraction(cloud);
+    coupling->updateVoidFraction(cloud);
 }

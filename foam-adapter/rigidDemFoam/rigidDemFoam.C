@@ -21,7 +21,8 @@ Description
     sets the DEM step), then every parcel of the cloud "demCloud" is tracked
     by OpenFOAM to the engine's new position, so host cells are known and
     spheres leaving through open patches are removed. Then the void
-    fraction, the drag source and the gas phase (PIMPLE, see gasPhase.H);
+    fraction, the drag source (demCoupling.H) and the gas phase (PIMPLE,
+    gasPhase.H);
     the fluid step follows the gas Courant number (adjustTimeStep, maxCo).
     Without a gas dictionary no gas is solved. The wall-type patches of the
     mesh are the walls. Writes the cloud (positions, d, U, omega, origId)
@@ -31,9 +32,7 @@ Description
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
-#include "demBridge.H"
-#include "demParcel.H"
-#include "gasPhase.H"
+#include "demCoupling.H"
 #include "wallPolyPatch.H"
 #include "OFstream.H"
 #include "stepWatchdog.H"
@@ -133,7 +132,7 @@ int main(int argc, char *argv[])
         if (gas.valid())
         {
             watchdog.enter("setting the gas at the particles");
-            gas->setParticleGas(cloud, engine);
+            coupling->setParticleGas(cloud, engine);
         }
         partTimes[timeCoupling] += lap();
 
@@ -142,15 +141,9 @@ int main(int argc, char *argv[])
         engine.evolve(runTime.deltaTValue());
         lap();
 
-        // What the gas gave each particle, before tracking removes any
-        labelList idsAfterDem;
-        scalarField dragK;
-        vectorField dragImpulse;
         if (gas.valid())
         {
-            idsAfterDem = engine.ids();
-            dragK = engine.dragCoefficients();
-            dragImpulse = engine.dragImpulses();
+            coupling->storeParticleDrag(engine);
         }
         partTimes[timeCoupling] += lap();
 

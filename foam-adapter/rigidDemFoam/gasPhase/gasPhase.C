@@ -9,7 +9,6 @@ License
 
 #include "gasPhase.H"
 #include "extrapolatedCalculatedFvPatchField.H"
-#include "interpolation.H"
 #include "constrainPressure.H"
 #include "adjustPhi.H"
 #include "findRefCell.H"
@@ -92,8 +91,7 @@ Foam::wordList Foam::gasPhase::cellFieldPatchTypes(const fvMesh& mesh)
 Foam::gasPhase::gasPhase
 (
     const fvMesh& mesh,
-    const uniformDimensionedVectorField& g,
-    const demEngine& engine
+    const uniformDimensionedVectorField& g
 )
 :
     mesh_(mesh),
@@ -165,28 +163,6 @@ Foam::gasPhase::gasPhase
     pimple_(const_cast<fvMesh&>(mesh)),
     pRefCell_(0),
     pRefValue_(0),
-    dragK_
-    (
-        IOobject("dragK", mesh.time().timeName(), mesh),
-        mesh,
-        dimensionedScalar(dimDensity/dimTime, Zero),
-        cellFieldPatchTypes(mesh)
-    ),
-    dragSu_
-    (
-        IOobject("dragSu", mesh.time().timeName(), mesh),
-        mesh,
-        dimensionedVector(dimForce/dimVolume, Zero),
-        cellFieldPatchTypes(mesh)
-    ),
-    interpolation_(engine.gasInterpolation()),
-    voidFractionMethod_(engine.voidFractionMethod()),
-    alphaMin_(engine.voidFractionMinimum()),
-    smoothingLength_(engine.voidFractionSmoothingLength()),
-    removedImpulse_(Zero),
-    particleVolume_(0),
-    fieldSolidVolume_(0),
-    unplacedVolume_(0),
     SfHat_("SfHat", mesh.Sf()/mesh.magSf()),
     fluxToVectorInv_(mesh.nCells())
 {
@@ -276,108 +252,11 @@ Foam::scalar Foam::gasPhase::courantNumber() const
 }
 
 
-void Foam::gasPhase::setParticleGas
+void Foam::gasPhase::solve
 (
-    const demParcelCloud& cloud,
-    demEngine& engine
+    const volScalarField& dragK,
+    const volVectorField& dragSu
 )
-{
-    const labelList ids(engine.ids());
-    label maxId = -1;
-    for (const label id : ids) maxId = max(maxId, id);
-
-    labelList idToIndex(maxId + 1, -1);
-    forAll(ids, i) idToIndex[ids[i]] = i;
-
-    startCell_.setSize(maxId + 1);
-    startCell_ = -1;
-
-    const volVectorField gradP(fvc::grad(p_)*rho_);
-
-    autoPtr<interpolation<vector>> Uinterp
-    (
-        interpolation<vector>::New(interpolation_, U_)
-    );
-    // The pressure gradient always from the host cell: the gas equation
-    // carries -eps grad(p) of the cell, and the particles' -V_p grad(p)
-    // must be the same cell's for the two to add up to grad(p) (model A's
-    // momentum balance); an interpolated gradient near a bed surface would
-    // create or lose momentum
-    autoPtr<interpolation<vector>> gradPinterp
-    (
-        interpolation<vector>::New("cell", gradP)
-    );
-
-    vectorField Up(ids.size(), Zero);
-    vectorField gradPp(ids.size(), Zero);
-    scalarField alphap(ids.size(), 1.0);
-    label nFound = 0;
-    for (const demParcel& p : cloud)
-    {
-        const label id = p.origId();
-        const label i = id <= maxId ? idToIndex[id] : -1;
-        if (i < 0) continue;
-        const label celli = p.cell();
-        Up[i] = Uinterp->interpolate(p.coordinates(), p.currentTetIndices());
-        gradPp[i] =
-            gradPinterp->interpolate(p.coordinates(), p.currentTetIndices());
-        alphap[i] = alpha_[celli];
-        startCell_[id] = celli;
-        ++nFound;
-    }
-    if (nFound != ids.size())
-    {
-        FatalErrorInFunction
-            << "the engine has " << ids.size() << " particles but only "
-            << nFound << " have a parcel in the cloud" << exit(FatalError);
-    }
-    engine.setGasState(Up, gradPp, alphap);
-    removedImpulse_ = Zero;
-}
-
-
-void Foam::gasPhase::setDragSource
-(
-    const labelUList& ids,
-    const UList<scalar>& K,
-    const UList<vector>& impulses,
-    const labelUList& removedIds,
-    const scalar dt
-)
-{
-    boolList removed(startCell_.size(), false);
-    for (const label id : removedIds)
-    {
-        if (id < removed.size()) removed[id] = true;
-    }
-
-    const scalarField& V = mesh_.V().field();
-    scalarField& Kc = dragK_.primitiveFieldRef();
-    vectorField& Su = dragSu_.primitiveFieldRef();
-    Kc = 0;
-    Su = Zero;
-    removedImpulse_ = Zero;
-
-    forAll(ids, i)
-    {
-        const label celli = startCell_[ids[i]];
-        // every particle's impulse leaves the gas
-        Su[celli] -= impulses[i]/(dt*V[celli]);
-        if (removed[ids[i]])
-        {
-            removedImpulse_ += impulses[i];
-            continue;
-        }
-        // those staying receive the implicit part K (U_new - U_old) later
-        Kc[celli] += K[i]/V[celli];
-        Su[celli] += K[i]*U_[celli]/V[celli];
-    }
-    dragK_.correctBoundaryConditions();
-    dragSu_.correctBoundaryConditions();
-}
-
-
-void Foam::gasPhase::solve()
 {
     const volScalarField& alpha = alpha_;
     volVectorField& U = U_;
@@ -399,7 +278,7 @@ void Foam::gasPhase::solve()
         UEqn0.relax();
 
         // ... and with it, implicit, for the momentum predictor
-        fvVectorMatrix UEqn(UEqn0 + fvm::Sp(dragK_/rho_, U));
+        fvVectorMatrix UEqn(UEqn0 + fvm::Sp(dragK/rho_, U));
 
         // Face coefficients from face-interpolated diagonals. A face's drag
         // K_f u_f, with u_f = U_s/eps_f its interstitial velocity, is the
@@ -411,7 +290,7 @@ void Foam::gasPhase::solve()
         // than the bed's weight).
         const surfaceScalarField dragKf
         (
-            alphaf_*fvc::interpolate(dragK_/alpha)
+            alphaf_*fvc::interpolate(dragK/alpha)
         );
         const surfaceScalarField rAUf
         (
@@ -422,7 +301,7 @@ void Foam::gasPhase::solve()
         // Body forces as face fluxes: the explicit drag and eps g
         const surfaceScalarField phiForces
         (
-            rAUf*(fvc::flux(dragSu_/rho_) + alphaf_*(g_ & mesh_.Sf()))
+            rAUf*(fvc::flux(dragSu/rho_) + alphaf_*(g_ & mesh_.Sf()))
         );
 
         if (pimple_.momentumPredictor())
@@ -533,53 +412,6 @@ void Foam::gasPhase::solve()
             turbulence_->correct();
         }
     }
-}
-
-
-Foam::gasPhase::exchange Foam::gasPhase::correctParticles
-(
-    demEngine& engine,
-    const scalar dt
-)
-{
-    const labelList ids(engine.ids());
-    const vectorField& Unew = U_.primitiveField();
-    const vectorField& Uold = U_.oldTime().primitiveField();
-
-    vectorField dU(ids.size(), Zero);
-    forAll(ids, i)
-    {
-        const label celli = startCell_[ids[i]];
-        dU[i] = Unew[celli] - Uold[celli];
-    }
-    engine.applyDragCorrection(dU, dt);
-
-    exchange result;
-    vector drag, pressure;
-    engine.gasMomentum(drag, pressure);
-    result.particlesReceived = drag + removedImpulse_;
-    result.pressure = pressure;
-
-    const scalarField& V = mesh_.V().field();
-    result.gasLost = gSum
-    (
-        (dragK_.primitiveField()*Unew - dragSu_.primitiveField())*V*dt
-    );
-    reduce(result.particlesReceived, sumOp<vector>());
-    return result;
-}
-
-
-void Foam::gasPhase::solidVolumes
-(
-    scalar& particles,
-    scalar& field,
-    scalar& unplaced
-) const
-{
-    particles = particleVolume_;
-    field = fieldSolidVolume_;
-    unplaced = unplacedVolume_;
 }
 
 

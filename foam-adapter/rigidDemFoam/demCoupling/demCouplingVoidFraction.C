@@ -17,12 +17,12 @@ Description
 
 \*---------------------------------------------------------------------------*/
 
-#include "gasPhase.H"
+#include "demCoupling.H"
 #include "mathematicalConstants.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-void Foam::gasPhase::smooth(volScalarField& alphaS) const
+void Foam::demCoupling::smooth(volScalarField& alphaS) const
 {
     // One backward-Euler step of d(alphaS)/dtau = D laplacian(alphaS) with
     // D tau = L^2/2: a point source spreads with standard deviation about L
@@ -53,7 +53,7 @@ void Foam::gasPhase::smooth(volScalarField& alphaS) const
 }
 
 
-void Foam::gasPhase::boundSolidFraction(scalarField& alphaS)
+void Foam::demCoupling::boundSolidFraction(scalarField& alphaS)
 {
     const scalar maxSolid = 1 - alphaMin_;
     const scalarField& V = mesh_.V().field();
@@ -119,7 +119,7 @@ void Foam::gasPhase::boundSolidFraction(scalarField& alphaS)
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::gasPhase::updateVoidFraction(const demParcelCloud& cloud)
+void Foam::demCoupling::updateVoidFraction(const demParcelCloud& cloud)
 {
     volScalarField alphaS
     (
@@ -134,7 +134,7 @@ void Foam::gasPhase::updateVoidFraction(const demParcelCloud& cloud)
         ),
         mesh_,
         dimensionedScalar(dimless, Zero),
-        cellFieldPatchTypes(mesh_)
+        gasPhase::cellFieldPatchTypes(mesh_)
     );
 
     const scalarField& V = mesh_.V().field();
@@ -157,8 +157,9 @@ void Foam::gasPhase::updateVoidFraction(const demParcelCloud& cloud)
     boundSolidFraction(alphaS.primitiveFieldRef());
     fieldSolidVolume_ = gSum(alphaS.primitiveField()*V);
 
-    alpha_.primitiveFieldRef() = 1 - alphaS.primitiveField();
-    alpha_.correctBoundaryConditions();
+    volScalarField& alpha = gas_.alpha();
+    alpha.primitiveFieldRef() = 1 - alphaS.primitiveField();
+    alpha.correctBoundaryConditions();
 }
 
 
