@@ -154,7 +154,27 @@ int main(int argc, char *argv[])
 
         if (gas.valid())
         {
-            #include "coupleGas.H"
+            #include "gasFieldRefs.H"
+            #include "voidFractionAndDragSource.H"
+
+            watchdog.enter("the gas solve (PIMPLE)");
+            while (pimple.loop())
+            {
+                #include "UEqn.H"
+
+                while (pimple.correct())
+                {
+                    #include "pEqn.H"
+                }
+
+                if (pimple.turbCorr())
+                {
+                    turbulence.correct();
+                }
+            }
+            partTimes[timeGasSolve] += lap();
+
+            #include "dragToParticles.H"
         }
 
         watchdog.enter("writing the results");

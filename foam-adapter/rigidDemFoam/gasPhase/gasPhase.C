@@ -9,8 +9,6 @@ License
 
 #include "gasPhase.H"
 #include "extrapolatedCalculatedFvPatchField.H"
-#include "constrainPressure.H"
-#include "adjustPhi.H"
 #include "findRefCell.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
@@ -197,7 +195,7 @@ Foam::gasPhase::gasPhase
 }
 
 
-// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 Foam::tmp<Foam::volVectorField> Foam::gasPhase::cellVector
 (
@@ -233,8 +231,6 @@ Foam::tmp<Foam::volVectorField> Foam::gasPhase::cellVector
 }
 
 
-// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
-
 Foam::scalar Foam::gasPhase::mu() const
 {
     // Newtonian gas: uniform viscosity
@@ -249,169 +245,6 @@ Foam::scalar Foam::gasPhase::courantNumber() const
         fvc::surfaceSum(mag(phi_))().primitiveField()
     );
     return 0.5*gMax(sumPhi/mesh_.V().field())*mesh_.time().deltaTValue();
-}
-
-
-void Foam::gasPhase::solve
-(
-    const volScalarField& dragK,
-    const volVectorField& dragSu
-)
-{
-    const volScalarField& alpha = alpha_;
-    volVectorField& U = U_;
-    volScalarField& p = p_;
-    surfaceScalarField& phi = phi_;
-
-    alphaf_ = fvc::interpolate(alpha);
-    alphaPhi_ = alphaf_*phi;
-
-    while (pimple_.loop())
-    {
-        // The gas momentum without the drag ...
-        fvVectorMatrix UEqn0
-        (
-            fvm::ddt(alpha, U) + fvm::div(alphaPhi_, U)
-          - fvm::Sp(fvc::ddt(alpha) + fvc::div(alphaPhi_), U)
-          + turbulence_->divDevRhoReff(U)
-        );
-        UEqn0.relax();
-
-        // ... and with it, implicit, for the momentum predictor
-        fvVectorMatrix UEqn(UEqn0 + fvm::Sp(dragK/rho_, U));
-
-        // Face coefficients from face-interpolated diagonals. A face's drag
-        // K_f u_f, with u_f = U_s/eps_f its interstitial velocity, is the
-        // mean of its two cells' drag K U_s/eps: K_f = eps_f mean(K/eps).
-        // Summed over a column, the drag the pressure carries is then the
-        // drag the particles feel, and the gas-particle momentum balance
-        // closes (with the usual interpolate(1/A), or the plain mean of K,
-        // the pressure under a bubbling or slugging bed carries 5-10 % less
-        // than the bed's weight).
-        const surfaceScalarField dragKf
-        (
-            alphaf_*fvc::interpolate(dragK/alpha)
-        );
-        const surfaceScalarField rAUf
-        (
-            "Dp",
-            1.0/(fvc::interpolate(UEqn0.A()) + dragKf/rho_)
-        );
-
-        // Body forces as face fluxes: the explicit drag and eps g
-        const surfaceScalarField phiForces
-        (
-            rAUf*(fvc::flux(dragSu/rho_) + alphaf_*(g_ & mesh_.Sf()))
-        );
-
-        if (pimple_.momentumPredictor())
-        {
-            Foam::solve
-            (
-                UEqn
-             ==
-                cellVector
-                (
-                    phiForces/rAUf - alphaf_*fvc::snGrad(p)*mesh_.magSf()
-                )
-            );
-        }
-
-        while (pimple_.correct())
-        {
-            const volVectorField H0("H0", UEqn0.H());
-
-            surfaceScalarField phiHbyA
-            (
-                "phiHbyA",
-                rAUf*fvc::flux(H0) + alphaf_*rAUf*fvc::ddtCorr(U, phi)
-            );
-
-            // Patches that fix the velocity fix the flux
-            {
-                surfaceScalarField::Boundary& phib =
-                    phiHbyA.boundaryFieldRef();
-                forAll(phib, patchi)
-                {
-                    if (!U.boundaryField()[patchi].assignable())
-                    {
-                        phib[patchi] =
-                            U.boundaryField()[patchi]
-                          & mesh_.Sf().boundaryField()[patchi];
-                    }
-                }
-            }
-
-            if (p.needReference())
-            {
-                adjustPhi(phiHbyA, U, p);
-            }
-
-            phiHbyA += phiForces;
-
-            // The drag of the half cells next to the boundary: the flux
-            // there is the patch velocity's, so HbyA carries no drag, and a
-            // fixedFluxPressure inlet under a bed would see none of it
-            {
-                surfaceScalarField::Boundary& phib =
-                    phiHbyA.boundaryFieldRef();
-                forAll(phib, patchi)
-                {
-                    if (phib[patchi].coupled()) continue;
-                    phib[patchi] -=
-                        rAUf.boundaryField()[patchi]
-                       *dragKf.boundaryField()[patchi]/rho_.value()
-                       *(
-                            U.boundaryField()[patchi]
-                          & mesh_.Sf().boundaryField()[patchi]
-                        );
-                }
-            }
-
-            // The pressure diffusivity of the eps-weighted gradient
-            const surfaceScalarField Dp("Dp", alphaf_*rAUf);
-
-            constrainPressure(p, U, phiHbyA, Dp);
-
-            while (pimple_.correctNonOrthogonal())
-            {
-                fvScalarMatrix pEqn
-                (
-                    fvm::laplacian(alphaf_*Dp, p)
-                 ==
-                    fvc::ddt(alpha) + fvc::div(alphaf_*phiHbyA)
-                );
-
-                pEqn.setReference(pRefCell_, pRefValue_);
-
-                pEqn.solve(mesh_.solver(p.select(pimple_.finalInnerIter())));
-
-                if (pimple_.finalNonOrthogonalIter())
-                {
-                    phi = phiHbyA - pEqn.flux()/alphaf_;
-
-                    p.relax();
-
-                    // The cell velocity rebuilt from the conservative face
-                    // fluxes (superficial, then divided by the cell's void
-                    // fraction; exact for one-dimensional flow). The usual
-                    // HbyA + rAU*reconstruct(...) follows the cell-averaged
-                    // pressure gradient, which in a bed (drag large and
-                    // changing from cell to cell, or next to an inlet)
-                    // differs from the flux by tens of per cent, and the
-                    // drag the particles feel would follow it.
-                    U = cellVector(alphaf_*phi)/alpha;
-                    U.correctBoundaryConditions();
-                }
-            }
-            alphaPhi_ = alphaf_*phi;
-        }
-
-        if (pimple_.turbCorr())
-        {
-            turbulence_->correct();
-        }
-    }
 }
 
 

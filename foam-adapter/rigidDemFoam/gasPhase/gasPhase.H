@@ -24,9 +24,9 @@ Description
     volume [kg/m^3/s] of the particles in a cell. The pressure-velocity
     coupling uses face momentum coefficients (the face drag coefficient
     eps_f mean(K/eps)) and rebuilds the cell velocity from the face fluxes,
-    so that a bed's pressure drop is the drag its particles feel (see
-    solve()). Solved by PIMPLE, laminar
-    or with OpenFOAM's turbulence framework (turbulenceProperties.<phase>).
+    so that a bed's pressure drop is the drag its particles feel (UEqn.H,
+    pEqn.H). Solved by PIMPLE, laminar or with OpenFOAM's turbulence
+    framework (turbulenceProperties.<phase>).
     Field names follow DPMFoam: U.air, p, phi.air, alpha.air, with the phase
     name from constant/transportProperties (continuousPhase).
 
@@ -103,13 +103,6 @@ private:
 
     // Private Member Functions
 
-        //- The cell vector whose face fluxes fit flux best (least squares),
-        //  the reconstruction of fvc::reconstruct computed cell by cell:
-        //  OpenFOAM v1912's fvc::reconstruct returned 4.7 m/s where this
-        //  gives 3e-4 m/s (and an independent computation agrees) in a
-        //  prism cell that snappyHexMesh cut at a tube, and the gas blew up
-        tmp<volVectorField> cellVector(const surfaceScalarField& flux) const;
-
         //- No copy
         gasPhase(const gasPhase&) = delete;
         void operator=(const gasPhase&) = delete;
@@ -132,16 +125,35 @@ public:
 
     // Member Functions
 
-        const fvMesh& mesh() const { return mesh_; }
-        const volVectorField& U() const { return U_; }
-        const volScalarField& p() const { return p_; }
-        const volScalarField& alpha() const { return alpha_; }
+        // Access
 
-        //- The void fraction, which the particles set
-        volScalarField& alpha() { return alpha_; }
+            const fvMesh& mesh() const { return mesh_; }
+            const word& phaseName() const { return phaseName_; }
+            const dimensionedScalar& rho() const { return rho_; }
 
-        const dimensionedScalar& rho() const { return rho_; }
-        const word& phaseName() const { return phaseName_; }
+            const volVectorField& U() const { return U_; }
+            volVectorField& U() { return U_; }
+
+            const volScalarField& p() const { return p_; }
+            volScalarField& p() { return p_; }
+
+            surfaceScalarField& phi() { return phi_; }
+
+            //- The void fraction, which the particles set
+            const volScalarField& alpha() const { return alpha_; }
+            volScalarField& alpha() { return alpha_; }
+
+            //- The void fraction on the faces, and the phase's flux
+            surfaceScalarField& alphaf() { return alphaf_; }
+            surfaceScalarField& alphaPhi() { return alphaPhi_; }
+
+            turbulenceModel& turbulence() { return *turbulence_; }
+            pimpleControl& pimple() { return pimple_; }
+
+            //- The pressure reference cell and value
+            label pRefCell() const { return pRefCell_; }
+            scalar pRefValue() const { return pRefValue_; }
+
 
         //- Dynamic viscosity [Pa s]
         scalar mu() const;
@@ -149,9 +161,12 @@ public:
         //- Courant number of the gas
         scalar courantNumber() const;
 
-        //- Solve the gas phase (PIMPLE) with the particles' drag
-        //  coefficient per unit volume dragK and explicit drag dragSu
-        void solve(const volScalarField& dragK, const volVectorField& dragSu);
+        //- The cell vector whose face fluxes fit flux best (least squares),
+        //  the reconstruction of fvc::reconstruct computed cell by cell:
+        //  OpenFOAM v1912's fvc::reconstruct returned 4.7 m/s where this
+        //  gives 3e-4 m/s (and an independent computation agrees) in a
+        //  prism cell that snappyHexMesh cut at a tube, and the gas blew up
+        tmp<volVectorField> cellVector(const surfaceScalarField& flux) const;
 
         //- Pressure drop [Pa] between the area-averaged p of two patches
         scalar pressureDifference(const word& patchA, const word& patchB) const;

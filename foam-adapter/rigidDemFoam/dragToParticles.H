@@ -1,17 +1,6 @@
-// The gas phase's part of a fluid step, after the DEM sub-steps and the
-// tracking: void fraction, drag source, PIMPLE, implicit drag back to the
-// particles, and the momentum and solid-volume balances for the log. Each
-// part's run time is the laps of rigidDemFoam.C's clock it takes.
+// The implicit part of the drag back to the particles, after the gas solve,
+// and the momentum and solid-volume balances of the step for the log.
 {
-    watchdog.enter("the void fraction and the drag source");
-    coupling->updateVoidFraction(cloud);
-    coupling->setDragSource(removedIds, runTime.deltaTValue());
-    partTimes[timeVoidFraction] += lap();
-
-    watchdog.enter("the gas solve (PIMPLE)");
-    gas->solve(coupling->dragK(), coupling->dragSu());
-    partTimes[timeGasSolve] += lap();
-
     watchdog.enter("the drag back to the particles");
     const demCoupling::exchange exch =
         coupling->correctParticles(engine, runTime.deltaTValue());
