@@ -10,3 +10,8 @@ if (engine.gasActive())
     engine.setGasProperties(gas->rho().value(), gas->mu());
     coupling->updateVoidFraction(cloud);
 }
+
+// Drag momentum over the run [N s]: what the gas lost and what the particles
+// received, for the log
+vector gasLostTotal(Zero);
+vector particlesReceivedTotal(Zero);

@@ -1,6 +1,8 @@
 // Track every parcel to its sphere's new position; remove the spheres that
 // left through open patches or leaked through walls from the engine too
-// (their ids are left in removedIds).
+// (their ids are left in removedIds, for the drag source).
+watchdog.enter("tracking the parcels to the engine's positions");
+DynamicList<label> removedIds;
 {
     const labelList ids(engine.ids());
     const vectorField target(engine.positions());
@@ -37,7 +39,8 @@
         WarningInFunction
             << "Time = " << runTime.timeName() << ": " << td.leaked.size()
             << " particle centres crossed a wall face and were removed"
-            << " (ids " << flatOutput(SubList<label>(td.leaked, min(td.leaked.size(), 10)))
+            << " (ids "
+            << flatOutput(SubList<label>(td.leaked, min(td.leaked.size(), 10)))
             << "); the wall contact failed to hold them" << endl;
     }
     if (lost.size())
@@ -58,3 +61,4 @@
     }
     nLeakedTotal += td.leaked.size() + lost.size();
 }
+partTimes[timeTracking] += lap();

@@ -1,0 +1,13 @@
+// The step's results: the engine's state on the parcels, the wall loads and
+// the step's log line; at write times the contact springs and where the run
+// time went
+watchdog.enter("writing the results");
+#include "copyStateToParcels.H"
+#include "writeWallLoads.H"
+#include "reportProgress.H"
+#include "writeContactHistory.H"
+
+if (runTime.writeTime())
+{
+    #include "reportTimeShares.H"
+}
