@@ -84,6 +84,31 @@ Foam::wordList Foam::gasPhase::cellFieldPatchTypes(const fvMesh& mesh)
 }
 
 
+Foam::tensorField Foam::gasPhase::fluxToVectorInverse
+(
+    const fvMesh& mesh,
+    const surfaceVectorField& SfHat
+)
+{
+    const volTensorField T(fvc::surfaceSum(SfHat*mesh.Sf()));
+    // A direction the mesh does not resolve (the normal of the empty
+    // patches of a 2D case) has no faces: a unit diagonal there keeps the
+    // tensor invertible, and the vector's component there is zero
+    tensor unresolved(Zero);
+    const Vector<label>& D = mesh.geometricD();
+    for (direction d = 0; d < vector::nComponents; ++d)
+    {
+        if (D[d] < 0) unresolved(d, d) = 1;
+    }
+    tensorField result(mesh.nCells());
+    forAll(result, celli)
+    {
+        result[celli] = inv(T[celli] + unresolved) - unresolved;
+    }
+    return result;
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::gasPhase::gasPhase
@@ -162,25 +187,8 @@ Foam::gasPhase::gasPhase
     pRefCell_(0),
     pRefValue_(0),
     SfHat_("SfHat", mesh.Sf()/mesh.magSf()),
-    fluxToVectorInv_(mesh.nCells())
+    fluxToVectorInv_(fluxToVectorInverse(mesh, SfHat_))
 {
-    {
-        const volTensorField T(fvc::surfaceSum(SfHat_*mesh.Sf()));
-        // A direction the mesh does not resolve (the normal of the empty
-        // patches of a 2D case) has no faces: a unit diagonal there keeps
-        // the tensor invertible, and the vector's component there is zero
-        tensor unresolved(Zero);
-        const Vector<label>& D = mesh.geometricD();
-        for (direction d = 0; d < vector::nComponents; ++d)
-        {
-            if (D[d] < 0) unresolved(d, d) = 1;
-        }
-        forAll(fluxToVectorInv_, celli)
-        {
-            fluxToVectorInv_[celli] = inv(T[celli] + unresolved) - unresolved;
-        }
-    }
-
     setRefCell(p_, pimple_.dict(), pRefCell_, pRefValue_);
     mesh.setFluxRequired(p_.name());
     turbulence_->validate();

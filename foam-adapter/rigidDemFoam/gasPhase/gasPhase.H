@@ -103,6 +103,13 @@ private:
 
     // Private Member Functions
 
+        //- The inverse of sum_f (S_f S_f/|S_f|) of each cell
+        static tensorField fluxToVectorInverse
+        (
+            const fvMesh& mesh,
+            const surfaceVectorField& SfHat
+        );
+
         //- No copy
         gasPhase(const gasPhase&) = delete;
         void operator=(const gasPhase&) = delete;
