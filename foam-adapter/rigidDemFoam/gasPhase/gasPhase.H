@@ -10,8 +10,11 @@ Class
 
 Description
     The continuous (gas) phase of a CFD-DEM run: its fields, transport,
-    turbulence and PIMPLE controls. What passes between it and the particles
-    is demCoupling's; the gas phase knows neither the engine nor the parcels.
+    turbulence and PIMPLE controls, for the gas equations of rigidDemFoam's
+    PIMPLE loop (UEqn.H, pEqn.H). They are a class's, not createFields.H's,
+    because a DEM-only scene reads no gas fields at all. What passes between
+    the gas and the particles is demCoupling's; the gas phase knows neither
+    the engine nor the parcels.
 
     Volume-averaged incompressible Navier-Stokes in the form of Xu & Yu
     (1997), "model A", with eps the void fraction (alpha.air):
