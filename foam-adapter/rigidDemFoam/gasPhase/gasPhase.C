@@ -9,9 +9,6 @@ License
 
 #include "gasPhase.H"
 #include "extrapolatedCalculatedFvPatchField.H"
-#include "interpolation.H"
-#include "constrainPressure.H"
-#include "adjustPhi.H"
 #include "findRefCell.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
@@ -87,13 +84,37 @@ Foam::wordList Foam::gasPhase::cellFieldPatchTypes(const fvMesh& mesh)
 }
 
 
+Foam::tensorField Foam::gasPhase::fluxToVectorInverse
+(
+    const fvMesh& mesh,
+    const surfaceVectorField& SfHat
+)
+{
+    const volTensorField T(fvc::surfaceSum(SfHat*mesh.Sf()));
+    // A direction the mesh does not resolve (the normal of the empty
+    // patches of a 2D case) has no faces: a unit diagonal there keeps the
+    // tensor invertible, and the vector's component there is zero
+    tensor unresolved(Zero);
+    const Vector<label>& D = mesh.geometricD();
+    for (direction d = 0; d < vector::nComponents; ++d)
+    {
+        if (D[d] < 0) unresolved(d, d) = 1;
+    }
+    tensorField result(mesh.nCells());
+    forAll(result, celli)
+    {
+        result[celli] = inv(T[celli] + unresolved) - unresolved;
+    }
+    return result;
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::gasPhase::gasPhase
 (
     const fvMesh& mesh,
-    const uniformDimensionedVectorField& g,
-    const demEngine& engine
+    const uniformDimensionedVectorField& g
 )
 :
     mesh_(mesh),
@@ -165,48 +186,9 @@ Foam::gasPhase::gasPhase
     pimple_(const_cast<fvMesh&>(mesh)),
     pRefCell_(0),
     pRefValue_(0),
-    dragK_
-    (
-        IOobject("dragK", mesh.time().timeName(), mesh),
-        mesh,
-        dimensionedScalar(dimDensity/dimTime, Zero),
-        cellFieldPatchTypes(mesh)
-    ),
-    dragSu_
-    (
-        IOobject("dragSu", mesh.time().timeName(), mesh),
-        mesh,
-        dimensionedVector(dimForce/dimVolume, Zero),
-        cellFieldPatchTypes(mesh)
-    ),
-    interpolation_(engine.gasInterpolation()),
-    voidFractionMethod_(engine.voidFractionMethod()),
-    alphaMin_(engine.voidFractionMinimum()),
-    smoothingLength_(engine.voidFractionSmoothingLength()),
-    removedImpulse_(Zero),
-    particleVolume_(0),
-    fieldSolidVolume_(0),
-    unplacedVolume_(0),
     SfHat_("SfHat", mesh.Sf()/mesh.magSf()),
-    fluxToVectorInv_(mesh.nCells())
+    fluxToVectorInv_(fluxToVectorInverse(mesh, SfHat_))
 {
-    {
-        const volTensorField T(fvc::surfaceSum(SfHat_*mesh.Sf()));
-        // A direction the mesh does not resolve (the normal of the empty
-        // patches of a 2D case) has no faces: a unit diagonal there keeps
-        // the tensor invertible, and the vector's component there is zero
-        tensor unresolved(Zero);
-        const Vector<label>& D = mesh.geometricD();
-        for (direction d = 0; d < vector::nComponents; ++d)
-        {
-            if (D[d] < 0) unresolved(d, d) = 1;
-        }
-        forAll(fluxToVectorInv_, celli)
-        {
-            fluxToVectorInv_[celli] = inv(T[celli] + unresolved) - unresolved;
-        }
-    }
-
     setRefCell(p_, pimple_.dict(), pRefCell_, pRefValue_);
     mesh.setFluxRequired(p_.name());
     turbulence_->validate();
@@ -221,7 +203,7 @@ Foam::gasPhase::gasPhase
 }
 
 
-// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 Foam::tmp<Foam::volVectorField> Foam::gasPhase::cellVector
 (
@@ -257,8 +239,6 @@ Foam::tmp<Foam::volVectorField> Foam::gasPhase::cellVector
 }
 
 
-// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
-
 Foam::scalar Foam::gasPhase::mu() const
 {
     // Newtonian gas: uniform viscosity
@@ -273,313 +253,6 @@ Foam::scalar Foam::gasPhase::courantNumber() const
         fvc::surfaceSum(mag(phi_))().primitiveField()
     );
     return 0.5*gMax(sumPhi/mesh_.V().field())*mesh_.time().deltaTValue();
-}
-
-
-void Foam::gasPhase::setParticleGas
-(
-    const demParcelCloud& cloud,
-    demEngine& engine
-)
-{
-    const labelList ids(engine.ids());
-    label maxId = -1;
-    for (const label id : ids) maxId = max(maxId, id);
-
-    labelList idToIndex(maxId + 1, -1);
-    forAll(ids, i) idToIndex[ids[i]] = i;
-
-    startCell_.setSize(maxId + 1);
-    startCell_ = -1;
-
-    const volVectorField gradP(fvc::grad(p_)*rho_);
-
-    autoPtr<interpolation<vector>> Uinterp
-    (
-        interpolation<vector>::New(interpolation_, U_)
-    );
-    // The pressure gradient always from the host cell: the gas equation
-    // carries -eps grad(p) of the cell, and the particles' -V_p grad(p)
-    // must be the same cell's for the two to add up to grad(p) (model A's
-    // momentum balance); an interpolated gradient near a bed surface would
-    // create or lose momentum
-    autoPtr<interpolation<vector>> gradPinterp
-    (
-        interpolation<vector>::New("cell", gradP)
-    );
-
-    vectorField Up(ids.size(), Zero);
-    vectorField gradPp(ids.size(), Zero);
-    scalarField alphap(ids.size(), 1.0);
-    label nFound = 0;
-    for (const demParcel& p : cloud)
-    {
-        const label id = p.origId();
-        const label i = id <= maxId ? idToIndex[id] : -1;
-        if (i < 0) continue;
-        const label celli = p.cell();
-        Up[i] = Uinterp->interpolate(p.coordinates(), p.currentTetIndices());
-        gradPp[i] =
-            gradPinterp->interpolate(p.coordinates(), p.currentTetIndices());
-        alphap[i] = alpha_[celli];
-        startCell_[id] = celli;
-        ++nFound;
-    }
-    if (nFound != ids.size())
-    {
-        FatalErrorInFunction
-            << "the engine has " << ids.size() << " particles but only "
-            << nFound << " have a parcel in the cloud" << exit(FatalError);
-    }
-    engine.setGasState(Up, gradPp, alphap);
-    removedImpulse_ = Zero;
-}
-
-
-void Foam::gasPhase::setDragSource
-(
-    const labelUList& ids,
-    const UList<scalar>& K,
-    const UList<vector>& impulses,
-    const labelUList& removedIds,
-    const scalar dt
-)
-{
-    boolList removed(startCell_.size(), false);
-    for (const label id : removedIds)
-    {
-        if (id < removed.size()) removed[id] = true;
-    }
-
-    const scalarField& V = mesh_.V().field();
-    scalarField& Kc = dragK_.primitiveFieldRef();
-    vectorField& Su = dragSu_.primitiveFieldRef();
-    Kc = 0;
-    Su = Zero;
-    removedImpulse_ = Zero;
-
-    forAll(ids, i)
-    {
-        const label celli = startCell_[ids[i]];
-        // every particle's impulse leaves the gas
-        Su[celli] -= impulses[i]/(dt*V[celli]);
-        if (removed[ids[i]])
-        {
-            removedImpulse_ += impulses[i];
-            continue;
-        }
-        // those staying receive the implicit part K (U_new - U_old) later
-        Kc[celli] += K[i]/V[celli];
-        Su[celli] += K[i]*U_[celli]/V[celli];
-    }
-    dragK_.correctBoundaryConditions();
-    dragSu_.correctBoundaryConditions();
-}
-
-
-void Foam::gasPhase::solve()
-{
-    const volScalarField& alpha = alpha_;
-    volVectorField& U = U_;
-    volScalarField& p = p_;
-    surfaceScalarField& phi = phi_;
-
-    alphaf_ = fvc::interpolate(alpha);
-    alphaPhi_ = alphaf_*phi;
-
-    while (pimple_.loop())
-    {
-        // The gas momentum without the drag ...
-        fvVectorMatrix UEqn0
-        (
-            fvm::ddt(alpha, U) + fvm::div(alphaPhi_, U)
-          - fvm::Sp(fvc::ddt(alpha) + fvc::div(alphaPhi_), U)
-          + turbulence_->divDevRhoReff(U)
-        );
-        UEqn0.relax();
-
-        // ... and with it, implicit, for the momentum predictor
-        fvVectorMatrix UEqn(UEqn0 + fvm::Sp(dragK_/rho_, U));
-
-        // Face coefficients from face-interpolated diagonals. A face's drag
-        // K_f u_f, with u_f = U_s/eps_f its interstitial velocity, is the
-        // mean of its two cells' drag K U_s/eps: K_f = eps_f mean(K/eps).
-        // Summed over a column, the drag the pressure carries is then the
-        // drag the particles feel, and the gas-particle momentum balance
-        // closes (with the usual interpolate(1/A), or the plain mean of K,
-        // the pressure under a bubbling or slugging bed carries 5-10 % less
-        // than the bed's weight).
-        const surfaceScalarField dragKf
-        (
-            alphaf_*fvc::interpolate(dragK_/alpha)
-        );
-        const surfaceScalarField rAUf
-        (
-            "Dp",
-            1.0/(fvc::interpolate(UEqn0.A()) + dragKf/rho_)
-        );
-
-        // Body forces as face fluxes: the explicit drag and eps g
-        const surfaceScalarField phiForces
-        (
-            rAUf*(fvc::flux(dragSu_/rho_) + alphaf_*(g_ & mesh_.Sf()))
-        );
-
-        if (pimple_.momentumPredictor())
-        {
-            Foam::solve
-            (
-                UEqn
-             ==
-                cellVector
-                (
-                    phiForces/rAUf - alphaf_*fvc::snGrad(p)*mesh_.magSf()
-                )
-            );
-        }
-
-        while (pimple_.correct())
-        {
-            const volVectorField H0("H0", UEqn0.H());
-
-            surfaceScalarField phiHbyA
-            (
-                "phiHbyA",
-                rAUf*fvc::flux(H0) + alphaf_*rAUf*fvc::ddtCorr(U, phi)
-            );
-
-            // Patches that fix the velocity fix the flux
-            {
-                surfaceScalarField::Boundary& phib =
-                    phiHbyA.boundaryFieldRef();
-                forAll(phib, patchi)
-                {
-                    if (!U.boundaryField()[patchi].assignable())
-                    {
-                        phib[patchi] =
-                            U.boundaryField()[patchi]
-                          & mesh_.Sf().boundaryField()[patchi];
-                    }
-                }
-            }
-
-            if (p.needReference())
-            {
-                adjustPhi(phiHbyA, U, p);
-            }
-
-            phiHbyA += phiForces;
-
-            // The drag of the half cells next to the boundary: the flux
-            // there is the patch velocity's, so HbyA carries no drag, and a
-            // fixedFluxPressure inlet under a bed would see none of it
-            {
-                surfaceScalarField::Boundary& phib =
-                    phiHbyA.boundaryFieldRef();
-                forAll(phib, patchi)
-                {
-                    if (phib[patchi].coupled()) continue;
-                    phib[patchi] -=
-                        rAUf.boundaryField()[patchi]
-                       *dragKf.boundaryField()[patchi]/rho_.value()
-                       *(
-                            U.boundaryField()[patchi]
-                          & mesh_.Sf().boundaryField()[patchi]
-                        );
-                }
-            }
-
-            // The pressure diffusivity of the eps-weighted gradient
-            const surfaceScalarField Dp("Dp", alphaf_*rAUf);
-
-            constrainPressure(p, U, phiHbyA, Dp);
-
-            while (pimple_.correctNonOrthogonal())
-            {
-                fvScalarMatrix pEqn
-                (
-                    fvm::laplacian(alphaf_*Dp, p)
-                 ==
-                    fvc::ddt(alpha) + fvc::div(alphaf_*phiHbyA)
-                );
-
-                pEqn.setReference(pRefCell_, pRefValue_);
-
-                pEqn.solve(mesh_.solver(p.select(pimple_.finalInnerIter())));
-
-                if (pimple_.finalNonOrthogonalIter())
-                {
-                    phi = phiHbyA - pEqn.flux()/alphaf_;
-
-                    p.relax();
-
-                    // The cell velocity rebuilt from the conservative face
-                    // fluxes (superficial, then divided by the cell's void
-                    // fraction; exact for one-dimensional flow). The usual
-                    // HbyA + rAU*reconstruct(...) follows the cell-averaged
-                    // pressure gradient, which in a bed (drag large and
-                    // changing from cell to cell, or next to an inlet)
-                    // differs from the flux by tens of per cent, and the
-                    // drag the particles feel would follow it.
-                    U = cellVector(alphaf_*phi)/alpha;
-                    U.correctBoundaryConditions();
-                }
-            }
-            alphaPhi_ = alphaf_*phi;
-        }
-
-        if (pimple_.turbCorr())
-        {
-            turbulence_->correct();
-        }
-    }
-}
-
-
-Foam::gasPhase::exchange Foam::gasPhase::correctParticles
-(
-    demEngine& engine,
-    const scalar dt
-)
-{
-    const labelList ids(engine.ids());
-    const vectorField& Unew = U_.primitiveField();
-    const vectorField& Uold = U_.oldTime().primitiveField();
-
-    vectorField dU(ids.size(), Zero);
-    forAll(ids, i)
-    {
-        const label celli = startCell_[ids[i]];
-        dU[i] = Unew[celli] - Uold[celli];
-    }
-    engine.applyDragCorrection(dU, dt);
-
-    exchange result;
-    vector drag, pressure;
-    engine.gasMomentum(drag, pressure);
-    result.particlesReceived = drag + removedImpulse_;
-    result.pressure = pressure;
-
-    const scalarField& V = mesh_.V().field();
-    result.gasLost = gSum
-    (
-        (dragK_.primitiveField()*Unew - dragSu_.primitiveField())*V*dt
-    );
-    reduce(result.particlesReceived, sumOp<vector>());
-    return result;
-}
-
-
-void Foam::gasPhase::solidVolumes
-(
-    scalar& particles,
-    scalar& field,
-    scalar& unplaced
-) const
-{
-    particles = particleVolume_;
-    field = fieldSolidVolume_;
-    unplaced = unplacedVolume_;
 }
 
 

@@ -1,30 +1,16 @@
-// The gas phase's part of a fluid step, after the DEM sub-steps and the
-// tracking: void fraction, drag source, PIMPLE, implicit drag back to the
-// particles, and the momentum and solid-volume balances for the log. Each
-// part's run time is the laps of rigidDemFoam.C's clock it takes.
+// The implicit part of the drag back to the particles, after the gas solve,
+// and the momentum and solid-volume balances of the step for the log.
 {
-    watchdog.enter("the void fraction and the drag source");
-    gas->updateVoidFraction(cloud);
-    gas->setDragSource
-    (
-        idsAfterDem, dragK, dragImpulse, removedIds, runTime.deltaTValue()
-    );
-    partTimes[timeVoidFraction] += lap();
-
-    watchdog.enter("the gas solve (PIMPLE)");
-    gas->solve();
-    partTimes[timeGasSolve] += lap();
-
     watchdog.enter("the drag back to the particles");
-    const gasPhase::exchange exch =
-        gas->correctParticles(engine, runTime.deltaTValue());
+    const demCoupling::exchange exch =
+        coupling->correctParticles(engine, runTime.deltaTValue());
     partTimes[timeCoupling] += lap();
 
     gasLostTotal += exch.gasLost;
     particlesReceivedTotal += exch.particlesReceived;
 
     scalar solidParticles, solidField, solidUnplaced;
-    gas->solidVolumes(solidParticles, solidField, solidUnplaced);
+    coupling->solidVolumes(solidParticles, solidField, solidUnplaced);
 
     const scalar scale = max(mag(exch.gasLost), VSMALL);
     Info<< "Gas: Courant " << gas->courantNumber()
