@@ -205,12 +205,42 @@ fn run() -> Result<(), String> {
         opt(name).and_then(|v| v.parse().ok()).unwrap_or(default)
     };
     let (threads, k) = (whole("--threads", 1), whole("--faces-per-side", 1));
-    let p = params();
-    let data = read_data(&args[1])?;
     // --hertz E: Hertz-Mindlin with Young's modulus E [Pa] instead of the
     // peers' linear law (E = 6e5 gives about the same stiffness at the dense
     // state's overlaps), to time the law our gas-solid cases use
     let hertz: Option<Real> = opt("--hertz").and_then(|v| v.parse().ok());
+    let p = params();
+    let data = read_data(&args[1])?;
+    let mut scene = peers_scene(&p, &data, &args[1], threads, k, hertz)?;
+    let start = Instant::now();
+    scene
+        .evolve(nsteps as Real * p.dt)
+        .map_err(|e| e.to_string())?;
+    let seconds = start.elapsed().as_secs_f64();
+    let n = data.id.len();
+    println!(
+        "engine rigid-dem threads {threads} particles {n} steps {nsteps} faces {}",
+        5 * k * k
+    );
+    println!("seconds {seconds:.4}");
+    println!(
+        "particle_steps_per_second {:.4e}",
+        (n * nsteps) as Real / seconds
+    );
+    print_state(&scene);
+    Ok(())
+}
+
+/// The peers' scene: their settings, the box of `k` × `k` faces a side, the
+/// particles of `data` (read from `file`), ready to evolve.
+fn peers_scene(
+    p: &Params,
+    data: &Data,
+    file: &str,
+    threads: usize,
+    k: usize,
+    hertz: Option<Real>,
+) -> Result<Scene, String> {
     let law = |e: Real| match hertz {
         None => json!({"contactModel": "linearSpringDashpot", "linearSpringDashpotCoeffs": {
             "stiffness": p.kn, "restitution": e, "friction": p.mu,
@@ -233,7 +263,7 @@ fn run() -> Result<(), String> {
     scene.set_gravity(Vec3::new(0.0, 0.0, -9.81));
     for i in 0..data.id.len() {
         let origin = Origin::File {
-            file: args[1].clone(),
+            file: file.to_string(),
             line: i,
         };
         scene
@@ -247,13 +277,12 @@ fn run() -> Result<(), String> {
             )
             .map_err(|e| e.to_string())?;
     }
-    let n = data.id.len();
     scene.finalise().map_err(|e| e.to_string())?;
-    let start = Instant::now();
-    scene
-        .evolve(nsteps as Real * p.dt)
-        .map_err(|e| e.to_string())?;
-    let seconds = start.elapsed().as_secs_f64();
+    Ok(scene)
+}
+
+/// The final state's statistics, its hash and the passes' times, one per line.
+fn print_state(scene: &Scene) {
     let st = scene.stats();
     let ps = &scene.particles;
     let ke: Real = (0..ps.len())
@@ -263,15 +292,6 @@ fn run() -> Result<(), String> {
         .map(|i| 0.5 * ps.inertia[i] * ps.omega[i].norm_squared())
         .sum();
     let zmax = ps.pos.iter().map(|x| x.z).fold(Real::MIN, Real::max);
-    println!(
-        "engine rigid-dem threads {threads} particles {n} steps {nsteps} faces {}",
-        5 * k * k
-    );
-    println!("seconds {seconds:.4}");
-    println!(
-        "particle_steps_per_second {:.4e}",
-        (n * nsteps) as Real / seconds
-    );
     println!("pair_contacts {}", st.pair_contacts);
     println!("wall_contacts {}", st.wall_contacts);
     println!(
@@ -309,5 +329,4 @@ fn run() -> Result<(), String> {
         t.pair_waits.first_round.as_secs_f64(),
         t.pair_waits.closing.as_secs_f64()
     );
-    Ok(())
 }

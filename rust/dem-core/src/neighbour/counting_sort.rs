@@ -31,21 +31,11 @@ pub fn sort_by_key<T, K, F>(
 {
     // a range for each thread: each task reads the parts that reach into
     // its range, most of them once (on one thread, a serial sort)
-    let ranges = rayon::current_num_threads().clamp(1, n_keys.max(1));
-    let cut = |r: usize| r * n_keys / ranges;
-    // each part's lowest and highest key (on one thread, not needed)
-    let bounds: Vec<(usize, usize)> = if ranges > 1 {
-        parts
-            .par_iter()
-            .map(|part| {
-                part.iter()
-                    .map(&key)
-                    .fold((usize::MAX, 0), |(lo, hi), k| (lo.min(k), hi.max(k)))
-            })
-            .collect()
-    } else {
-        vec![(0, usize::MAX); parts.len()]
+    let ranges = KeyRanges {
+        n_keys,
+        count: rayon::current_num_threads().clamp(1, n_keys.max(1)),
     };
+    let bounds = key_bounds(parts, &key, ranges.count);
     let reaching = |keys: Range<usize>| {
         parts
             .iter()
@@ -56,54 +46,28 @@ pub fn sort_by_key<T, K, F>(
     // each range's counts, then their starts within the range
     start.clear();
     start.resize(n_keys + 1, 0);
-    let mut totals = vec![0usize; ranges];
-    split_at_cuts(&mut start[1..], ranges, cut)
-        .into_par_iter()
-        .zip(totals.par_iter_mut())
-        .enumerate()
-        .for_each(|(r, (counts, total))| {
-            let keys = cut(r)..cut(r + 1);
-            for part in reaching(keys.clone()) {
-                for item in part.iter() {
-                    let k = key(item);
-                    if keys.contains(&k) {
-                        counts[k - keys.start] += 1;
-                    }
+    let totals = count_keys(&ranges, &mut start[1..], |keys, counts| {
+        for part in reaching(keys.clone()) {
+            for item in part.iter() {
+                let k = key(item);
+                if keys.contains(&k) {
+                    counts[k - keys.start] += 1;
                 }
             }
-            // (as starts: the end of each key's run within the range)
-            let mut sum = 0;
-            for c in counts.iter_mut() {
-                sum += *c;
-                *c = sum;
-            }
-            *total = sum as usize;
-        });
-    // the ranges' offsets, then every start made absolute
-    let mut offset = vec![0usize; ranges];
-    debug_assert!(totals.iter().sum::<usize>() <= u32::MAX as usize);
-    for r in 1..ranges {
-        offset[r] = offset[r - 1] + totals[r - 1];
-    }
-    let n_items = offset[ranges - 1] + totals[ranges - 1];
+        }
+    });
+    let offset = make_starts_absolute(&ranges, &mut start[1..], &totals);
+    let n_items = offset[ranges.count - 1] + totals[ranges.count - 1];
     debug_assert_eq!(
         n_items,
         parts.iter().map(|p| p.len()).sum::<usize>(),
         "every key below n_keys"
     );
-    split_at_cuts(&mut start[1..], ranges, cut)
-        .into_par_iter()
-        .zip(offset.par_iter())
-        .for_each(|(counts, &o)| {
-            for c in counts {
-                *c += o as u32;
-            }
-        });
     // each range's items into its own part of the sorted list
     sorted.clear();
     sorted.resize(n_items, T::default());
     let start = &*start;
-    let mut outs = Vec::with_capacity(ranges);
+    let mut outs = Vec::with_capacity(ranges.count);
     let mut rest = &mut sorted[..];
     for total in &totals {
         let (out, tail) = std::mem::take(&mut rest).split_at_mut(*total);
@@ -111,7 +75,7 @@ pub fn sort_by_key<T, K, F>(
         rest = tail;
     }
     outs.into_par_iter().enumerate().for_each(|(r, out)| {
-        let keys = cut(r)..cut(r + 1);
+        let keys = ranges.keys(r);
         let base = offset[r];
         let mut next: Vec<usize> = start[keys.clone()]
             .iter()
@@ -129,6 +93,90 @@ pub fn sort_by_key<T, K, F>(
         }
         finish(keys.clone(), &start[keys.start..keys.end + 1], out);
     });
+}
+
+/// The keys cut in `count` ranges, one a task.
+#[derive(Clone, Copy)]
+struct KeyRanges {
+    n_keys: usize,
+    count: usize,
+}
+
+impl KeyRanges {
+    /// Where range `r` starts.
+    fn cut(&self, r: usize) -> usize {
+        r * self.n_keys / self.count
+    }
+
+    /// The keys of range `r`.
+    fn keys(&self, r: usize) -> Range<usize> {
+        self.cut(r)..self.cut(r + 1)
+    }
+}
+
+/// Each part's lowest and highest key, so that a range reads only the parts
+/// that reach into it (on one thread, not needed: every part reaches).
+fn key_bounds<T: Sync>(
+    parts: &[&[T]],
+    key: &(impl Fn(&T) -> usize + Sync),
+    ranges: usize,
+) -> Vec<(usize, usize)> {
+    if ranges > 1 {
+        parts
+            .par_iter()
+            .map(|part| {
+                part.iter()
+                    .map(key)
+                    .fold((usize::MAX, 0), |(lo, hi), k| (lo.min(k), hi.max(k)))
+            })
+            .collect()
+    } else {
+        vec![(0, usize::MAX); parts.len()]
+    }
+}
+
+/// Each range's counts of its keys into `ends` (one entry a key) by
+/// `count(keys, counts)`, turned into the end of each key's run within the
+/// range; returns each range's number of items.
+fn count_keys(
+    ranges: &KeyRanges,
+    ends: &mut [u32],
+    count: impl Fn(Range<usize>, &mut [u32]) + Sync,
+) -> Vec<usize> {
+    let mut totals = vec![0usize; ranges.count];
+    split_at_cuts(ends, ranges.count, |r| ranges.cut(r))
+        .into_par_iter()
+        .zip(totals.par_iter_mut())
+        .enumerate()
+        .for_each(|(r, (counts, total))| {
+            count(ranges.keys(r), counts);
+            let mut sum = 0;
+            for c in counts.iter_mut() {
+                sum += *c;
+                *c = sum;
+            }
+            *total = sum as usize;
+        });
+    totals
+}
+
+/// Each range's offset in the sorted list, then every run's end in `ends`
+/// made absolute. Returns the offsets.
+fn make_starts_absolute(ranges: &KeyRanges, ends: &mut [u32], totals: &[usize]) -> Vec<usize> {
+    let mut offset = vec![0usize; ranges.count];
+    debug_assert!(totals.iter().sum::<usize>() <= u32::MAX as usize);
+    for r in 1..ranges.count {
+        offset[r] = offset[r - 1] + totals[r - 1];
+    }
+    split_at_cuts(ends, ranges.count, |r| ranges.cut(r))
+        .into_par_iter()
+        .zip(offset.par_iter())
+        .for_each(|(counts, &o)| {
+            for c in counts {
+                *c += o as u32;
+            }
+        });
+    offset
 }
 
 /// `values` cut where the ranges of keys `cut(r)..cut(r + 1)` start.

@@ -194,23 +194,7 @@ pub(super) fn pair_forces_with<
     };
     let n_blocks = blocks.len();
     deferred.resize_with(n_blocks, OwedForces::default);
-    let run_of = |a: usize| -> usize {
-        if listed {
-            run_start[a] as usize
-        } else {
-            0
-        }
-    };
-    // each block's pairs: the runs of its particles, contiguous
-    let mut runs = Vec::with_capacity(n_blocks);
-    let mut rest = history;
-    for blk in 0..n_blocks {
-        let range = blocks.range(blk);
-        let (first, end) = (run_of(range.start), run_of(range.end));
-        let (records, tail) = std::mem::take(&mut rest).split_at_mut(end - first);
-        runs.push((first, BlockSprings { records, pass }));
-        rest = tail;
-    }
+    let run_start = if listed { run_start } else { &[] };
     // what the pass reads, beside the forces and torques it writes
     let store = PairStore {
         pos: &p.pos,
@@ -219,9 +203,96 @@ pub(super) fn pair_forces_with<
         mass: &p.mass,
         inertia: &p.inertia,
     };
-    let (force, torque) = (&mut p.force, &mut p.torque);
-    let (p_radius, p_mass) = (&p.radius, &p.mass);
-    let tasks: Vec<Mutex<BlockTask<'_>>> = blocks
+    let springs = BlockSprings {
+        records: history,
+        pass,
+    };
+    let tasks = block_tasks(
+        blocks,
+        run_start,
+        springs,
+        &mut p.force,
+        &mut p.torque,
+        deferred,
+    );
+    let pass = PairPass {
+        pairs,
+        store: &store,
+        law,
+        dt,
+        gravity,
+        rolling_friction,
+    };
+    let sizes = match uniform {
+        Some((radius, mass)) => Sizes::Alike(AllAlike { radius, mass }),
+        None => Sizes::Each(EachParticle {
+            radius: &p.radius[..n],
+            mass: &p.mass[..n],
+        }),
+    };
+    let pair_block = |blk: usize| {
+        let mut guard = tasks[blk].lock().unwrap_or_else(PoisonError::into_inner);
+        run_block::<L, TALLY, ENERGY, ROLLING>(&pass, sizes, blocks, blk, &mut guard);
+    };
+    // the first round: every block's pairs, then the wall pass in chunks
+    // of the particles near walls, its contacts found with the springs of
+    // the last pass (see `take_tasks`)
+    let first_round = Instant::now();
+    let around = ParticlesAround {
+        store: &store,
+        radius: &p.radius,
+        stored: &p.wall_springs,
+    };
+    let busy = blocks_then_walls(n_blocks, &pair_block, walls.as_mut(), &around, dt);
+    waits.first_round += waiting(first_round.elapsed(), busy);
+    let totals = tasks
+        .into_iter()
+        .map(|task| {
+            task.into_inner()
+                .unwrap_or_else(PoisonError::into_inner)
+                .totals
+        })
+        .fold(PairTotals::default(), PairTotals::add);
+    let walls = walls.as_ref().map(|job| (&*job.out, job.candidates));
+    let moved = close_blocks(p, blocks, reference, deferred, walls, close, waits);
+    (totals, moved)
+}
+
+impl PairTotals {
+    /// The totals of two parts of the pass.
+    fn add(self, b: Self) -> Self {
+        Self {
+            contacts: self.contacts + b.contacts,
+            overlap_sum: self.overlap_sum + b.overlap_sum,
+            overlap_max: self.overlap_max.max(b.overlap_max),
+            energy: self.energy + b.energy,
+        }
+    }
+}
+
+/// One task a block of particles: its forces and torques, its pairs'
+/// springs (the runs of its particles, contiguous), and what it owes the
+/// other blocks. `run_start` is empty before the first build (no pairs).
+fn block_tasks<'a>(
+    blocks: &PairBlocks,
+    run_start: &[u32],
+    springs: BlockSprings<'a>,
+    force: &'a mut [Vec3],
+    torque: &'a mut [Vec3],
+    deferred: &'a mut [OwedForces],
+) -> Vec<Mutex<BlockTask<'a>>> {
+    let run_of = |a: usize| run_start.get(a).map_or(0, |&r| r as usize);
+    let BlockSprings { records, pass } = springs;
+    let mut runs = Vec::with_capacity(blocks.len());
+    let mut rest = records;
+    for blk in 0..blocks.len() {
+        let range = blocks.range(blk);
+        let (first, end) = (run_of(range.start), run_of(range.end));
+        let (records, tail) = std::mem::take(&mut rest).split_at_mut(end - first);
+        runs.push((first, BlockSprings { records, pass }));
+        rest = tail;
+    }
+    blocks
         .split_mut(force)
         .into_iter()
         .zip(blocks.split_mut(torque))
@@ -237,115 +308,126 @@ pub(super) fn pair_forces_with<
                 totals: PairTotals::default(),
             })
         })
-        .collect();
-    let pair_block = |blk: usize| {
-        let mut guard = tasks[blk].lock().unwrap_or_else(PoisonError::into_inner);
-        let task = &mut *guard;
-        task.owed.clear(n_blocks);
-        let mut sums = BlockSums {
-            lo: blocks.range(blk).start,
-            blocks,
-            force: &mut *task.force,
-            torque: &mut *task.torque,
-            owed: &mut *task.owed,
-            totals: PairTotals::default(),
-        };
-        let pass = PairPass {
-            pairs,
-            store: &store,
-            law,
-            dt,
-            gravity,
-            rolling_friction,
-        };
-        match uniform {
-            Some((radius, mass)) => pair_block::<L, AllAlike, TALLY, ENERGY, ROLLING>(
-                &pass,
-                AllAlike { radius, mass },
-                &mut sums,
-                task.first,
-                &mut task.springs,
-            ),
-            None => pair_block::<L, EachParticle<'_>, TALLY, ENERGY, ROLLING>(
-                &pass,
-                EachParticle {
-                    radius: &p_radius[..n],
-                    mass: &p_mass[..n],
-                },
-                &mut sums,
-                task.first,
-                &mut task.springs,
-            ),
-        }
-        task.totals = sums.totals;
+        .collect()
+}
+
+/// The sizes of the particles, as the pair kernel reads them.
+#[derive(Clone, Copy)]
+enum Sizes<'a> {
+    /// All alike: the kernel reads no array.
+    Alike(AllAlike),
+    /// Each particle its own.
+    Each(EachParticle<'a>),
+}
+
+/// The pairs of block `blk` summed into its task.
+fn run_block<L: ContactLaw + ?Sized, const TALLY: bool, const ENERGY: bool, const ROLLING: bool>(
+    pass: &PairPass<'_, L>,
+    sizes: Sizes<'_>,
+    blocks: &PairBlocks,
+    blk: usize,
+    task: &mut BlockTask<'_>,
+) {
+    task.owed.clear(blocks.len());
+    let mut sums = BlockSums {
+        lo: blocks.range(blk).start,
+        blocks,
+        force: &mut *task.force,
+        torque: &mut *task.torque,
+        owed: &mut *task.owed,
+        totals: PairTotals::default(),
     };
-    // the first round: every block's pairs, then the wall pass in chunks
-    // of the particles near walls, its contacts found with the springs of
-    // the last pass (see `take_tasks`)
+    match sizes {
+        Sizes::Alike(alike) => pair_block::<L, AllAlike, TALLY, ENERGY, ROLLING>(
+            pass,
+            alike,
+            &mut sums,
+            task.first,
+            &mut task.springs,
+        ),
+        Sizes::Each(each) => pair_block::<L, EachParticle<'_>, TALLY, ENERGY, ROLLING>(
+            pass,
+            each,
+            &mut sums,
+            task.first,
+            &mut task.springs,
+        ),
+    }
+    task.totals = sums.totals;
+}
+
+/// What the wall pass reads of the particles beside the pair store.
+struct ParticlesAround<'a> {
+    store: &'a PairStore<'a>,
+    radius: &'a [Real],
+    stored: &'a WallSprings,
+}
+
+/// The first round: the blocks' pairs (`pair_block`), then the wall pass's
+/// chunks as the round's last tasks. Returns the threads' busy time.
+fn blocks_then_walls(
+    n_blocks: usize,
+    pair_block: &(dyn Fn(usize) + Sync),
+    walls: Option<&mut WallJob<'_>>,
+    around: &ParticlesAround<'_>,
+    dt: Real,
+) -> Duration {
     let order = block_order(n_blocks, rayon::current_num_threads());
-    let first_round = Instant::now();
-    let busy = match &mut walls {
-        None => take_tasks(n_blocks, n_blocks, |t| pair_block(order[t])).busy,
-        &mut Some(WallJob {
-            law: wall_law,
-            detect,
-            motions,
-            candidates,
-            with_energy,
-            rolling_friction: wall_rolling,
-            ref mut out,
-        }) => {
-            let (chunks, last_parts) = out.open_pass(candidates.active.len());
-            let inputs = WallInputs {
-                pos: &p.pos,
-                vel: &p.vel,
-                omega: &p.omega,
-                radius: &p.radius,
-                mass: &p.mass,
-                inertia: &p.inertia,
-                last_parts,
-                stored: &p.wall_springs,
-                detect,
-                motions,
-                candidates,
-                dt,
-                with_energy,
-                rolling_friction: wall_rolling,
-            };
-            let n_tasks = n_blocks + chunks.len().div_ceil(WALL_CHUNKS_A_TASK);
-            let times = take_tasks(n_tasks, n_blocks, |t| {
-                if t < n_blocks {
-                    return pair_block(order[t]);
-                }
-                let first = (t - n_blocks) * WALL_CHUNKS_A_TASK;
-                let taken = chunks.iter().enumerate().skip(first);
-                for (chunk, task) in taken.take(WALL_CHUNKS_A_TASK) {
-                    let mut guard = task.lock().unwrap_or_else(PoisonError::into_inner);
-                    let WallTask { sums, part } = &mut *guard;
-                    wall_law.wall_chunk(&inputs, chunk, sums, part);
-                }
-            });
-            drop(chunks);
-            out.close_pass(times.timed);
-            times.busy
-        }
+    let Some(job) = walls else {
+        return take_tasks(n_blocks, n_blocks, |t| pair_block(order[t])).busy;
     };
-    waits.first_round += waiting(first_round.elapsed(), busy);
-    let block_totals: Vec<PairTotals> = tasks
-        .into_iter()
-        .map(|task| {
-            task.into_inner()
-                .unwrap_or_else(PoisonError::into_inner)
-                .totals
-        })
-        .collect();
-    // the forces owed, block by block in parallel, each from every block's
-    // list for it in block order: each particle receives them in the same
-    // order for any number of threads; then the arms become torques, the
-    // wall forces are added, and the block is closed
-    let deferred = &*deferred;
-    let walls = walls.as_ref().map(|job| (&*job.out, job.candidates));
-    let lengths = (0..n_blocks).map(|blk| blocks.range(blk).len());
+    let (chunks, last_parts) = job.out.open_pass(job.candidates.active.len());
+    let store = around.store;
+    let inputs = WallInputs {
+        pos: store.pos,
+        vel: store.vel,
+        omega: store.omega,
+        radius: around.radius,
+        mass: store.mass,
+        inertia: store.inertia,
+        last_parts,
+        stored: around.stored,
+        detect: job.detect,
+        motions: job.motions,
+        candidates: job.candidates,
+        dt,
+        with_energy: job.with_energy,
+        rolling_friction: job.rolling_friction,
+    };
+    let wall_law = job.law;
+    let n_tasks = n_blocks + chunks.len().div_ceil(WALL_CHUNKS_A_TASK);
+    let times = take_tasks(n_tasks, n_blocks, |t| {
+        if t < n_blocks {
+            return pair_block(order[t]);
+        }
+        let first = (t - n_blocks) * WALL_CHUNKS_A_TASK;
+        let taken = chunks.iter().enumerate().skip(first);
+        for (chunk, task) in taken.take(WALL_CHUNKS_A_TASK) {
+            let mut guard = task.lock().unwrap_or_else(PoisonError::into_inner);
+            let WallTask { sums, part } = &mut *guard;
+            wall_law.wall_chunk(&inputs, chunk, sums, part);
+        }
+    });
+    drop(chunks);
+    job.out.close_pass(times.timed);
+    times.busy
+}
+
+/// The second round: the forces owed, block by block in parallel, each from
+/// every block's list for it in block order, so that each particle receives
+/// them in the same order for any number of threads; then the arms become
+/// torques, the wall forces are added, and the block is closed. Returns the
+/// largest of what the closing returned.
+fn close_blocks(
+    p: &mut ParticleStore,
+    blocks: &PairBlocks,
+    reference: Option<&[Vec3]>,
+    deferred: &[OwedForces],
+    walls: Option<(&WallOutput, &WallCandidates)>,
+    close: CloseRun<'_>,
+    waits: &mut PassWaits,
+) -> Real {
+    let lengths = (0..blocks.len()).map(|blk| blocks.range(blk).len());
     let closing = Instant::now();
     let busy = AtomicU64::new(0);
     let moved = p
@@ -367,14 +449,7 @@ pub(super) fn pair_forces_with<
         .reduce(|| 0.0, Real::max);
     let busy = Duration::from_nanos(busy.into_inner());
     waits.closing += waiting(closing.elapsed(), busy);
-    let mut totals = PairTotals::default();
-    for b in &block_totals {
-        totals.contacts += b.contacts;
-        totals.overlap_sum += b.overlap_sum;
-        totals.overlap_max = totals.overlap_max.max(b.overlap_max);
-        totals.energy += b.energy;
-    }
-    (totals, moved)
+    moved
 }
 
 /// Most particles closed in one task. The blocks are cut for equal pair

@@ -483,6 +483,85 @@ impl WallOutput {
     }
 }
 
+/// The contacts of the `k`th active particle (centre `x`, radius `r`) into
+/// `contacts`: from its cached planes when it has them, else found on its
+/// listed faces by `detect`.
+#[inline]
+fn find_contacts(
+    candidates: &WallCandidates,
+    k: usize,
+    detect: WallDetector<'_>,
+    x: &Vec3,
+    r: Real,
+    contacts: &mut Vec<WallContact>,
+) {
+    let planes = candidates.planes_of(k);
+    if planes.is_empty() {
+        detect(candidates.faces_of(k), x, r, contacts);
+    } else {
+        // (a loop of pushes: faster here than `extend` over a filter)
+        contacts.clear();
+        for plane in planes {
+            if let Some(c) = plane.contact(x, r) {
+                contacts.push(c);
+            }
+        }
+    }
+}
+
+/// The spring of the particle's old contact (of `old`, those not yet
+/// `taken`) whose normal is closest to `normal`, within about 35°, marked
+/// taken; zero when there is none (a new contact).
+#[inline]
+fn take_old_spring(
+    springs: &LastSprings<'_>,
+    old: std::ops::Range<usize>,
+    taken: &mut u64,
+    normal: &Vec3,
+) -> Vec3 {
+    let mut best = 0.8;
+    let mut pick = None;
+    for m in old.clone() {
+        let cos = springs.normal(m).dot(normal);
+        if *taken & (1 << (m - old.start)) == 0 && cos > best {
+            best = cos;
+            pick = Some(m);
+        }
+    }
+    match pick {
+        Some(m) => {
+            *taken |= 1 << (m - old.start);
+            springs.xi(m)
+        }
+        None => Vec3::zeros(),
+    }
+}
+
+impl WallBatch {
+    /// Add contact `c` of a particle of radius `r` and mass `m` with the
+    /// relative surface velocity `rel_vel` and spring `xi` to the next lane.
+    #[inline]
+    fn push(
+        &mut self,
+        c: &WallContact,
+        rel_vel: &Vec3,
+        r: Real,
+        m: Real,
+        xi: &Vec3,
+        held: HeldWallContact,
+    ) {
+        let l = self.lanes.len;
+        let lanes = &mut self.lanes;
+        lanes.overlap[l] = c.overlap;
+        batch::set(&mut lanes.normal, l, &c.normal);
+        batch::set(&mut lanes.rel_vel, l, rel_vel);
+        lanes.r_eff[l] = r;
+        lanes.m_eff[l] = m;
+        batch::set(&mut lanes.xi, l, xi);
+        self.held[l] = held;
+        lanes.len += 1;
+    }
+}
 /// The wall forces and torques on chunk `chunk` of the particles near walls
 /// (`inputs.candidates`), summed for each into `sums`, with the chunk's
 /// contacts into `part`: the contacts of each particle with its faces,
@@ -549,55 +628,22 @@ pub fn wall_chunk<L: ContactLaw + ?Sized>(
         // (a contact takes at most one old spring: at most 64 looked at)
         let old = old_start..s.min(old_start + 64);
         let i = i as usize;
-        let planes = candidates.planes_of(k);
-        if planes.is_empty() {
-            detect(candidates.faces_of(k), &pos[i], radius[i], contacts);
-        } else {
-            // (a loop of pushes: faster here than `extend` over a filter)
-            contacts.clear();
-            for plane in planes {
-                if let Some(c) = plane.contact(&pos[i], radius[i]) {
-                    contacts.push(c);
-                }
-            }
-        }
+        find_contacts(candidates, k, detect, &pos[i], radius[i], contacts);
         let mut taken = 0u64;
         for c in contacts.iter() {
-            // the spring of the old contact whose normal is closest (within ~35°)
-            let mut xi = Vec3::zeros();
-            let mut best = 0.8;
-            let mut pick = None;
-            for m in old.clone() {
-                let cos = springs.normal(m).dot(&c.normal);
-                if taken & (1 << (m - old.start)) == 0 && cos > best {
-                    best = cos;
-                    pick = Some(m);
-                }
-            }
-            if let Some(m) = pick {
-                taken |= 1 << (m - old.start);
-                xi = springs.xi(m);
-            }
+            let xi = take_old_spring(&springs, old.clone(), &mut taken, &c.normal);
             // the particle's surface relative to the wall's, at the contact point
             let rel_vel = vel[i]
                 - omega[i].cross(&c.normal) * radius[i]
                 - motions[c.patch].velocity_at(&c.point);
-            let l = batch.lanes.len;
-            let lanes = &mut batch.lanes;
-            lanes.overlap[l] = c.overlap;
-            batch::set(&mut lanes.normal, l, &c.normal);
-            batch::set(&mut lanes.rel_vel, l, &rel_vel);
-            lanes.r_eff[l] = radius[i];
-            lanes.m_eff[l] = mass[i];
-            batch::set(&mut lanes.xi, l, &xi);
-            batch.held[l] = HeldWallContact {
+            let held = HeldWallContact {
                 active: a as u32,
                 particle: i as u32,
                 patch: c.patch as u32,
                 point: c.point,
             };
-            lanes.len += 1;
-            if lanes.is_full() {
+            batch.push(c, &rel_vel, radius[i], mass[i], &xi, held);
+            if batch.lanes.is_full() {
                 forces.add(&mut batch, sums, found);
             }
         }
