@@ -1,4 +1,5 @@
-//! A triangle's closest point to a point, and the feature it lies on.
+//! A triangle's closest point to a point and the feature it lies on, and
+//! whether a point in its plane lies in it.
 
 use crate::math::Vec3;
 
@@ -54,4 +55,17 @@ pub fn closest_point_on_triangle(x: &Vec3, a: &Vec3, b: &Vec3, c: &Vec3) -> (Vec
     let v = vb * denom;
     let w = vc * denom;
     (a + ab * v + ac * w, Feature::Face)
+}
+
+/// Whether `p`, in the plane of triangle abc with unit normal `n`, lies in
+/// it, edges included.
+// NOTE: the tolerance, relative to each edge's length, keeps a point that
+// lands exactly on an edge shared by two triangles inside both; callers
+// merge the two contacts into one.
+pub fn contains(p: &Vec3, a: &Vec3, b: &Vec3, c: &Vec3, n: &Vec3) -> bool {
+    let on_inner_side = |u: &Vec3, v: &Vec3| {
+        let e = v - u;
+        e.cross(&(p - u)).dot(n) >= -1e-12 * e.norm_squared()
+    };
+    on_inner_side(a, b) && on_inner_side(b, c) && on_inner_side(c, a)
 }

@@ -13,8 +13,8 @@ use crate::neighbour::{CellGrid, PairList};
 use crate::particles::{Origin, ParticleStore};
 use crate::step::{OwedForces, PassWaits, WallCandidates, WallOutput};
 use crate::wall::{
-    face_interior_contacts, FaceBins, GluedSpheres, RigidSurface, WallContact, WallMethod,
-    WallMotion, WallSet,
+    FaceBins, FaceInterior, GluedSpheres, RigidSurface, WallDetection, WallMethod, WallMotion,
+    WallSet,
 };
 use settings::SceneSettings;
 use std::fmt;
@@ -54,21 +54,16 @@ impl From<ConfigError> for StepError {
     }
 }
 
-/// Contacts of a sphere with the wall faces near it: RIGID when its surface
-/// is given, glued spheres when they are, face interiors otherwise.
-fn detect_wall_contacts(
-    walls: &WallSet,
-    rigid: Option<&RigidSurface>,
-    glued: Option<&GluedSpheres>,
-    faces: &[u32],
-    centre: &Vec3,
-    radius: Real,
-    out: &mut Vec<WallContact>,
-) {
+/// The scene's wall method: RIGID when its surface is built, glued spheres
+/// when they are, face interiors otherwise.
+fn wall_detection<'a>(
+    rigid: Option<&'a RigidSurface>,
+    glued: Option<&'a GluedSpheres>,
+) -> &'a dyn WallDetection {
     match (rigid, glued) {
-        (Some(surface), _) => surface.contacts(walls, faces, centre, radius, out),
-        (None, Some(g)) => g.contacts(centre, radius, out),
-        (None, None) => face_interior_contacts(walls, faces, centre, radius, out),
+        (Some(surface), _) => surface,
+        (None, Some(g)) => g,
+        (None, None) => &FaceInterior,
     }
 }
 

@@ -4,7 +4,7 @@
 
 use super::settings::SceneSettings;
 use super::{
-    detect_wall_contacts, wall_listing_travel, PassTimes, Scene, StepError, StepStats, WallMethod,
+    wall_detection, wall_listing_travel, PassTimes, Scene, StepError, StepStats, WallMethod,
     MIN_STEPS_PER_CONTACT,
 };
 use crate::config::{ConfigError, ConfigErrorKind, DemProperties, DictSource, Injector};
@@ -283,10 +283,8 @@ impl Scene {
         for i in (0..p.len()).filter(|&i| !restarted[i]) {
             let reach = Vec3::repeat(p.radius[i]);
             bins.candidates(&(p.pos[i] - reach), &(p.pos[i] + reach), &mut scratch);
-            detect_wall_contacts(
+            wall_detection(self.rigid.as_ref(), self.glued.as_ref()).contacts(
                 &self.walls,
-                self.rigid.as_ref(),
-                self.glued.as_ref(),
                 &scratch,
                 &p.pos[i],
                 p.radius[i],

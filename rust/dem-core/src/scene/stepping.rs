@@ -3,7 +3,7 @@
 //! each particle.
 
 use super::{
-    detect_wall_contacts, nearest_face_first, wall_listing_travel, Scene, StepError, StepStats,
+    nearest_face_first, wall_detection, wall_listing_travel, Scene, StepError, StepStats,
     CANDIDATE_CHUNK, REORDER_EVERY,
 };
 use crate::coupling;
@@ -11,7 +11,7 @@ use crate::integrate::{self, AfterForces};
 use crate::math::{Real, Vec3};
 use crate::particles::ParticleRun;
 use crate::step::{PairStep, PairTally, WallCandidates, WallJob};
-use crate::wall::{near_faces, ContactPlane, WallContact};
+use crate::wall::{near_faces, ContactPlane, FaceBins, RigidSurface, WallContact, WallSet};
 use rayon::prelude::*;
 use std::sync::Arc;
 use std::time::Instant;
@@ -125,9 +125,10 @@ impl Scene {
         let start = Instant::now();
         self.times.neighbour += start - check;
         let p = &mut self.particles;
-        let (walls, rigid, glued) = (&self.walls, self.rigid.as_ref(), self.glued.as_ref());
+        let walls = &self.walls;
+        let method = wall_detection(self.rigid.as_ref(), self.glued.as_ref());
         let detect = |faces: &[u32], c: &Vec3, r: Real, out: &mut Vec<WallContact>| {
-            detect_wall_contacts(walls, rigid, glued, faces, c, r, out)
+            method.contacts(walls, faces, c, r, out)
         };
         // each block of particles closed once its pair and wall forces are
         // summed: the gas forces added, then the kicks
@@ -243,7 +244,13 @@ impl Scene {
         let build = self.pairs.builds as u32;
         // glued spheres stand out of the faces by their radius
         let beyond = travel + self.glued.as_ref().map_or(0.0, |g| g.radius());
-        let (walls, bins, rigid) = (&self.walls, &self.bins, self.rigid.as_ref());
+        let lister = FaceLister {
+            walls: &self.walls,
+            bins: &self.bins,
+            rigid: self.rigid.as_ref(),
+            beyond,
+            travel,
+        };
         let (pos, radius) = (&p.pos, &p.radius);
         let fresh = self.wall_listed_from.len() != p.len();
         if fresh {
@@ -274,7 +281,7 @@ impl Scene {
                     return (k0..k1, None);
                 }
                 let mut part = WallCandidates::new();
-                let (mut near, mut feet, mut planes) = (Vec::new(), Vec::new(), Vec::new());
+                let mut scratch = ListingScratch::default();
                 // the old candidates walked in step, kept ones copied in runs
                 let (mut k, mut run) = (k0, k0);
                 for (i, from) in (first..).zip(from.iter_mut()) {
@@ -288,25 +295,7 @@ impl Scene {
                     part.append(old, run..k);
                     run = if had { k + 1 } else { k };
                     *from = (pos[i], build);
-                    near_faces(walls, bins, &pos[i], radius[i] + beyond, &mut near);
-                    if let Some(surface) = rigid {
-                        surface.drop_idle_plane_faces(walls, &pos[i], radius[i], travel, &mut near);
-                    }
-                    if near.is_empty() {
-                        continue;
-                    }
-                    let fast = rigid.is_some_and(|surface| {
-                        nearest_face_first(walls, &pos[i], &mut near);
-                        surface.foot_faces(walls, &near, &pos[i], radius[i], travel, &mut feet)
-                    });
-                    planes.clear();
-                    if fast {
-                        // the planes are all it needs
-                        planes.extend(feet.iter().map(|&f| ContactPlane::of_face(walls, f)));
-                        part.push(i as u32, &[], &planes);
-                    } else {
-                        part.push(i as u32, &near, &[]);
-                    }
+                    lister.list(i, &pos[i], radius[i], &mut part, &mut scratch);
                 }
                 part.append(old, run..k1);
                 (k0..k1, Some(part))
@@ -323,5 +312,54 @@ impl Scene {
             self.wall_candidates = listed;
         }
         self.times.wall_listing += listing.elapsed();
+    }
+}
+
+/// What lists the wall faces near one particle.
+struct FaceLister<'a> {
+    walls: &'a WallSet,
+    bins: &'a FaceBins,
+    rigid: Option<&'a RigidSurface>,
+    /// How far beyond its radius a face is near [m].
+    beyond: Real,
+    /// How far a centre may move before its faces are listed again [m].
+    travel: Real,
+}
+
+/// The listing's vectors, kept from particle to particle.
+#[derive(Default)]
+struct ListingScratch {
+    near: Vec<u32>,
+    feet: Vec<u32>,
+    planes: Vec<ContactPlane>,
+}
+
+impl FaceLister<'_> {
+    /// The faces near particle `i` (centre `x`, radius `r`) onto `part`:
+    /// as the planes of its foot faces when RIGID finds that they are all it
+    /// needs until it next moves `travel`, else as the faces; nothing when
+    /// none is near.
+    fn list(&self, i: usize, x: &Vec3, r: Real, part: &mut WallCandidates, s: &mut ListingScratch) {
+        let walls = self.walls;
+        near_faces(walls, self.bins, x, r + self.beyond, &mut s.near);
+        if let Some(surface) = self.rigid {
+            surface.drop_idle_plane_faces(walls, x, r, self.travel, &mut s.near);
+        }
+        if s.near.is_empty() {
+            return;
+        }
+        let fast = self.rigid.is_some_and(|surface| {
+            nearest_face_first(walls, x, &mut s.near);
+            surface.foot_faces(walls, &s.near, x, r, self.travel, &mut s.feet)
+        });
+        s.planes.clear();
+        if fast {
+            // the planes are all it needs
+            s.planes
+                .extend(s.feet.iter().map(|&f| ContactPlane::of_face(walls, f)));
+            part.push(i as u32, &[], &s.planes);
+        } else {
+            part.push(i as u32, &s.near, &[]);
+        }
     }
 }

@@ -10,9 +10,11 @@
 //!
 //! Example: `walls { method gluedSpheres; gluedSpheres { radius 5e-4; spacing 5e-4; } ... }`
 
+use super::method::WallDetection;
 use super::wall_contact::WallContact;
 use super::wall_set::WallSet;
 use crate::config::{Allowed, ConfigError, DictSource};
+use crate::geom::triangle;
 use crate::math::{Real, Vec3};
 use serde::Deserialize;
 use std::collections::HashMap;
@@ -90,7 +92,10 @@ impl GluedSpheres {
                     let p = face.vertices[0]
                         + u * (lo.0 + a as Real * settings.spacing)
                         + v * (lo.1 + b as Real * settings.spacing);
-                    if face.triangles().any(|[x, y, z]| inside(&p, &x, &y, &z, &n)) {
+                    if face
+                        .triangles()
+                        .any(|[x, y, z]| triangle::contains(&p, &x, &y, &z, &n))
+                    {
                         g.push(p, face.patch, fi as u32);
                     }
                 }
@@ -162,10 +167,18 @@ impl GluedSpheres {
     }
 }
 
-/// Whether `p` (in the plane of abc, unit normal `n`) lies in triangle abc.
-fn inside(p: &Vec3, a: &Vec3, b: &Vec3, c: &Vec3, n: &Vec3) -> bool {
-    let ok = |u: &Vec3, w: &Vec3| (w - u).cross(&(p - u)).dot(n) >= -1e-12 * (w - u).norm_squared();
-    ok(a, b) && ok(b, c) && ok(c, a)
+impl WallDetection for GluedSpheres {
+    fn contacts(
+        &self,
+        _walls: &WallSet,
+        _faces: &[u32],
+        centre: &Vec3,
+        radius: Real,
+        out: &mut Vec<WallContact>,
+    ) {
+        // the glued spheres are binned on their own
+        GluedSpheres::contacts(self, centre, radius, out);
+    }
 }
 
 #[cfg(test)]

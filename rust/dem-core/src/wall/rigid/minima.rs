@@ -276,3 +276,16 @@ impl RigidSurface {
         }
     }
 }
+
+impl WallDetection for RigidSurface {
+    fn contacts(
+        &self,
+        walls: &WallSet,
+        faces: &[u32],
+        centre: &Vec3,
+        radius: Real,
+        out: &mut Vec<WallContact>,
+    ) {
+        RigidSurface::contacts(self, walls, faces, centre, radius, out);
+    }
+}

@@ -19,9 +19,11 @@
 //!
 //! Overlap δ = R − |c − p|, normal (c − p)/|c − p|.
 
-use super::plane_rim::{clearances, planes, point_segment_distance, Corners, NO_PLANE};
+use super::method::WallDetection;
+use super::plane_rim::{clearances, planes, Corners, NO_PLANE};
 use super::wall_contact::{contact_at, WallContact};
 use super::wall_set::{WallFace, WallSet};
+use crate::geom::segment::point_segment_distance;
 use crate::math::{Real, Vec3};
 use std::collections::HashMap;
 

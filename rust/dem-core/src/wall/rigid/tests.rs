@@ -2,7 +2,8 @@
 //! features (planes, convex edges and vertices, grooves and corners).
 
 use super::*;
-use crate::wall::{face_interior_contacts, wall_contact::WallContact, ContactPlane};
+use crate::wall::face_interior::face_interior_contacts;
+use crate::wall::{wall_contact::WallContact, ContactPlane};
 
 fn patch(w: &mut WallSet, name: &str, pts: &[[Real; 3]], faces: &[&[i32]]) {
     let (flat, offsets, labels) = crate::wall::flat_polygons(pts, faces);
