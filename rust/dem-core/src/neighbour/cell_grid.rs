@@ -171,31 +171,7 @@ impl CellGrid {
             pairs.clear();
             let mut run: Vec<[u32; 2]> = Vec::new();
             for at in lo..hi {
-                let home = &this.members[at];
-                // (its cell's coordinates worked out again from its
-                // centre, as the grid found them: three divisions that
-                // pipeline, where those of the cell's index by the
-                // grid's dimensions wait on each other, and no look-up
-                // in particle order)
-                let ranges = this.forward_ranges(at, this.coords(&home.pos));
-                run.resize(ranges.iter().map(|r| r.1 - r.0).sum(), [0; 2]);
-                // every candidate written, the count advanced only for
-                // those kept: no branch on the distance, a coin toss;
-                // the pair as (lower id, higher id), its reach summed in
-                // that order (r_a + skin + r_b), so that whether a pair is
-                // listed does not hang on which of the two tests it
-                let mut kept = 0;
-                for &(a, b) in &ranges {
-                    for m in &this.members[a..b] {
-                        let home_first = home.id < m.id;
-                        let (first, second) = if home_first { (home, m) } else { (m, home) };
-                        let reach = (first.radius + skin) + second.radius;
-                        let keep = (first.pos - second.pos).norm_squared() < reach * reach;
-                        run[kept] = [first.index, second.index];
-                        kept += usize::from(keep);
-                    }
-                }
-                pairs.extend_from_slice(&run[..kept]);
+                this.pairs_of(at, skin, &mut run, pairs);
             }
         });
         // each pair to the run of its first particle (a counting sort in
@@ -209,21 +185,41 @@ impl CellGrid {
             |pair| pair[0] as usize,
             &mut pairs,
             &mut run_start,
-            |_, starts: &[u32], out| {
-                for w in starts.windows(2) {
-                    let run = &mut out[(w[0] - starts[0]) as usize..(w[1] - starts[0]) as usize];
-                    for k in 1..run.len() {
-                        let mut m = k;
-                        while m > 0 && run[m - 1][1] > run[m][1] {
-                            run.swap(m - 1, m);
-                            m -= 1;
-                        }
-                    }
-                }
-            },
+            |_, starts: &[u32], out| sort_runs_by_partner(starts, out),
         );
         self.found = found;
         (pairs, run_start)
+    }
+
+    /// The pairs of the member at `at` with its forward candidates whose
+    /// spheres come within `skin` of touching, onto `pairs` (`run` is
+    /// scratch).
+    #[inline]
+    fn pairs_of(&self, at: usize, skin: Real, run: &mut Vec<[u32; 2]>, pairs: &mut Vec<[u32; 2]>) {
+        let home = &self.members[at];
+        // (its cell's coordinates worked out again from its centre, as the
+        // grid found them: three divisions that pipeline, where those of
+        // the cell's index by the grid's dimensions wait on each other, and
+        // no look-up in particle order)
+        let ranges = self.forward_ranges(at, self.coords(&home.pos));
+        run.resize(ranges.iter().map(|r| r.1 - r.0).sum(), [0; 2]);
+        // every candidate written, the count advanced only for those kept:
+        // no branch on the distance, a coin toss; the pair as (lower id,
+        // higher id), its reach summed in that order (r_a + skin + r_b), so
+        // that whether a pair is listed does not hang on which of the two
+        // tests it
+        let mut kept = 0;
+        for &(a, b) in &ranges {
+            for m in &self.members[a..b] {
+                let home_first = home.id < m.id;
+                let (first, second) = if home_first { (home, m) } else { (m, home) };
+                let reach = (first.radius + skin) + second.radius;
+                let keep = (first.pos - second.pos).norm_squared() < reach * reach;
+                run[kept] = [first.index, second.index];
+                kept += usize::from(keep);
+            }
+        }
+        pairs.extend_from_slice(&run[..kept]);
     }
 
     /// The ranges of `members` that hold the candidates of the particle at
@@ -318,6 +314,21 @@ const HALF_STENCIL: &[(i64, i64, i64)] = &[
     (0, 1, 1),
     (1, 1, 1),
 ];
+
+/// Each run of pairs (those of one first particle, a handful, from `starts`)
+/// sorted by partner, by insertion sort.
+fn sort_runs_by_partner(starts: &[u32], out: &mut [[u32; 2]]) {
+    for w in starts.windows(2) {
+        let run = &mut out[(w[0] - starts[0]) as usize..(w[1] - starts[0]) as usize];
+        for k in 1..run.len() {
+            let mut m = k;
+            while m > 0 && run[m - 1][1] > run[m][1] {
+                run.swap(m - 1, m);
+                m -= 1;
+            }
+        }
+    }
+}
 
 #[cfg(test)]
 mod tests {

@@ -149,42 +149,17 @@ pub fn fill_box(
         Allowed::between(Limit::Closed(0.0), Limit::Closed(1.0)),
         "",
     )?;
-    let lo = Vec3::from(b.min);
-    let hi = Vec3::from(b.max);
-    let pitch = b.spacing * b.diameter;
-    // largest random offset of a particle from its lattice site [m]
-    let gap = 0.5 * (pitch - b.diameter) * b.jitter;
-    // Per axis: the random offset, the first site and the number of sites.
-    // A box thinner than one diameter plus the jitter's room along an axis
-    // holds a single layer, centred and not jittered along it: the particles
-    // of a 2D bed lie exactly in its mid-plane.
-    let mut offset = Vec3::repeat(gap);
-    let mut first = Vec3::zeros();
-    let mut cells = [0usize; 3];
-    for k in 0..3 {
-        // a box exactly one diameter wide may come out a rounding error
-        // narrower: (0.00125 - -0.00125) < 0.0025
-        let width = hi[k] - lo[k];
-        if width.is_nan() || width < b.diameter * (1.0 - 1e-9) {
-            return Err(bad(
-                "max",
-                format!(
-                    "the box is narrower than one diameter along {}",
-                    ["x", "y", "z"][k]
-                ),
-            ));
-        }
-        if width - 2.0 * gap < b.diameter {
-            offset[k] = 0.0;
-            first[k] = 0.5 * (lo[k] + hi[k]);
-            cells[k] = 1;
-        } else {
-            // (lo + (d/2 + gap), rounded as before monolayers existed, so
-            // that every earlier box gives the same particles to the bit)
-            first[k] = lo[k] + (0.5 * b.diameter + gap);
-            cells[k] = ((width - 2.0 * gap - b.diameter) / pitch).floor() as usize + 1;
-        }
-    }
+    let BoxLattice {
+        first,
+        offset,
+        cells,
+        pitch,
+    } = BoxLattice::of(b).map_err(|axis| {
+        bad(
+            "max",
+            format!("the box is narrower than one diameter along {axis}"),
+        )
+    })?;
     let capacity = cells[0] * cells[1] * cells[2];
     if b.number > capacity {
         return Err(bad(
@@ -221,6 +196,58 @@ pub fn fill_box(
         });
     }
     Ok(out)
+}
+
+/// The lattice of a box injector: its first site, the random offset and the
+/// number of sites per axis, and the spacing of the sites.
+struct BoxLattice {
+    first: Vec3,
+    offset: Vec3,
+    cells: [usize; 3],
+    pitch: Real,
+}
+
+impl BoxLattice {
+    /// The lattice of `b`, or the axis along which the box is narrower than
+    /// one diameter.
+    fn of(b: &BoxInjector) -> Result<Self, &'static str> {
+        let lo = Vec3::from(b.min);
+        let hi = Vec3::from(b.max);
+        let pitch = b.spacing * b.diameter;
+        // largest random offset of a particle from its lattice site [m]
+        let gap = 0.5 * (pitch - b.diameter) * b.jitter;
+        // Per axis: the random offset, the first site and the number of sites.
+        // A box thinner than one diameter plus the jitter's room along an axis
+        // holds a single layer, centred and not jittered along it: the particles
+        // of a 2D bed lie exactly in its mid-plane.
+        let mut offset = Vec3::repeat(gap);
+        let mut first = Vec3::zeros();
+        let mut cells = [0usize; 3];
+        for k in 0..3 {
+            // a box exactly one diameter wide may come out a rounding error
+            // narrower: (0.00125 - -0.00125) < 0.0025
+            let width = hi[k] - lo[k];
+            if width.is_nan() || width < b.diameter * (1.0 - 1e-9) {
+                return Err(["x", "y", "z"][k]);
+            }
+            if width - 2.0 * gap < b.diameter {
+                offset[k] = 0.0;
+                first[k] = 0.5 * (lo[k] + hi[k]);
+                cells[k] = 1;
+            } else {
+                // (lo + (d/2 + gap), rounded as before monolayers existed, so
+                // that every earlier box gives the same particles to the bit)
+                first[k] = lo[k] + (0.5 * b.diameter + gap);
+                cells[k] = ((width - 2.0 * gap - b.diameter) / pitch).floor() as usize + 1;
+            }
+        }
+        Ok(Self {
+            first,
+            offset,
+            cells,
+            pitch,
+        })
+    }
 }
 
 #[cfg(test)]

@@ -10,7 +10,7 @@ use crate::coupling;
 use crate::integrate::{self, AfterForces};
 use crate::math::{Real, Vec3};
 use crate::particles::ParticleRun;
-use crate::step::{PairStep, PairTally, WallCandidates, WallJob};
+use crate::step::{PairStep, PairTally, PairTotals, WallCandidates, WallJob};
 use crate::wall::{near_faces, ContactPlane, FaceBins, RigidSurface, WallContact, WallSet};
 use rayon::prelude::*;
 use std::sync::Arc;
@@ -174,6 +174,14 @@ impl Scene {
         let pass = pair_done - start;
         self.times.wall += wall.min(pass);
         self.times.pair += pass.saturating_sub(wall);
+        self.record_stats(&totals);
+        self.times.integrate += pair_done.elapsed();
+        moved
+    }
+
+    /// The step's counts from the pair pass's totals and the wall pass's
+    /// output, and the wall patches' loads at this instant.
+    fn record_stats(&mut self, totals: &PairTotals) {
         // totals, serially in index order
         let mut stats = StepStats {
             steps: self.stats.steps,
@@ -190,8 +198,6 @@ impl Scene {
         stats.max_overlap_fraction = stats.max_overlap_fraction.max(self.wall_out.overlap_max());
         stats.wall_contacts = self.wall_out.n_contacts();
         self.stats = stats;
-        self.times.integrate += pair_done.elapsed();
-        moved
     }
 
     /// Rebuild the pair list; every [`REORDER_EVERY`]th time, first put the

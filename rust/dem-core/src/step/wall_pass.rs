@@ -483,10 +483,13 @@ impl WallOutput {
     }
 }
 
+// (the three helpers below are called per particle or per contact in the
+// wall pass's inner loop: without being inlined, their calls cost more
+// instructions than their bodies)
 /// The contacts of the `k`th active particle (centre `x`, radius `r`) into
 /// `contacts`: from its cached planes when it has them, else found on its
 /// listed faces by `detect`.
-#[inline]
+#[inline(always)]
 fn find_contacts(
     candidates: &WallCandidates,
     k: usize,
@@ -512,7 +515,7 @@ fn find_contacts(
 /// The spring of the particle's old contact (of `old`, those not yet
 /// `taken`) whose normal is closest to `normal`, within about 35°, marked
 /// taken; zero when there is none (a new contact).
-#[inline]
+#[inline(always)]
 fn take_old_spring(
     springs: &LastSprings<'_>,
     old: std::ops::Range<usize>,
@@ -540,7 +543,7 @@ fn take_old_spring(
 impl WallBatch {
     /// Add contact `c` of a particle of radius `r` and mass `m` with the
     /// relative surface velocity `rel_vel` and spring `xi` to the next lane.
-    #[inline]
+    #[inline(always)]
     fn push(
         &mut self,
         c: &WallContact,

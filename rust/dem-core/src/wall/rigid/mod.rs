@@ -175,28 +175,7 @@ impl RigidSurface {
             s.face_start.push(s.triangles.len() as u32);
         }
         s.plane = planes(walls, &s.flat_convex, (hi - lo).norm());
-        let mut links: Vec<(u32, u32)> = Vec::new();
-        for (t, tri) in s.triangles.iter().enumerate() {
-            for k in 0..3 {
-                let (u, w) = (tri[k], tri[(k + 1) % 3]);
-                s.edge_triangles
-                    .entry((u.min(w), u.max(w)))
-                    .or_default()
-                    .push(t as u32);
-                links.push((u, w));
-                links.push((w, u));
-            }
-        }
-        links.sort_unstable();
-        links.dedup();
-        s.neighbour_start = vec![0; s.vertices.len() + 1];
-        for &(u, _) in &links {
-            s.neighbour_start[u as usize + 1] += 1;
-        }
-        for v in 0..s.vertices.len() {
-            s.neighbour_start[v + 1] += s.neighbour_start[v];
-        }
-        s.neighbours = links.iter().map(|&(_, w)| w).collect();
+        s.link_triangles();
         let corners = Corners {
             vertices: &s.vertices,
             start: &s.corner_start,
@@ -206,18 +185,51 @@ impl RigidSurface {
         s.rim_clearance = clear.rim;
         s.outline_clearance = clear.outline;
         s.outline_edge = clear.outline_edge;
-        s.corner_edge_start.push(0);
-        for fi in 0..walls.faces.len() {
-            let ids = &s.corners[s.corner_start[fi] as usize..s.corner_start[fi + 1] as usize];
-            for k in 0..ids.len() {
-                let (u, w) = (ids[k], ids[(k + 1) % ids.len()]);
-                if let Some(tris) = s.edge_triangles.get(&(u.min(w), u.max(w))) {
-                    s.corner_edge_triangles.extend_from_slice(tris);
-                }
-                s.corner_edge_start
-                    .push(s.corner_edge_triangles.len() as u32);
+        s.list_corner_edge_triangles(walls.faces.len());
+        s
+    }
+
+    /// The triangles at each edge, and each vertex's neighbours along the
+    /// triangles' edges.
+    fn link_triangles(&mut self) {
+        let mut links: Vec<(u32, u32)> = Vec::new();
+        for (t, tri) in self.triangles.iter().enumerate() {
+            for k in 0..3 {
+                let (u, w) = (tri[k], tri[(k + 1) % 3]);
+                self.edge_triangles
+                    .entry((u.min(w), u.max(w)))
+                    .or_default()
+                    .push(t as u32);
+                links.push((u, w));
+                links.push((w, u));
             }
         }
-        s
+        links.sort_unstable();
+        links.dedup();
+        self.neighbour_start = vec![0; self.vertices.len() + 1];
+        for &(u, _) in &links {
+            self.neighbour_start[u as usize + 1] += 1;
+        }
+        for v in 0..self.vertices.len() {
+            self.neighbour_start[v + 1] += self.neighbour_start[v];
+        }
+        self.neighbours = links.iter().map(|&(_, w)| w).collect();
+    }
+
+    /// The triangles at each corner edge of each of the `n_faces` faces.
+    fn list_corner_edge_triangles(&mut self, n_faces: usize) {
+        self.corner_edge_start.push(0);
+        for fi in 0..n_faces {
+            let ids =
+                &self.corners[self.corner_start[fi] as usize..self.corner_start[fi + 1] as usize];
+            for k in 0..ids.len() {
+                let (u, w) = (ids[k], ids[(k + 1) % ids.len()]);
+                if let Some(tris) = self.edge_triangles.get(&(u.min(w), u.max(w))) {
+                    self.corner_edge_triangles.extend_from_slice(tris);
+                }
+                self.corner_edge_start
+                    .push(self.corner_edge_triangles.len() as u32);
+            }
+        }
     }
 }
