@@ -8,7 +8,7 @@
 use crate::contact::batch::{self, ContactBatch, LANES};
 use crate::contact::{effective, rolling, ContactLaw};
 use crate::math::{as_flat_mut, Real, Vec3};
-use crate::neighbour::pair_list::{ListParts, SpringRecord};
+use crate::neighbour::pair_list::SpringRecord;
 use crate::neighbour::{PairBlocks, PairList};
 use crate::particles::{ParticleRun, ParticleStore, WallSprings};
 use crate::wall::{ContactPlane, WallContact, WallMotion};

@@ -174,27 +174,20 @@ pub(super) fn pair_forces_with<
         ..
     } = step;
     let n = p.len();
-    let ListParts {
-        pairs,
-        run_start,
-        blocks: list_blocks,
-        reference,
-        history,
-        pass,
-    } = list.begin_pass();
+    let list = list.begin_pass();
     // before the first build there are no runs (and no pairs)
-    let listed = run_start.len() == n + 1 && list_blocks.covers(n);
-    debug_assert!(listed || pairs.is_empty());
+    let listed = list.run_start.len() == n + 1 && list.blocks.covers(n);
+    debug_assert!(listed || list.pairs.is_empty());
     let equal_blocks;
     let blocks = if listed {
-        list_blocks
+        list.blocks
     } else {
         equal_blocks = PairBlocks::equal(n);
         &equal_blocks
     };
     let n_blocks = blocks.len();
     deferred.resize_with(n_blocks, OwedForces::default);
-    let run_start = if listed { run_start } else { &[] };
+    let run_start = if listed { list.run_start } else { &[] };
     // what the pass reads, beside the forces and torques it writes
     let store = PairStore {
         pos: &p.pos,
@@ -204,8 +197,8 @@ pub(super) fn pair_forces_with<
         inertia: &p.inertia,
     };
     let springs = BlockSprings {
-        records: history,
-        pass,
+        records: list.history,
+        pass: list.pass,
     };
     let tasks = block_tasks(
         blocks,
@@ -216,20 +209,14 @@ pub(super) fn pair_forces_with<
         deferred,
     );
     let pass = PairPass {
-        pairs,
+        pairs: list.pairs,
         store: &store,
         law,
         dt,
         gravity,
         rolling_friction,
     };
-    let sizes = match uniform {
-        Some((radius, mass)) => Sizes::Alike(AllAlike { radius, mass }),
-        None => Sizes::Each(EachParticle {
-            radius: &p.radius[..n],
-            mass: &p.mass[..n],
-        }),
-    };
+    let sizes = Sizes::of(uniform, &p.radius[..n], &p.mass[..n]);
     let pair_block = |blk: usize| {
         let mut guard = tasks[blk].lock().unwrap_or_else(PoisonError::into_inner);
         run_block::<L, TALLY, ENERGY, ROLLING>(&pass, sizes, blocks, blk, &mut guard);
@@ -245,20 +232,25 @@ pub(super) fn pair_forces_with<
     };
     let busy = blocks_then_walls(n_blocks, &pair_block, walls.as_mut(), &around, dt);
     waits.first_round += waiting(first_round.elapsed(), busy);
-    let totals = tasks
-        .into_iter()
-        .map(|task| {
-            task.into_inner()
-                .unwrap_or_else(PoisonError::into_inner)
-                .totals
-        })
-        .fold(PairTotals::default(), PairTotals::add);
+    let totals = PairTotals::of_blocks(tasks);
     let walls = walls.as_ref().map(|job| (&*job.out, job.candidates));
-    let moved = close_blocks(p, blocks, reference, deferred, walls, close, waits);
+    let moved = close_blocks(p, blocks, list.reference, deferred, walls, close, waits);
     (totals, moved)
 }
 
 impl PairTotals {
+    /// The totals of the blocks' tasks, summed in block order.
+    fn of_blocks(tasks: Vec<Mutex<BlockTask<'_>>>) -> Self {
+        tasks
+            .into_iter()
+            .map(|task| {
+                task.into_inner()
+                    .unwrap_or_else(PoisonError::into_inner)
+                    .totals
+            })
+            .fold(Self::default(), Self::add)
+    }
+
     /// The totals of two parts of the pass.
     fn add(self, b: Self) -> Self {
         Self {
@@ -318,6 +310,16 @@ enum Sizes<'a> {
     Alike(AllAlike),
     /// Each particle its own.
     Each(EachParticle<'a>),
+}
+
+impl<'a> Sizes<'a> {
+    /// All alike when `uniform` gives their radius and mass, else each's own.
+    fn of(uniform: Option<(Real, Real)>, radius: &'a [Real], mass: &'a [Real]) -> Self {
+        match uniform {
+            Some((radius, mass)) => Sizes::Alike(AllAlike { radius, mass }),
+            None => Sizes::Each(EachParticle { radius, mass }),
+        }
+    }
 }
 
 /// The pairs of block `blk` summed into its task.

@@ -29,59 +29,47 @@ impl WallDetection for FaceInterior {
         radius: Real,
         out: &mut Vec<WallContact>,
     ) {
-        face_interior_contacts(walls, faces, centre, radius, out);
-    }
-}
-
-/// Contacts of the sphere (`centre`, `radius`) with the listed wall `faces`,
-/// into `out` (cleared first).
-pub fn face_interior_contacts(
-    walls: &WallSet,
-    faces: &[u32],
-    centre: &Vec3,
-    radius: Real,
-    out: &mut Vec<WallContact>,
-) {
-    out.clear();
-    for &fi in faces {
-        let face = &walls.faces[fi as usize];
-        // quick reject: the sphere does not reach the face's (warp-widened) plane
-        let plane_distance = (centre - face.centre).dot(&face.normal);
-        if radius + plane_distance + face.warp <= 0.0 || plane_distance - face.warp >= radius {
-            continue;
-        }
-        for [a, b, c] in face.triangles() {
-            let Some(n_out) = (b - a).cross(&(c - a)).try_normalize(0.0) else {
-                continue;
-            };
-            // signed distance along the outward normal: negative on the particles' side
-            let signed = (centre - a).dot(&n_out);
-            let overlap = radius + signed;
-            // NOTE: a centre more than R behind the face is not this face's contact.
-            if overlap <= 0.0 || overlap >= 2.0 * radius {
+        out.clear();
+        for &fi in faces {
+            let face = &walls.faces[fi as usize];
+            // quick reject: the sphere does not reach the face's (warp-widened) plane
+            let plane_distance = (centre - face.centre).dot(&face.normal);
+            if radius + plane_distance + face.warp <= 0.0 || plane_distance - face.warp >= radius {
                 continue;
             }
-            let p = centre - n_out * signed;
-            if !triangle::contains(&p, &a, &b, &c, &n_out) {
-                continue;
+            for [a, b, c] in face.triangles() {
+                let Some(n_out) = (b - a).cross(&(c - a)).try_normalize(0.0) else {
+                    continue;
+                };
+                // signed distance along the outward normal: negative on the particles' side
+                let signed = (centre - a).dot(&n_out);
+                let overlap = radius + signed;
+                // NOTE: a centre more than R behind the face is not this face's contact.
+                if overlap <= 0.0 || overlap >= 2.0 * radius {
+                    continue;
+                }
+                let p = centre - n_out * signed;
+                if !triangle::contains(&p, &a, &b, &c, &n_out) {
+                    continue;
+                }
+                let contact = WallContact {
+                    face: fi,
+                    patch: face.patch,
+                    point: p,
+                    normal: -n_out,
+                    overlap,
+                };
+                let tol2 = (1e-6 * radius).powi(2);
+                match out
+                    .iter_mut()
+                    .find(|k| (k.point - p).norm_squared() <= tol2)
+                {
+                    Some(k) if k.overlap < overlap => *k = contact,
+                    Some(_) => {}
+                    None => out.push(contact),
+                }
+                break; // the projection lies in one triangle of this face's fan
             }
-            let contact = WallContact {
-                face: fi,
-                patch: face.patch,
-                point: p,
-                normal: -n_out,
-                overlap,
-            };
-            let tol2 = (1e-6 * radius).powi(2);
-            match out
-                .iter_mut()
-                .find(|k| (k.point - p).norm_squared() <= tol2)
-            {
-                Some(k) if k.overlap < overlap => *k = contact,
-                Some(_) => {}
-                None => out.push(contact),
-            }
-            break; // the projection lies in one triangle of this face's fan
         }
     }
 }
@@ -99,7 +87,7 @@ pub fn find_face_interior_contacts(
 ) {
     let reach = Vec3::repeat(radius);
     bins.candidates(&(centre - reach), &(centre + reach), scratch);
-    face_interior_contacts(walls, scratch, centre, radius, out);
+    FaceInterior.contacts(walls, scratch, centre, radius, out);
 }
 
 #[cfg(test)]

@@ -61,57 +61,6 @@ impl RigidSurface {
         })
     }
 
-    /// RIGID contacts of the sphere (`centre`, `radius`) with the triangles of
-    /// the listed polygon `faces`, into `out` (cleared first), in ascending
-    /// face order whatever the order of `faces`.
-    ///
-    /// The first face listed is looked at first (the neighbour-list build puts
-    /// there the face nearest to the sphere). When its plane is out of the
-    /// sphere's reach, or the disk the sphere cuts from its plane lies inside
-    /// it or clear of the plane's rim ([`Self::plane_clears_others`]), no
-    /// other face of that plane can touch the sphere, and those faces are
-    /// skipped unread: on a finely meshed wall, most of a sphere's candidates.
-    pub fn contacts(
-        &self,
-        walls: &WallSet,
-        faces: &[u32],
-        centre: &Vec3,
-        radius: Real,
-        out: &mut Vec<WallContact>,
-    ) {
-        out.clear();
-        let Some(&first) = faces.first() else {
-            return;
-        };
-        if faces.len() == 1 {
-            // no other face to clear, and one face's contacts are in order:
-            // most particles near a coarsely meshed wall
-            if self.flat_convex[first as usize] {
-                self.polygon_contact(walls, first, centre, radius, out);
-            } else {
-                self.fan_contacts(walls, first, centre, radius, out);
-            }
-            return;
-        }
-        let cleared = if self.plane_clears_others(walls, first, centre, radius) {
-            self.plane[first as usize]
-        } else {
-            NO_PLANE
-        };
-        for (k, &fi) in faces.iter().enumerate() {
-            if k > 0 && cleared != NO_PLANE && self.plane[fi as usize] == cleared {
-                continue;
-            }
-            if self.flat_convex[fi as usize] {
-                self.polygon_contact(walls, fi, centre, radius, out);
-            } else {
-                self.fan_contacts(walls, fi, centre, radius, out);
-            }
-        }
-        // (stable: contacts of one face keep their order)
-        out.sort_by_key(|c| c.face);
-    }
-
     #[cfg(test)]
     /// The same contacts found through every face's triangle fan (any face,
     /// warped or not): the general path, and the reference for the polygon one.
@@ -278,6 +227,16 @@ impl RigidSurface {
 }
 
 impl WallDetection for RigidSurface {
+    /// RIGID contacts of the sphere (`centre`, `radius`) with the triangles of
+    /// the listed polygon `faces`, into `out` (cleared first), in ascending
+    /// face order whatever the order of `faces`.
+    ///
+    /// The first face listed is looked at first (the neighbour-list build puts
+    /// there the face nearest to the sphere). When its plane is out of the
+    /// sphere's reach, or the disk the sphere cuts from its plane lies inside
+    /// it or clear of the plane's rim ([`Self::plane_clears_others`]), no
+    /// other face of that plane can touch the sphere, and those faces are
+    /// skipped unread: on a finely meshed wall, most of a sphere's candidates.
     fn contacts(
         &self,
         walls: &WallSet,
@@ -286,6 +245,36 @@ impl WallDetection for RigidSurface {
         radius: Real,
         out: &mut Vec<WallContact>,
     ) {
-        RigidSurface::contacts(self, walls, faces, centre, radius, out);
+        out.clear();
+        let Some(&first) = faces.first() else {
+            return;
+        };
+        if faces.len() == 1 {
+            // no other face to clear, and one face's contacts are in order:
+            // most particles near a coarsely meshed wall
+            if self.flat_convex[first as usize] {
+                self.polygon_contact(walls, first, centre, radius, out);
+            } else {
+                self.fan_contacts(walls, first, centre, radius, out);
+            }
+            return;
+        }
+        let cleared = if self.plane_clears_others(walls, first, centre, radius) {
+            self.plane[first as usize]
+        } else {
+            NO_PLANE
+        };
+        for (k, &fi) in faces.iter().enumerate() {
+            if k > 0 && cleared != NO_PLANE && self.plane[fi as usize] == cleared {
+                continue;
+            }
+            if self.flat_convex[fi as usize] {
+                self.polygon_contact(walls, fi, centre, radius, out);
+            } else {
+                self.fan_contacts(walls, fi, centre, radius, out);
+            }
+        }
+        // (stable: contacts of one face keep their order)
+        out.sort_by_key(|c| c.face);
     }
 }

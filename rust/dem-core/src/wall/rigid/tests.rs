@@ -2,8 +2,8 @@
 //! features (planes, convex edges and vertices, grooves and corners).
 
 use super::*;
-use crate::wall::face_interior::face_interior_contacts;
 use crate::wall::{wall_contact::WallContact, ContactPlane};
+use crate::wall::{FaceInterior, WallDetection};
 
 fn patch(w: &mut WallSet, name: &str, pts: &[[Real; 3]], faces: &[&[i32]]) {
     let (flat, offsets, labels) = crate::wall::flat_polygons(pts, faces);
@@ -604,7 +604,7 @@ fn convex_edge_gives_one_contact_along_the_feature() {
         &(c + Vec3::repeat(0.1)),
         &mut scratch,
     );
-    face_interior_contacts(&w, &scratch, &c, 0.1, &mut naive);
+    FaceInterior.contacts(&w, &scratch, &c, 0.1, &mut naive);
     assert!(naive.is_empty(), "{naive:?}");
     // on the top face, past the edge: the face contact only
     let out = rigid(&w, Vec3::new(-0.2, 0.5, 0.09), 0.1);
