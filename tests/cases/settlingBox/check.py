@@ -21,6 +21,10 @@
    the full-step velocity where the continuous run saw the half-step one
    (velocity Verlet); seen: median 2e-11 m. A restart that lost the springs
    was off by 3e-7 m, one that lost the velocities would be off by ~1e-4 m.
+7. (with a third case) decomposePar splits the last write's cloud over two
+   processors, each holding some of it, and reconstructPar puts it back:
+   every particle, by origId, with the very d, U and omega written, and its
+   position to 1e-12 m (rebuilt from the barycentric coordinates).
 Prints 'PASS ...'/'FAIL ...' per check and a summary line; exit 1 on failure.
 """
 import glob
@@ -119,6 +123,30 @@ if len(sys.argv) > 2:
     dev = np.linalg.norm(a - b, axis=1) if len(a) == len(b) else np.array([np.inf])
     check("restart reaches the same state", np.median(dev) < 1e-4 * D,
           "median deviation of final positions %.3g m, largest %.3g m" % (np.median(dev), dev.max()))
+
+if len(sys.argv) > 3:
+    tools, t_end = sys.argv[3], times[-1][1]
+
+    def cloud_field(time_dir, name):
+        return read_field(find_file(os.path.join(time_dir, "lagrangian/demCloud", name)))
+
+    shares = [len(cloud_field(os.path.join(tools, "processor%d" % k, t_end), "origId")) for k in (0, 1)]
+    check("decomposePar splits the cloud", min(shares) > 0 and sum(shares) == N,
+          "processor0 %d, processor1 %d particles" % tuple(shares))
+
+    def fields_by_id(time_dir):
+        ids = cloud_field(time_dir, "origId")[:, 0]
+        order = np.argsort(ids)
+        return ids[order], {f: cloud_field(time_dir, f)[order] for f in ("positions", "d", "U", "omega")}
+
+    ids_a, a = fields_by_id(os.path.join(case, t_end))
+    ids_b, b = fields_by_id(os.path.join(tools, t_end))
+    same = len(ids_a) == len(ids_b) and np.array_equal(ids_a, ids_b)
+    exact = same and all(np.array_equal(a[f], b[f]) for f in ("d", "U", "omega"))
+    moved = np.abs(a["positions"][:, :3] - b["positions"][:, :3]).max() if same else np.inf
+    check("reconstructPar gives the cloud back", exact and moved <= 1e-12,
+          "%d of %d particles by origId, d, U and omega %s, positions to %.1e m" % (
+              len(ids_b), len(ids_a), "identical" if exact else "differ", moved))
 
 print("%d passed, %d failed" % (sum(results), len(results) - sum(results)))
 sys.exit(0 if all(results) else 1)
