@@ -11,7 +11,8 @@ use super::{ConfigError, ConfigErrorKind, DictSource};
 use serde_json::Value;
 
 /// An enum of named choices, read from the dictionary by its words: each
-/// variant is written `Variant = "word"`; `name()` gives a variant's word back (for the log and the adapter).
+/// variant is written `Variant = "word"`; `name()` gives a variant's word
+/// back (for the log and the adapter).
 macro_rules! choice {
     (
         $(#[$meta:meta])*
