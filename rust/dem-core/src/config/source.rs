@@ -93,12 +93,9 @@ impl DictSource {
             .as_object()
             .cloned()
             .ok_or_else(|| self.bad_value(path, format!("must be a dictionary {example}")))?;
-        let type_path = join(path, "type");
-        match dict.remove("type") {
-            Some(Value::String(kind)) => Ok((kind, Value::Object(dict))),
-            Some(_) => Err(self.bad_value(&type_path, "must be a word")),
-            None => Err(self.error(&type_path, ConfigErrorKind::MissingEntry)),
-        }
+        let kind = self.word(value, "type", path)?.to_string();
+        dict.remove("type");
+        Ok((kind, Value::Object(dict)))
     }
 
     /// Turn one of serde's messages into an error naming the entry.

@@ -14,7 +14,7 @@
 
 pub mod drag;
 
-pub use drag::{DragModel, GasProperties};
+pub use drag::GasProperties;
 
 use crate::config::{Allowed, ConfigError, ConfigErrorKind, DictSource, Limit};
 pub use crate::config::{GasSettings, VoidFractionMethod};
@@ -23,9 +23,7 @@ use crate::math::{Real, Vec3};
 /// The checked `gas` settings.
 #[derive(Clone, Debug)]
 pub struct GasCoupling {
-    /// Drag law.
-    pub drag: DragModel,
-    /// The settings as read (names for the adapter).
+    /// The settings as read: the drag law, and names for the adapter.
     pub settings: GasSettings,
     /// Density and viscosity of the gas (set by the flow solver).
     pub properties: Option<GasProperties>,
@@ -63,7 +61,6 @@ impl GasCoupling {
             _ => {}
         }
         Ok(Self {
-            drag: settings.drag_model,
             settings,
             properties: None,
         })
@@ -83,7 +80,7 @@ impl GasCoupling {
         });
         format!(
             "drag {}, pressure-gradient force {}, interpolation {}, void fraction {}{} (minimum {}){}",
-            self.drag.name(),
+            self.settings.drag_model.name(),
             if self.settings.pressure_gradient_force { "on" } else { "off" },
             self.settings.interpolation,
             vf.method,

@@ -78,7 +78,10 @@ impl Scene {
             // take the old gas forces out of the force the next half kick applies
             p.force[i] -= g.drag_force + g.pressure_force;
             g.gas_velocity = u;
-            g.drag_coefficient = gas.drag.coefficient(d, eps, slip, &properties);
+            g.drag_coefficient = gas
+                .settings
+                .drag_model
+                .coefficient(d, eps, slip, &properties);
             g.pressure_force = if gas.settings.pressure_gradient_force {
                 -grad * (std::f64::consts::PI / 6.0 * d * d * d)
             } else {

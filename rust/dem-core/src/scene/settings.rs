@@ -53,16 +53,17 @@ pub(super) struct SceneSettings {
 }
 
 impl SceneSettings {
-    /// Read `props`, the parsed dictionary of `src`.
-    pub fn read(props: &DemProperties, src: &DictSource) -> Result<Self, ConfigError> {
+    /// Read `props`, the parsed dictionary of `src` (its `gas` is the
+    /// coupling's to read).
+    pub fn read(props: DemProperties, src: &DictSource) -> Result<Self, ConfigError> {
         check_particles(&props.particles, src)?;
         check_solution(&props.solution, src)?;
         Ok(Self {
-            solution: props.solution.clone(),
-            particles: props.particles.clone(),
             injectors: read_injectors(&props.injection, src)?,
             pair: read_contact(&props.collision, "collision", ContactSide::Pair, &[], src)?,
             wall: read_walls(&props.walls, src)?,
+            solution: props.solution,
+            particles: props.particles,
         })
     }
 }

@@ -40,8 +40,9 @@ impl Scene {
 
     /// Scene from a settings tree and its source.
     pub fn from_tree(tree: &Value, src: DictSource) -> Result<Self, ConfigError> {
-        let props: DemProperties = src.parse(tree, "")?;
-        let settings = SceneSettings::read(&props, &src)?;
+        let mut props: DemProperties = src.parse(tree, "")?;
+        let gas_settings = props.gas.take();
+        let settings = SceneSettings::read(props, &src)?;
         let threads = settings.solution.threads;
         let pool = rayon::ThreadPoolBuilder::new()
             .num_threads(threads)
@@ -52,8 +53,8 @@ impl Scene {
                     format!("cannot start {threads} threads: {e}"),
                 )
             })?;
-        let gas = match &props.gas {
-            Some(gas) => Some(GasCoupling::from_settings(gas.clone(), &src)?),
+        let gas = match gas_settings {
+            Some(gas) => Some(GasCoupling::from_settings(gas, &src)?),
             None => None,
         };
         let mut particles = ParticleStore::default();
