@@ -22,7 +22,7 @@ mod wall;
 pub use config::{ConfigError, DictSource};
 pub use coupling::GasProperties;
 pub use particles::Origin;
-pub use scene::{PairSpring, Scene, StepError, WallSpring};
+pub use scene::{HaloCounts, PairSpring, Scene, StepError, Transport, WallSpring};
 pub use wall::flat_polygons;
 
 /// What the kernel benchmarks time: a contact law's force on given kinematics.

@@ -179,6 +179,16 @@ impl PairList {
         self.detached = Some(keyed);
     }
 
+    /// Add springs by id pair to a list held by ids (after [`Self::detach`]):
+    /// a pair it holds already keeps its own.
+    pub fn merge_history(&mut self, more: Vec<PairSpring>) {
+        let keyed = self.detached.get_or_insert_with(Vec::new);
+        keyed.extend(more);
+        // (stable: the springs held come first, and dedup keeps the first)
+        keyed.sort_by_key(|x| x.ids);
+        keyed.dedup_by_key(|x| x.ids);
+    }
+
     /// The spring of each pair's contact, zero for a pair that did not
     /// touch in the last pass.
     fn springs(&self) -> impl Iterator<Item = Vec3> + '_ {

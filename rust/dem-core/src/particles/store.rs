@@ -211,6 +211,29 @@ impl ParticleStore {
         }
     }
 
+    /// Keep the first `n` particles only (a decomposed run's ghosts, which
+    /// follow the owned particles, dropped). The wall springs of the rest go
+    /// too.
+    pub fn truncate(&mut self, n: usize) {
+        if n >= self.len() {
+            return;
+        }
+        self.id.truncate(n);
+        self.pos.truncate(n);
+        self.vel.truncate(n);
+        self.omega.truncate(n);
+        self.radius.truncate(n);
+        self.mass.truncate(n);
+        self.inertia.truncate(n);
+        self.force.truncate(n);
+        self.torque.truncate(n);
+        if self.gas_enabled {
+            self.gas.truncate(n);
+        }
+        let n = n as u32;
+        self.wall_springs.renumber(|i| (i < n).then_some(i));
+    }
+
     /// Give every particle, present and future, a gas state.
     pub fn enable_gas(&mut self) {
         self.gas_enabled = true;

@@ -32,6 +32,16 @@ impl Scene {
             return 0;
         }
         self.pairs.detach(&self.particles.id);
+        self.halo.owned_changed = true;
+        if self.origins.len() == self.particles.len() {
+            // (before finalise: the initial particles' origins go with them)
+            let ids = &self.particles.id;
+            let mut k = 0;
+            self.origins.retain(|_| {
+                k += 1;
+                gone.binary_search(&ids[k - 1]).is_err()
+            });
+        }
         self.particles.remove_ids(&gone)
     }
 

@@ -212,6 +212,10 @@ pub struct Scene {
     gas_interval: Real,
     /// Run time of each pass.
     times: PassTimes,
+    /// Whether the run is decomposed among ranks (see [`parallel`]).
+    decomposed: bool,
+    /// The ghosts of a decomposed run and what is sent of them.
+    halo: parallel::Halo,
 }
 impl Scene {
     /// Where the particle at index `idx` was defined (`constant/demPositions:4`,
@@ -330,7 +334,9 @@ impl Scene {
 
 mod gas;
 mod history;
+mod parallel;
 pub use history::{PairSpring, WallSpring};
+pub use parallel::{HaloCounts, Transport};
 mod settings;
 mod setup;
 mod stepping;

@@ -4,6 +4,7 @@
 
 use super::settings::SceneSettings;
 use super::{
+    parallel::{lend, Transport},
     wall_detection, wall_listing_travel, PassTimes, Scene, StepError, StepStats, WallMethod,
     MIN_STEPS_PER_CONTACT,
 };
@@ -93,6 +94,8 @@ impl Scene {
             gas,
             gas_interval: 0.0,
             times: PassTimes::default(),
+            decomposed: false,
+            halo: Default::default(),
         })
     }
 
@@ -184,13 +187,42 @@ impl Scene {
 
     /// Check the initial state, choose the time step and build the broad phases.
     pub fn finalise(&mut self) -> Result<(), StepError> {
+        self.finalise_on(None)
+    }
+
+    /// [`Scene::finalise`] for one rank of a decomposed run: the time step,
+    /// the skin and the reaches from all ranks' particles, and the first
+    /// forces with the ghosts (see [`super::parallel`]).
+    pub fn finalise_decomposed(&mut self, t: &mut dyn Transport) -> Result<(), StepError> {
+        self.decomposed = true;
+        // this thread joins the DEM threads, so that the passes' exchanges
+        // run on it (MPI is called from the thread that started it)
+        let threads = self.threads();
+        self.pool = Arc::new(
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .use_current_thread()
+                .build()
+                .map_err(|e| {
+                    StepError::Setup(format!("cannot start {threads} DEM threads: {e}"))
+                })?,
+        );
+        self.finalise_on(Some(t))
+    }
+
+    fn finalise_on(&mut self, mut halo: Option<&mut dyn Transport>) -> Result<(), StepError> {
         if self.gas.as_ref().is_some_and(|g| g.properties.is_none()) {
             return Err(StepError::Setup(format!(
                 "{}: gas: the flow solver gave no gas density and viscosity",
                 self.src.file
             )));
         }
-        if self.particles.is_empty() {
+        let local_max_radius = self.particles.max_radius();
+        self.halo.max_radius = match lend(&mut halo) {
+            Some(t) => t.max(local_max_radius),
+            None => local_max_radius,
+        };
+        if self.run_max_radius() == 0.0 {
             return Err(StepError::Setup(format!(
                 "{}: injection: the injectors give no particles",
                 self.src.file
@@ -204,10 +236,10 @@ impl Scene {
         if self.settings.wall.method == WallMethod::Rigid {
             // the clearances are asked up to a radius plus a listing's travel,
             // less than this
-            let skin = self.settings.solution.skin * 2.0 * self.particles.max_radius();
+            let skin = self.settings.solution.skin * 2.0 * self.run_max_radius();
             self.rigid = Some(RigidSurface::build_with_reach(
                 &self.walls,
-                self.particles.max_radius() + wall_listing_travel(skin) + skin,
+                self.run_max_radius() + wall_listing_travel(skin) + skin,
             ));
         }
         self.motions = crate::wall::motion::check_motions(
@@ -219,17 +251,19 @@ impl Scene {
             self.glued = Some(GluedSpheres::build(
                 &self.walls,
                 settings,
-                self.particles.max_radius(),
+                self.run_max_radius(),
             ));
         }
-        self.check_initial_overlaps()?;
-        self.choose_time_step()?;
-        let bin_size = 2.0 * self.particles.max_radius();
-        let skin = self.settings.solution.skin * 2.0 * self.particles.max_radius();
+        if !self.particles.is_empty() {
+            self.check_initial_overlaps()?;
+        }
+        self.choose_time_step(lend(&mut halo))?;
+        let bin_size = 2.0 * self.run_max_radius();
+        let skin = self.settings.solution.skin * 2.0 * self.run_max_radius();
         // the farthest a particle's wall candidates are looked for (see
         // rebuild_pairs): the bin of its centre then lists them all
         // (a hair more, for the round-off of the same sum in another order)
-        let reach = (self.particles.max_radius()
+        let reach = (self.run_max_radius()
             + wall_listing_travel(skin)
             + self.glued.as_ref().map_or(0.0, |g| g.radius()))
             * (1.0 + 1e-12);
@@ -241,9 +275,10 @@ impl Scene {
         self.pairs
             .set_history_by_ids(restored.history_by_ids(&self.particles.id));
         let pool = Arc::clone(&self.pool);
-        pool.install(|| self.compute_forces(0.0, 0.0, true, None));
+        pool.install(|| self.compute_forces(0.0, 0.0, true, None, halo));
         self.wall_out
             .store_springs(&mut self.particles.wall_springs);
+        self.drop_ghosts();
         self.ready = true;
         Ok(())
     }
@@ -318,7 +353,9 @@ impl Scene {
     }
 
     /// Shortest contact time over the particle sizes present, pairs and walls.
-    fn choose_time_step(&mut self) -> Result<(), StepError> {
+    /// The DEM time step from the lightest particle's contacts (of all
+    /// ranks, given their `halo`).
+    fn choose_time_step(&mut self, halo: Option<&mut dyn Transport>) -> Result<(), StepError> {
         let p = &self.particles;
         let (mut m_min, mut r_min) = (Real::INFINITY, Real::INFINITY);
         for i in 0..p.len() {
@@ -326,6 +363,15 @@ impl Scene {
                 m_min = p.mass[i];
                 r_min = p.radius[i];
             }
+        }
+        if let Some(t) = halo {
+            let lightest = t.min(m_min);
+            r_min = t.min(if m_min == lightest {
+                r_min
+            } else {
+                Real::INFINITY
+            });
+            m_min = lightest;
         }
         // laws whose contact time depends on the impact speed (Hertz) take
         // solution.impactSpeed; effective radius r/2 between two equal spheres

@@ -3,8 +3,10 @@
 //! each particle.
 
 use super::{
-    nearest_face_first, wall_detection, wall_listing_travel, Scene, StepError, StepStats,
-    CANDIDATE_CHUNK, REORDER_EVERY,
+    nearest_face_first,
+    parallel::{lend, Transport},
+    wall_detection, wall_listing_travel, Scene, StepError, StepStats, CANDIDATE_CHUNK,
+    REORDER_EVERY,
 };
 use crate::coupling;
 use crate::integrate::{self, AfterForces};
@@ -19,6 +21,24 @@ use std::time::Instant;
 impl Scene {
     /// Advance by `duration` [s] in equal steps no longer than the DEM time step.
     pub fn evolve(&mut self, duration: Real) -> Result<(), StepError> {
+        self.evolve_on(duration, None)
+    }
+
+    /// [`Scene::evolve`] for one rank of a decomposed run, with the ghosts
+    /// exchanged through `t` at every step (see [`super::parallel`]).
+    pub fn evolve_decomposed(
+        &mut self,
+        duration: Real,
+        t: &mut dyn Transport,
+    ) -> Result<(), StepError> {
+        self.evolve_on(duration, Some(t))
+    }
+
+    fn evolve_on(
+        &mut self,
+        duration: Real,
+        halo: Option<&mut dyn Transport>,
+    ) -> Result<(), StepError> {
         if !self.ready {
             return Err(StepError::Setup("evolve called before finalise".into()));
         }
@@ -42,14 +62,15 @@ impl Scene {
         let h = duration / n as Real;
         self.patch_impulse.iter_mut().for_each(|x| *x = 0.0);
         let pool = Arc::clone(&self.pool);
-        pool.install(|| self.steps(n, h));
+        pool.install(|| self.steps(n, h, halo));
+        self.drop_ghosts();
         for (load, imp) in self.patch_loads.iter_mut().zip(&self.patch_impulse) {
             *load = imp / duration;
         }
         self.gas_interval += duration;
         self.stats.steps = n;
-        if let Some(i) = (0..self.particles.len())
-            .find(|&i| !self.particles.pos[i].iter().all(|x| x.is_finite()))
+        if let Some(i) =
+            (0..self.owned()).find(|&i| !self.particles.pos[i].iter().all(|x| x.is_finite()))
         {
             return Err(StepError::Run {
                 time: self.time,
@@ -67,7 +88,7 @@ impl Scene {
     /// over the particles (the same sums as two), done block by block at the
     /// end of the pair pass, and the drift measures how far the particles
     /// have moved since the pair list was built.
-    fn steps(&mut self, n: usize, h: Real) {
+    fn steps(&mut self, n: usize, h: Real, mut halo: Option<&mut dyn Transport>) {
         let start = Instant::now();
         let mut kicks = integrate::HalfKicks::default();
         kicks.set(&self.particles, h);
@@ -86,7 +107,13 @@ impl Scene {
                 AfterForces::Kick
             };
             // (the totals are read after the last step only)
-            moved = self.compute_forces(h, moved, s + 1 == n, Some((&mut kicks, then)));
+            moved = self.compute_forces(
+                h,
+                moved,
+                s + 1 == n,
+                Some((&mut kicks, then)),
+                lend(&mut halo),
+            );
             for (imp, f) in self.patch_impulse.iter_mut().zip(&self.patch_now) {
                 *imp += f * (0.5 * h);
             }
@@ -105,17 +132,36 @@ impl Scene {
     /// The pair contacts are counted into the step's statistics if `tally`.
     /// With `kick`, the half kicks (`kicks`, for steps of `h`) follow the
     /// forces block by block; returns the largest squared displacement since
-    /// the pair list was built after them [m²] (zero without a drift).
+    /// the pair list was built after them [m²] (zero without a drift). In a
+    /// decomposed run (`halo`), all ranks rebuild when any must, and the
+    /// ghosts are chosen anew then and moved otherwise.
     pub(super) fn compute_forces(
         &mut self,
         h: Real,
         moved: Real,
         tally: bool,
         kick: Option<(&mut integrate::HalfKicks, AfterForces)>,
+        halo: Option<&mut dyn Transport>,
     ) -> Real {
         let check = Instant::now();
-        let reordered =
-            self.pairs.needs_rebuild(self.particles.len(), moved) && self.rebuild_pairs();
+        let reordered = match halo {
+            None => {
+                self.pairs.needs_rebuild(self.particles.len(), moved) && self.rebuild_pairs(None)
+            }
+            Some(t) => {
+                // (a ghost's displacement is its own rank's to measure)
+                let local = self
+                    .pairs
+                    .needs_rebuild(self.particles.len(), self.owned_moved());
+                if t.any(local) {
+                    self.rebuild_pairs(Some(t));
+                    true
+                } else {
+                    self.forward_ghosts(t);
+                    false
+                }
+            }
+        };
         let kick = kick.map(|(kicks, then)| {
             if reordered {
                 kicks.set(&self.particles, h);
@@ -204,14 +250,22 @@ impl Scene {
     /// particles in cell order so that neighbours sit close in memory
     /// (history then follows the ids; otherwise it is merged by index). Then
     /// renew the wall faces listed near the particles that need it.
-    /// Returns whether the particles were put in another order.
-    fn rebuild_pairs(&mut self) -> bool {
+    /// Returns whether the particles were put in another order. In a
+    /// decomposed run the ghosts are dropped first, the owned particles
+    /// ordered, and the ghosts chosen anew before the list is built.
+    fn rebuild_pairs(&mut self, halo: Option<&mut dyn Transport>) -> bool {
         // (the particles near walls are listed anew, and may be renumbered)
         self.wall_out
             .store_springs(&mut self.particles.wall_springs);
-        let p = &mut self.particles;
+        self.drop_ghosts();
         // particles added or removed: indices mean other particles now
-        let renumbered = self.pairs.is_detached();
+        let renumbered = if self.decomposed {
+            // (the ghosts come and go at every build)
+            std::mem::take(&mut self.halo.owned_changed)
+        } else {
+            self.pairs.is_detached()
+        };
+        let p = &mut self.particles;
         let reorder = self.pairs.builds.is_multiple_of(REORDER_EVERY) || renumbered;
         if reorder {
             self.pairs.detach(&p.id);
@@ -227,6 +281,10 @@ impl Scene {
                 self.wall_listed_from = order.iter().map(|&i| self.wall_listed_from[i]).collect();
             }
         }
+        if let Some(t) = halo {
+            self.receive_ghosts(t);
+        }
+        let p = &mut self.particles;
         self.pairs.rebuild(&mut self.grid, &p.pos, &p.radius, &p.id);
         // (particles come and go only with a build)
         self.uniform_sizes = p.uniform_sizes();
@@ -258,9 +316,11 @@ impl Scene {
             travel,
         };
         let (pos, radius) = (&p.pos, &p.radius);
-        let fresh = self.wall_listed_from.len() != p.len();
+        // (ghosts touch no wall here: their own rank does their walls)
+        let owned = self.owned();
+        let fresh = self.wall_listed_from.len() != owned;
         if fresh {
-            self.wall_listed_from = vec![(Vec3::zeros(), 0); p.len()];
+            self.wall_listed_from = vec![(Vec3::zeros(), 0); owned];
         }
         // builds a listing serves, and how far from it a centre may be to be
         // kept for one more

@@ -6,6 +6,7 @@ mod common;
 
 mod analytic_energy;
 mod chung_ooi;
+mod decomposed;
 mod determinism;
 mod gas_coupling;
 mod initial_input;
