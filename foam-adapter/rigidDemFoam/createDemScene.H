@@ -1,6 +1,11 @@
-// Hand the scene, the walls and the initial particles to the engine.
+// Hand the scene, the walls and the initial particles to the engine. In a
+// decomposed run each rank's engine holds the whole wall surface and the
+// particles whose centres lie in the rank's cells (demDecomposition.H).
 
 demEngine engine(demProperties, "constant/demProperties");
+
+// How a decomposed run's engines reach each other (Pstream)
+demPstreamTransport transport;
 
 // Wall-type patches of the mesh are the walls the spheres meet
 DynamicList<label> wallPatchIDs;
@@ -10,7 +15,10 @@ DynamicList<label> wallPatchIDs;
     {
         if (isA<wallPolyPatch>(patches[patchi]))
         {
-            engine.addWallPatch(patches[patchi]);
+            if (!Pstream::parRun())
+            {
+                engine.addWallPatch(patches[patchi]);
+            }
             wallPatchIDs.append(patchi);
         }
     }
@@ -25,6 +33,11 @@ DynamicList<label> wallPatchIDs;
             << " (or the boundary file)." << nl
             << exit(FatalError);
     }
+}
+
+if (Pstream::parRun())
+{
+    demDecomposition::addWallPatches(mesh, engine);
 }
 
 engine.setGravity(g.value());
@@ -53,6 +66,8 @@ if (returnReduce(cloud.size(), sumOp<label>()) > 0)
     engine.addParticles(ids, pos, d, U, omega);
 
     // The tangential springs of the contacts, when the restart time has them
+    // (one file of all ranks' in the case's time directory: each rank takes
+    // those of its particles)
     IOobject historyHeader
     (
         "demContactHistory",
@@ -61,7 +76,8 @@ if (returnReduce(cloud.size(), sumOp<label>()) > 0)
         runTime,
         IOobject::MUST_READ,
         IOobject::NO_WRITE,
-        false
+        false,
+        true
     );
     if (historyHeader.typeHeaderOk<IOdictionary>(true))
     {
@@ -72,7 +88,8 @@ if (returnReduce(cloud.size(), sumOp<label>()) > 0)
             vectorField(history.lookup("pairSprings")),
             labelList(history.lookup("wallIds")),
             vectorField(history.lookup("wallNormals")),
-            vectorField(history.lookup("wallSprings"))
+            vectorField(history.lookup("wallSprings")),
+            Pstream::parRun()
         );
         Info<< "Read the contact history of " << runTime.timeName()
             << "/uniform/demContactHistory" << nl << endl;
@@ -85,8 +102,16 @@ if (returnReduce(cloud.size(), sumOp<label>()) > 0)
 }
 else
 {
-    const label nInjected = engine.inject(runTime.path());
+    const label nInjected = engine.inject(runTime.globalPath());
     Info<< "Injected " << nInjected << " particles" << nl << endl;
+
+    // Each rank keeps those in its cells (and finds that every one is in
+    // some rank's)
+    labelList ownCells;
+    if (Pstream::parRun())
+    {
+        ownCells = demDecomposition::keepOwnInitialParticles(mesh, engine);
+    }
 
     // Every sphere must start inside the mesh
     const labelList ids(engine.ids());
@@ -98,7 +123,8 @@ else
     label nOutside = 0;
     forAll(ids, i)
     {
-        const label celli = mesh.findCell(pos[i]);
+        const label celli =
+            Pstream::parRun() ? ownCells[i] : mesh.findCell(pos[i]);
         if (celli < 0)
         {
             if (nOutside < 10)
@@ -139,7 +165,14 @@ else
 
 #include "createGasPhase.H"
 
-engine.finalise();
+if (Pstream::parRun())
+{
+    engine.finalise(transport);
+}
+else
+{
+    engine.finalise();
+}
 
 Info<< engine.summary().c_str() << nl
     << "    coupling step      : " << runTime.deltaTValue() << " s ("

@@ -17,6 +17,7 @@ Description
 
 SourceFiles
     demBridge.C
+    demBridgeDecomposed.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -30,6 +31,8 @@ SourceFiles
 #include "labelList.H"
 #include "labelPair.H"
 #include "polyPatch.H"
+#include "faceList.H"
+#include "pointField.H"
 
 #include <memory>
 
@@ -48,6 +51,18 @@ struct demPassTimes
     label steps;                //!< DEM steps
     label builds;               //!< neighbour-list builds among them
 };
+
+
+//- A rank's ghosts and what it sent of them since the last read
+struct demHaloTraffic
+{
+    label ghosts;               //!< ghosts held at the last step
+    label messages;             //!< messages sent
+    label bytes;                //!< bytes sent
+    label steps;                //!< DEM steps counted
+};
+
+class demPstreamTransport;
 
 
 /*---------------------------------------------------------------------------*\
@@ -82,6 +97,14 @@ public:
             //- Hand a wall patch (its points and polygon faces) to the engine
             void addWallPatch(const polyPatch& patch);
 
+            //- Hand a wall patch as points and faces of point labels
+            void addWallPatch
+            (
+                const word& name,
+                const pointField& points,
+                const faceList& faces
+            );
+
             //- Gravitational acceleration [m/s^2]
             void setGravity(const vector& g);
 
@@ -101,6 +124,10 @@ public:
             //- Check the initial state, fix the DEM time step
             void finalise();
 
+            //- finalise for one rank of a decomposed run: the time step and
+            //  the reach from all ranks' particles
+            void finalise(demPstreamTransport& transport);
+
 
         // Evolution
 
@@ -109,6 +136,31 @@ public:
 
             //- Remove particles by global id; returns how many
             label removeParticles(const labelUList& ids);
+
+
+        // Decomposed runs (demBridgeDecomposed.C)
+
+            //- evolve for one rank, the ghosts exchanged through transport
+            void evolve(const scalar deltaT, demPstreamTransport& transport);
+
+            //- The particles of ids with their springs, packed for the
+            //  rank that received their parcels
+            List<scalar> packParticles(const labelUList& ids) const;
+
+            //- Add the particles of packed records whose ids are wanted;
+            //  returns the ids added
+            labelList unpackParticles
+            (
+                const UList<scalar>& records,
+                const labelUList& wanted
+            );
+
+            //- Take out the particles of ids, handed to other ranks (no
+            //  removal from the run); returns how many
+            label handOverParticles(const labelUList& ids);
+
+            //- The ghosts' traffic since the last call
+            demHaloTraffic takeHaloTraffic();
 
 
         // Access (copies)
@@ -156,14 +208,17 @@ public:
                 vectorField& springs
             ) const;
 
-            //- Restore the springs of a restart (before finalise)
+            //- Restore the springs of a restart (before finalise); with
+            //  onlyOwn, those of particles this rank does not hold are
+            //  passed over
             void setContactHistory
             (
                 const labelUList& pairIds,
                 const UList<vector>& pairSprings,
                 const labelUList& wallIds,
                 const UList<vector>& wallNormals,
-                const UList<vector>& wallSprings
+                const UList<vector>& wallSprings,
+                const bool onlyOwn = false
             );
 
 

@@ -2,7 +2,14 @@
 // passes), then what the gas gave each particle, taken before the tracking
 // removes any
 watchdog.enter("the engine's DEM sub-steps");
-engine.evolve(runTime.deltaTValue());
+if (Pstream::parRun())
+{
+    engine.evolve(runTime.deltaTValue(), transport);
+}
+else
+{
+    engine.evolve(runTime.deltaTValue());
+}
 lap();
 
 if (gas.valid())

@@ -31,13 +31,17 @@
         );
     }
 
+    // (sums over the processors of a decomposed run)
     Info<< "Time = " << runTime.timeName()
-        << "  particles " << engine.size()
-        << "  contacts " << engine.pairContacts()
-        << " + wall " << engine.wallContacts()
-        << "  max overlap " << 100*engine.maxOverlapFraction() << " %"
-        << "  kinetic energy " << engine.kineticEnergy() << " J"
+        << "  particles " << returnReduce(engine.size(), sumOp<label>())
+        << "  contacts " << returnReduce(engine.pairContacts(), sumOp<label>())
+        << " + wall " << returnReduce(engine.wallContacts(), sumOp<label>())
+        << "  max overlap "
+        << 100*returnReduce(engine.maxOverlapFraction(), maxOp<scalar>())
+        << " %"
+        << "  kinetic energy "
+        << returnReduce(engine.kineticEnergy(), sumOp<scalar>()) << " J"
         << "  DEM steps " << engine.stepsLastEvolve()
-        << "  left " << nLeftTotal
+        << "  left " << returnReduce(nLeftTotal, sumOp<label>())
         << "  ETA " << etaText << endl;
 }

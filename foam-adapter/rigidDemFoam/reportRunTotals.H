@@ -20,9 +20,11 @@ Info<< nl << "Tracking: " << returnReduce(nAimedOffTotal, sumOp<label>())
     << returnReduce(nStuckTotal, sumOp<label>()) << " gave up ("
     << returnReduce(nPlacedTotal, sumOp<label>())
     << " placed at their position directly)" << nl;
-Info<< nl << "Particles left through open patches: " << nLeftTotal
-    << ", leaked through walls: " << nLeakedTotal
-    << ", remaining: " << engine.size() << nl
+Info<< nl << "Particles left through open patches: "
+    << returnReduce(nLeftTotal, sumOp<label>())
+    << ", leaked through walls: "
+    << returnReduce(nLeakedTotal, sumOp<label>())
+    << ", remaining: " << returnReduce(engine.size(), sumOp<label>()) << nl
     << "ExecutionTime = " << runTime.elapsedCpuTime() << " s"
     << "  ClockTime = " << runTime.elapsedClockTime() << " s"
     << nl << endl;

@@ -38,6 +38,8 @@ Description
 #include "wallPolyPatch.H"
 #include "OFstream.H"
 #include "stepWatchdog.H"
+#include "demPstreamTransport.H"
+#include "demDecomposition.H"
 
 #include <chrono>
 #include <fstream>
@@ -55,7 +57,6 @@ int main(int argc, char *argv[])
     #include "addCheckSceneOption.H"
 
     #include "setRootCaseLists.H"
-    #include "refuseParallelRun.H"
     #include "createTime.H"
 
     // Stops a coupling step that runs far longer than it should

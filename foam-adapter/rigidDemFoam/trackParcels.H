@@ -1,6 +1,8 @@
 // Track every parcel to its sphere's new position; remove the spheres that
 // left through open patches or leaked through walls from the engine too
-// (their ids are left in removedIds, for the drag source).
+// (their ids are left in removedIds, for the drag source). In a decomposed
+// run a parcel that crossed to another processor takes its sphere along
+// (demDecomposition::handOver).
 watchdog.enter("tracking the parcels to the engine's positions");
 DynamicList<label> removedIds;
 {
@@ -23,7 +25,9 @@ DynamicList<label> removedIds;
     nStuckTotal += td.stuck.size();
     nAimedOffTotal += td.nAimedOff;
 
-    // Spheres the engine has but the cloud lost (tracking failures) go too
+    // Spheres the engine has but the cloud lost (tracking failures) go too;
+    // in a decomposed run those are first offered to the other processors,
+    // for the parcels that crossed to them
     boolList inCloud(maxId + 1, false);
     for (const demParcel& p : cloud) inCloud[p.origId()] = true;
     for (const label id : td.left) inCloud[id] = true;
@@ -32,6 +36,15 @@ DynamicList<label> removedIds;
     for (const label id : ids)
     {
         if (!inCloud[id]) lost.append(id);
+    }
+    DynamicList<label> departed;
+    if (Pstream::parRun())
+    {
+        departed.transfer(lost);
+        lost = demDecomposition::handOver
+        (
+            engine, cloud, departed, runTime.timeName()
+        );
     }
 
     if (td.leaked.size())
@@ -54,6 +67,7 @@ DynamicList<label> removedIds;
     removedIds.append(td.leaked);
     removedIds.append(lost);
     engine.removeParticles(removedIds);
+    engine.handOverParticles(departed);
     nLeftTotal += td.left.size();
     for (const label patchi : td.leftPatch)
     {

@@ -1,6 +1,11 @@
 // At write times: the tangential springs of every contact, so that a restart
-// continues with them (<time>/uniform/demContactHistory)
-if (runTime.writeTime())
+// continues with them (<time>/uniform/demContactHistory; in a decomposed run
+// the case's, with every rank's)
+if (runTime.writeTime() && Pstream::parRun())
+{
+    demDecomposition::writeContactHistory(runTime, engine);
+}
+else if (runTime.writeTime())
 {
     IOdictionary history
     (

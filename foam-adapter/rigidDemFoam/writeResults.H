@@ -10,4 +10,5 @@ watchdog.enter("writing the results");
 if (runTime.writeTime())
 {
     #include "reportTimeShares.H"
+    #include "reportRankBalance.H"
 }

@@ -1,14 +1,24 @@
-if (wallLoadsFilePtr.valid())
+// The force and moment on each wall patch this step, summed over the
+// processors of a decomposed run (each rank's engine has the loads of its own
+// particles), to postProcessing/wallForces
 {
-    const List<vector> forces(engine.wallForces());
-    const List<vector> moments(engine.wallMoments());
-    OFstream& os = wallLoadsFilePtr();
-    os  << runTime.value();
-    forAll(forces, i)
+    List<vector> forces(engine.wallForces());
+    List<vector> moments(engine.wallMoments());
+    if (Pstream::parRun())
     {
-        os  << tab << forces[i].x() << tab << forces[i].y() << tab
-            << forces[i].z() << tab << moments[i].x() << tab
-            << moments[i].y() << tab << moments[i].z();
+        Pstream::listCombineGather(forces, plusEqOp<vector>());
+        Pstream::listCombineGather(moments, plusEqOp<vector>());
     }
-    os  << endl;
+    if (wallLoadsFilePtr.valid())
+    {
+        OFstream& os = wallLoadsFilePtr();
+        os  << runTime.value();
+        forAll(forces, i)
+        {
+            os  << tab << forces[i].x() << tab << forces[i].y() << tab
+                << forces[i].z() << tab << moments[i].x() << tab
+                << moments[i].y() << tab << moments[i].z();
+        }
+        os  << endl;
+    }
 }

@@ -43,7 +43,8 @@ Foam::demParcel::demParcel
     particle(mesh, coordinates, celli, tetFacei, tetPti),
     d_(d),
     U_(U),
-    omega_(omega)
+    omega_(omega),
+    target_(position())
 {
     origId() = id;
 }
@@ -184,7 +185,13 @@ bool Foam::demParcel::move
         return true;
     }
 
-    const point target = td.target(origId(), position());
+    // (a parcel that came from another processor in this move carries its
+    // target: this rank's engine does not have its sphere yet)
+    if (td.hasTarget(origId()))
+    {
+        target_ = td.target(origId(), position());
+    }
+    const point target = target_;
 
     // Leg 1: to the target, or to a point a millionth of a cell off it
     // where the straight track would run inside a tet face

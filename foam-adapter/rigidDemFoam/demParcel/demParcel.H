@@ -70,6 +70,11 @@ class demParcel
         //- Angular velocity [rad/s]
         vector omega_;
 
+        //- Where the tracking takes the parcel this step [m]: the engine's
+        //  position of its sphere, carried across a processor boundary to
+        //  the rank that goes on tracking it
+        vector target_;
+
 
 public:
 
@@ -122,6 +127,12 @@ public:
         {
             const label i = id < idToIndex_.size() ? idToIndex_[id] : -1;
             return i >= 0 ? target_[i] : here;
+        }
+
+        //- Whether this rank's engine has the sphere of global id
+        bool hasTarget(const label id) const
+        {
+            return id < idToIndex_.size() && idToIndex_[id] >= 0;
         }
     };
 

@@ -17,10 +17,11 @@ Description
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
-// d_, U_ and omega_ are contiguous scalars after the particle base
+// d_, U_, omega_ and target_ are contiguous scalars after the particle base
+// (target_ crosses processors with the parcel; it is not a cloud field)
 const std::size_t Foam::demParcel::sizeofFields
 (
-    sizeof(scalar) + 2*sizeof(vector)
+    sizeof(scalar) + 3*sizeof(vector)
 );
 
 
@@ -37,13 +38,14 @@ Foam::demParcel::demParcel
     particle(mesh, is, readFields, newFormat),
     d_(0),
     U_(Zero),
-    omega_(Zero)
+    omega_(Zero),
+    target_(position())
 {
     if (readFields)
     {
         if (is.format() == IOstream::ASCII)
         {
-            is  >> d_ >> U_ >> omega_;
+            is  >> d_ >> U_ >> omega_ >> target_;
         }
         else if (!is.checkLabelSize<>() || !is.checkScalarSize<>())
         {
@@ -52,6 +54,7 @@ Foam::demParcel::demParcel
             readRawScalar(is, &d_);
             readRawScalar(is, U_.data(), vector::nComponents);
             readRawScalar(is, omega_.data(), vector::nComponents);
+            readRawScalar(is, target_.data(), vector::nComponents);
             is.endRawRead();
         }
         else
@@ -126,7 +129,8 @@ Foam::Ostream& Foam::operator<<(Ostream& os, const demParcel& p)
         os  << static_cast<const particle&>(p)
             << token::SPACE << p.d_
             << token::SPACE << p.U_
-            << token::SPACE << p.omega_;
+            << token::SPACE << p.omega_
+            << token::SPACE << p.target_;
     }
     else
     {

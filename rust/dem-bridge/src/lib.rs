@@ -12,6 +12,7 @@ use dem_core::Origin;
 use dem_core::Scene;
 use dem_core::{PairSpring, WallSpring};
 use std::path::Path;
+use std::pin::Pin;
 
 #[cxx::bridge(namespace = "dem")]
 mod ffi {
@@ -34,6 +35,37 @@ mod ffi {
         steps: u64,
         /// Neighbour-list builds among them.
         builds: u64,
+    }
+
+    /// Traffic of a rank's ghosts since the last read.
+    struct HaloTraffic {
+        /// Ghosts held at the last step.
+        ghosts: u64,
+        /// Messages sent.
+        messages: u64,
+        /// Bytes sent.
+        bytes: u64,
+        /// DEM steps counted.
+        steps: u64,
+    }
+
+    unsafe extern "C++" {
+        include!("demTransport.H");
+
+        /// The solver's reach to the other ranks (Pstream), see demTransport.H.
+        type Transport;
+        fn my_rank(self: &Transport) -> usize;
+        fn n_ranks(self: &Transport) -> usize;
+        fn any_rank(self: Pin<&mut Transport>, local: bool) -> bool;
+        fn min_over_ranks(self: Pin<&mut Transport>, local: f64) -> f64;
+        fn max_over_ranks(self: Pin<&mut Transport>, local: f64) -> f64;
+        fn exchange(
+            self: Pin<&mut Transport>,
+            send: &[f64],
+            send_counts: &[usize],
+            recv: &mut Vec<f64>,
+            recv_counts: &mut Vec<usize>,
+        );
     }
 
     extern "Rust" {
@@ -74,6 +106,25 @@ mod ffi {
         fn finalise(self: &mut Engine) -> Result<()>;
         /// Advance by `duration_s` in DEM sub-steps.
         fn evolve(self: &mut Engine, duration_s: f64) -> Result<()>;
+
+        /// `finalise` and `evolve` for one rank of a decomposed run: the
+        /// ghosts go through `transport` (called on this thread only).
+        fn finalise_decomposed(self: &mut Engine, transport: Pin<&mut Transport>) -> Result<()>;
+        fn evolve_decomposed(
+            self: &mut Engine,
+            duration_s: f64,
+            transport: Pin<&mut Transport>,
+        ) -> Result<()>;
+        /// The particles of `ids` with their springs, packed for another rank.
+        fn pack_particles(self: &Engine, ids: &[i64]) -> Vec<f64>;
+        /// Add the particles of packed `records` whose ids are in `wanted`;
+        /// returns the ids added.
+        fn unpack_particles(self: &mut Engine, records: &[f64], wanted: &[i64]) -> Vec<i64>;
+        /// Take out the particles of `ids`, handed to other ranks (no removal
+        /// from the run); returns how many.
+        fn hand_over_particles(self: &mut Engine, ids: &[i64]) -> usize;
+        /// The ghosts' traffic since the last call.
+        fn take_halo_traffic(self: &mut Engine) -> HaloTraffic;
         /// Remove particles by global id; returns how many were removed.
         fn remove_particles(self: &mut Engine, ids: &[i64]) -> usize;
 
@@ -106,7 +157,10 @@ mod ffi {
         fn history_wall_ids(self: &Engine) -> Vec<i64>;
         fn history_wall_normals(self: &Engine) -> Vec<f64>;
         fn history_wall_springs_m(self: &Engine) -> Vec<f64>;
-        /// Restore the springs of a restart (after add_particles, before finalise).
+        /// Restore the springs of a restart (after add_particles, before
+        /// finalise); with `only_own`, the springs of particles this engine
+        /// does not hold are passed over (a rank of a decomposed run reads
+        /// every rank's).
         fn set_contact_history(
             self: &mut Engine,
             pair_ids: &[i64],
@@ -114,6 +168,7 @@ mod ffi {
             wall_ids: &[i64],
             wall_normals: &[f64],
             wall_springs_m: &[f64],
+            only_own: bool,
         ) -> Result<()>;
 
         /// Whether the scene has a `gas` dictionary (a CFD-DEM run).
@@ -157,6 +212,51 @@ mod ffi {
         fn momentum_kg_m_per_s(self: &Engine) -> Vec<f64>;
         /// Run time of the DEM passes so far, and the steps they took.
         fn pass_times(self: &Engine) -> PassTimes;
+    }
+}
+
+/// The solver's transport seen as the engine's.
+struct FoamTransport<'a>(Pin<&'a mut ffi::Transport>);
+
+// SAFETY: the engine calls its transport only from the thread that called
+// finalise_decomposed or evolve_decomposed (that thread is one of the DEM
+// threads of a decomposed run, see Scene::finalise_decomposed); the C++
+// object never crosses to another thread.
+unsafe impl Send for FoamTransport<'_> {}
+
+impl dem_core::Transport for FoamTransport<'_> {
+    fn rank(&self) -> usize {
+        self.0.my_rank()
+    }
+    fn ranks(&self) -> usize {
+        self.0.n_ranks()
+    }
+    fn any(&mut self, local: bool) -> bool {
+        self.0.as_mut().any_rank(local)
+    }
+    fn min(&mut self, local: f64) -> f64 {
+        self.0.as_mut().min_over_ranks(local)
+    }
+    fn max(&mut self, local: f64) -> f64 {
+        self.0.as_mut().max_over_ranks(local)
+    }
+    fn exchange(&mut self, send: &[Vec<f64>]) -> Vec<Vec<f64>> {
+        let counts: Vec<usize> = send.iter().map(Vec::len).collect();
+        let flat: Vec<f64> = send.concat();
+        let (mut recv, mut recv_counts) = (Vec::new(), Vec::new());
+        self.0
+            .as_mut()
+            .exchange(&flat, &counts, &mut recv, &mut recv_counts);
+        let mut at = 0;
+        recv_counts
+            .iter()
+            .map(|&n| {
+                // (the transport sends what it counts: never short)
+                let part = recv.get(at..at + n).map_or_else(Vec::new, <[f64]>::to_vec);
+                at += n;
+                part
+            })
+            .collect()
     }
 }
 
@@ -248,6 +348,44 @@ impl Engine {
 
     fn evolve(&mut self, duration_s: f64) -> Result<(), String> {
         self.scene.evolve(duration_s).map_err(|e| e.to_string())
+    }
+
+    fn finalise_decomposed(&mut self, transport: Pin<&mut ffi::Transport>) -> Result<(), String> {
+        self.scene
+            .finalise_decomposed(&mut FoamTransport(transport))
+            .map_err(|e| e.to_string())
+    }
+
+    fn evolve_decomposed(
+        &mut self,
+        duration_s: f64,
+        transport: Pin<&mut ffi::Transport>,
+    ) -> Result<(), String> {
+        self.scene
+            .evolve_decomposed(duration_s, &mut FoamTransport(transport))
+            .map_err(|e| e.to_string())
+    }
+
+    fn pack_particles(&self, ids: &[i64]) -> Vec<f64> {
+        self.scene.pack_particles(ids)
+    }
+
+    fn unpack_particles(&mut self, records: &[f64], wanted: &[i64]) -> Vec<i64> {
+        self.scene.unpack_particles(records, wanted)
+    }
+
+    fn hand_over_particles(&mut self, ids: &[i64]) -> usize {
+        self.scene.hand_over_ids(ids)
+    }
+
+    fn take_halo_traffic(&mut self) -> ffi::HaloTraffic {
+        let c = self.scene.take_halo_counts();
+        ffi::HaloTraffic {
+            ghosts: c.ghosts as u64,
+            messages: c.messages,
+            bytes: c.bytes,
+            steps: c.steps,
+        }
     }
 
     fn remove_particles(&mut self, ids: &[i64]) -> usize {
@@ -371,6 +509,7 @@ impl Engine {
         wall_ids: &[i64],
         wall_normals: &[f64],
         wall_springs_m: &[f64],
+        only_own: bool,
     ) -> Result<(), String> {
         let n = pair_ids.len() / 2;
         if pair_ids.len() != 2 * n {
@@ -380,13 +519,18 @@ impl Engine {
         let m = wall_ids.len();
         three("contact history: wall normals", wall_normals, m)?;
         three("contact history: wall springs", wall_springs_m, m)?;
+        let mut own: Vec<i64> = self.scene.particles.id.clone();
+        own.sort_unstable();
+        let held = |id: i64| !only_own || own.binary_search(&id).is_ok();
         let pairs = (0..n)
+            .filter(|&k| held(pair_ids[2 * k]) || held(pair_ids[2 * k + 1]))
             .map(|k| PairSpring {
                 ids: (pair_ids[2 * k], pair_ids[2 * k + 1]),
                 xi: vec_at(pair_springs_m, k),
             })
             .collect();
         let walls: Vec<_> = (0..m)
+            .filter(|&k| held(wall_ids[k]))
             .map(|k| WallSpring {
                 particle: wall_ids[k],
                 normal: vec_at(wall_normals, k),

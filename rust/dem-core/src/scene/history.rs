@@ -19,6 +19,15 @@ pub struct WallSpring {
 impl Scene {
     /// Remove particles by global id (those that left the domain). Returns how many.
     pub fn remove_ids(&mut self, ids: &[i64]) -> usize {
+        let n = self.take_out(ids);
+        // (the next build lists every particle afresh, on every rank)
+        self.halo.removed |= n > 0;
+        n
+    }
+
+    /// Take the particles of `ids` out of the scene (removed, or handed to
+    /// another rank); what is kept per particle between builds follows.
+    pub(super) fn take_out(&mut self, ids: &[i64]) -> usize {
         // the solver asks after every fluid step, mostly with none to remove:
         // the pair list stays valid unless one goes
         let mut gone = ids.to_vec();
@@ -31,8 +40,14 @@ impl Scene {
         {
             return 0;
         }
-        self.pairs.detach(&self.particles.id);
-        self.halo.owned_changed = true;
+        self.detach_pairs();
+        let keep: Vec<bool> = self
+            .particles
+            .id
+            .iter()
+            .map(|i| gone.binary_search(i).is_err())
+            .collect();
+        self.keep_owned(&keep);
         if self.origins.len() == self.particles.len() {
             // (before finalise: the initial particles' origins go with them)
             let ids = &self.particles.id;
@@ -46,10 +61,15 @@ impl Scene {
     }
 
     /// The tangential springs of every contact, for a restart file:
-    /// pairs and wall contacts by particle ids.
+    /// pairs and wall contacts by particle ids. A pair is this scene's to
+    /// give when it holds the pair's first particle (of the lower id), so
+    /// that the ranks of a decomposed run give each pair once.
     pub fn contact_history(&self) -> (Vec<PairSpring>, Vec<WallSpring>) {
         let p = &self.particles;
-        let pairs = self.pairs.history_by_ids(&p.id);
+        let mut held = p.id[..self.owned()].to_vec();
+        held.sort_unstable();
+        let mut pairs = self.pairs.history_by_ids(&p.id);
+        pairs.retain(|s| held.binary_search(&s.ids.0).is_ok());
         let w = &p.wall_springs;
         let walls = (0..w.len())
             .map(|k| WallSpring {

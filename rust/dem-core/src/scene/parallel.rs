@@ -20,6 +20,7 @@
 //! wall springs, and unpacked by the rank that received its parcel.
 
 use super::{PairSpring, Scene};
+use crate::step::WallCandidates;
 use crate::math::{Real, Vec3};
 
 /// The exchange between the ranks of a decomposed run. It is called from
@@ -51,25 +52,48 @@ pub(super) fn lend<'a>(halo: &'a mut Option<&mut dyn Transport>) -> Option<&'a m
     }
 }
 
-/// Values in a ghost record: id, centre, velocity, angular velocity, radius.
-const GHOST_RECORD: usize = 11;
+/// Values in a ghost record: id, centre, velocity, angular velocity, radius,
+/// and the centre the pair list is built from (see [`Scene::halo_build`]).
+const GHOST_RECORD: usize = 14;
 /// Values in a ghost's motion between builds: centre, velocity, angular velocity.
 const MOTION_RECORD: usize = 9;
 /// Values of a particle handed to another rank before its springs: a ghost
-/// record, then the force and torque of the last pass (the next run of
-/// steps opens with a half kick by them).
-const PACKED_RECORD: usize = GHOST_RECORD + 6;
+/// record; the force and torque of the last pass (the next run of steps
+/// opens with a half kick by them); where its wall faces were listed and at
+/// which build.
+const PACKED_RECORD: usize = GHOST_RECORD + 10;
 
-/// Which particles a rank shares with the others between builds.
+/// What a step of a decomposed run needs before its forces, in increasing
+/// order: all ranks do what the most demanding one wants.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+pub(super) enum Build {
+    /// Nothing: the ghosts' motion only.
+    Nothing = 0,
+    /// The ghosts chosen anew and the list rebuilt from the centres of the
+    /// last build (particles changed rank): the list the serial run holds.
+    Halo = 1,
+    /// A build: a particle has moved half the skin.
+    Moved = 2,
+    /// A build after particles were removed (they are listed afresh).
+    Renumbered = 3,
+}
+
+/// Which particles a rank shares with the others between builds, and what
+/// it keeps of its own from build to build while particles come and go.
 #[derive(Clone, Debug, Default)]
 pub(super) struct Halo {
     /// The owned particles sent to each rank as ghosts, by index.
     send: Vec<Vec<u32>>,
     /// Ghosts received from each rank, in rank order, after the owned ones.
     received: Vec<usize>,
-    /// Whether the owned particles changed (arrived, left, removed) since
-    /// the last build: they are then put in cell order and listed afresh.
-    pub(super) owned_changed: bool,
+    /// Each owned particle's centre at the last build, while the pair list
+    /// is detached (empty otherwise) [m].
+    pub(super) reference: Vec<Vec3>,
+    /// Owned particles handed over since the last listing, to be listed
+    /// where their old rank listed them (by index; empty: none).
+    pub(super) unlisted: Vec<bool>,
+    /// Whether particles were removed since the last build.
+    pub(super) removed: bool,
     /// The largest radius of all ranks [m] (set by finalise).
     pub(super) max_radius: Real,
     /// What went out and came in: see [`HaloCounts`].
@@ -105,6 +129,15 @@ impl Halo {
     }
 }
 
+/// The entries of `v` whose `keep` is set (`v` as long as `keep`; else
+/// left as it is, having no entry per particle).
+fn retain_by<T>(v: &mut Vec<T>, keep: &[bool]) {
+    if v.len() == keep.len() {
+        let mut k = keep.iter();
+        v.retain(|_| *k.next().unwrap_or(&true));
+    }
+}
+
 /// Squared distance from `x` to the box `[lo, hi]` [m²].
 fn box_distance2(x: &Vec3, lo: &Vec3, hi: &Vec3) -> Real {
     (0..3)
@@ -131,12 +164,31 @@ impl Scene {
         }
     }
 
+    /// Each owned particle's centre at the last build, if known [m].
+    fn owned_reference(&self) -> Option<&[Vec3]> {
+        let owned = self.owned();
+        match self.pairs.reference() {
+            Some(r) if r.len() >= owned => Some(&r[..owned]),
+            _ => (self.halo.reference.len() == owned).then_some(self.halo.reference.as_slice()),
+        }
+    }
+
+    /// Detach the pair list (springs kept by id), keeping the owned
+    /// particles' centres at the last build.
+    pub(super) fn detach_pairs(&mut self) {
+        if let Some(r) = self.pairs.reference() {
+            let owned = self.owned().min(r.len());
+            self.halo.reference = r[..owned].to_vec();
+        }
+        self.pairs.detach(&self.particles.id);
+    }
+
     /// Drop the ghosts, keeping the pairs' springs by id.
     pub(super) fn drop_ghosts(&mut self) {
         if self.halo.ghosts() == 0 {
             return;
         }
-        self.pairs.detach(&self.particles.id);
+        self.detach_pairs();
         let owned = self.owned();
         self.particles.truncate(owned);
         self.halo.received.clear();
@@ -145,23 +197,86 @@ impl Scene {
         }
     }
 
-    /// The largest squared displacement of an owned particle since the pair
-    /// list was built [m²] (the ghosts' own rank measures theirs).
-    pub(super) fn owned_moved(&self) -> Real {
-        let Some(reference) = self.pairs.reference() else {
-            return 0.0;
+    /// What is kept per owned particle between builds, for the particles
+    /// of `keep` only (the others are being taken out).
+    pub(super) fn keep_owned(&mut self, keep: &[bool]) {
+        retain_by(&mut self.halo.reference, keep);
+        retain_by(&mut self.halo.unlisted, keep);
+        if self.wall_listed_from.len() == keep.len() {
+            retain_by(&mut self.wall_listed_from, keep);
+            let mut new_index = Vec::with_capacity(keep.len());
+            let mut kept = 0u32;
+            for &k in keep {
+                new_index.push(k.then_some(kept));
+                kept += k as u32;
+            }
+            let old = std::mem::replace(&mut self.wall_candidates, WallCandidates::new());
+            for (k, &i) in old.active.iter().enumerate() {
+                if let Some(j) = new_index.get(i as usize).copied().flatten() {
+                    self.wall_candidates
+                        .push(j, old.faces_of(k), old.planes_of(k));
+                }
+            }
+        }
+    }
+
+    /// What this rank wants of the step before its forces (see [`Build`]).
+    pub(super) fn build_wanted(&self) -> Build {
+        if self.halo.removed {
+            return Build::Renumbered;
+        }
+        let Some(reference) = self.owned_reference() else {
+            return Build::Moved;
         };
         let p = &self.particles;
-        (0..self.owned().min(reference.len()))
-            .map(|i| (p.pos[i] - reference[i]).norm_squared())
-            .fold(0.0, Real::max)
+        // (a ghost's displacement is its own rank's to measure)
+        let moved = reference
+            .iter()
+            .zip(&p.pos)
+            .map(|(r, x)| (x - r).norm_squared())
+            .fold(0.0, Real::max);
+        let skin = self.pairs.skin();
+        if moved > 0.25 * skin * skin {
+            Build::Moved
+        } else if self.pairs.needs_rebuild(p.len(), 0.0) {
+            Build::Halo
+        } else {
+            Build::Nothing
+        }
+    }
+
+    /// The ghosts chosen anew and the pair list rebuilt as of the last
+    /// build, when particles changed rank but none has moved half a skin:
+    /// the list is built from the centres of the last build (the owned
+    /// particles' and the ghosts'), which gives the very list the serial run
+    /// holds, and it counts as no build, so every rank and the serial run
+    /// build, order and list their wall faces at the same steps. Only the
+    /// particles handed over are listed, where their old rank listed them.
+    pub(super) fn halo_build(&mut self, t: &mut dyn Transport) {
+        self.wall_out
+            .store_springs(&mut self.particles.wall_springs);
+        self.drop_ghosts();
+        let mut at = match self.owned_reference() {
+            Some(r) => r.to_vec(),
+            None => self.particles.pos.clone(),
+        };
+        let ghosts = self.receive_ghosts(t, &at);
+        at.extend(ghosts);
+        let p = &self.particles;
+        let builds = self.pairs.builds;
+        self.pairs.rebuild(&mut self.grid, &at, &p.radius, &p.id);
+        self.pairs.builds = builds;
+        self.uniform_sizes = p.uniform_sizes();
+        self.list_wall_faces(true);
     }
 
     /// Choose and receive the ghosts anew (the store holds the owned
-    /// particles only): every owned particle closer to another rank's box of
-    /// owned particles than its radius plus that rank's largest radius plus
-    /// the skin goes to that rank.
-    pub(super) fn receive_ghosts(&mut self, t: &mut dyn Transport) {
+    /// particles only), from the owned particles' centres `at` (the current
+    /// ones at a build, the last build's otherwise): every owned particle
+    /// closer to another rank's box of owned particles than its radius plus
+    /// that rank's largest radius plus the skin goes to that rank. Returns
+    /// the ghosts' centres of the same kind.
+    pub(super) fn receive_ghosts(&mut self, t: &mut dyn Transport, at: &[Vec3]) -> Vec<Vec3> {
         debug_assert_eq!(self.halo.ghosts(), 0);
         let (me, ranks) = (t.rank(), t.ranks());
         let p = &self.particles;
@@ -169,7 +284,7 @@ impl Scene {
         // this rank's box of owned particles and its largest radius, to all
         let mut lo = Vec3::repeat(Real::INFINITY);
         let mut hi = Vec3::repeat(Real::NEG_INFINITY);
-        for x in &p.pos {
+        for x in at {
             lo = lo.inf(x);
             hi = hi.sup(x);
         }
@@ -190,7 +305,7 @@ impl Scene {
             let list = &mut self.halo.send[q];
             for i in 0..n {
                 let reach = p.radius[i] + b[6] + skin;
-                if box_distance2(&p.pos[i], &blo, &bhi) < reach * reach {
+                if box_distance2(&at[i], &blo, &bhi) < reach * reach {
                     list.push(i as u32);
                 }
             }
@@ -201,24 +316,28 @@ impl Scene {
                 out.push(p.id[i] as Real);
                 out.extend(p.pos[i].iter().chain(&p.vel[i]).chain(&p.omega[i]));
                 out.push(p.radius[i]);
+                out.extend(at[i].iter());
             }
         }
         self.halo.count_sent(&records, me);
         let received = t.exchange(&records);
         let density = self.settings.particles.density;
         self.halo.received = vec![0; ranks];
+        let mut ghost_at = Vec::new();
         for (q, r) in received.iter().enumerate() {
             if q == me {
                 continue;
             }
             for g in r.chunks_exact(GHOST_RECORD) {
-                let at = |k: usize| Vec3::new(g[k], g[k + 1], g[k + 2]);
+                let v = |k: usize| Vec3::new(g[k], g[k + 1], g[k + 2]);
                 self.particles
-                    .push(g[0] as i64, at(1), g[10], at(4), at(7), density);
+                    .push(g[0] as i64, v(1), g[10], v(4), v(7), density);
+                ghost_at.push(v(11));
             }
             self.halo.received[q] = r.len() / GHOST_RECORD;
         }
         self.halo.counts.ghosts = self.halo.ghosts();
+        ghost_at
     }
 
     /// Send the ghosts' motion to the ranks that hold them and take in that
@@ -266,7 +385,7 @@ impl Scene {
     }
 
     /// The particles of `ids` packed for another rank, with their springs
-    /// (pairs by partner id, walls by normal), as one flat record list.
+    /// (pairs by both ids, walls by normal), as one flat record list.
     pub fn pack_particles(&self, ids: &[i64]) -> Vec<Real> {
         let mut wanted: Vec<i64> = ids.to_vec();
         wanted.sort_unstable();
@@ -281,6 +400,7 @@ impl Scene {
                 wanted.binary_search(&s.ids.0).is_ok() || wanted.binary_search(&s.ids.1).is_ok()
             })
             .collect();
+        let reference = self.owned_reference();
         let w = &p.wall_springs;
         let mut out = Vec::new();
         for i in (0..owned).filter(|&i| wanted.binary_search(&p.id[i]).is_ok()) {
@@ -288,7 +408,15 @@ impl Scene {
             out.push(id as Real);
             out.extend(p.pos[i].iter().chain(&p.vel[i]).chain(&p.omega[i]));
             out.push(p.radius[i]);
+            out.extend(reference.map_or(&p.pos[i], |r| &r[i]).iter());
             out.extend(p.force[i].iter().chain(&p.torque[i]));
+            let (from, at) = self
+                .wall_listed_from
+                .get(i)
+                .copied()
+                .unwrap_or((p.pos[i], self.pairs.builds as u32));
+            out.extend(from.iter());
+            out.push(at as Real);
             let (k0, k1) = (w.first_at(i as u32), w.first_at(i as u32 + 1));
             out.push((k1 - k0) as Real);
             for k in k0..k1 {
@@ -331,11 +459,22 @@ impl Scene {
         let mut wanted: Vec<i64> = wanted.to_vec();
         wanted.sort_unstable();
         let density = self.settings.particles.density;
-        let mut added = Vec::new();
+        let mut added: Vec<i64> = Vec::new();
         let mut springs = Vec::new();
         let mut walls: Vec<(u32, Vec3, Vec3)> = Vec::new();
+        let v = |r: &[Real], k: usize| Vec3::new(r[k], r[k + 1], r[k + 2]);
+        if self.owned() < self.particles.len() {
+            self.drop_ghosts();
+        }
+        self.detach_pairs();
+        let owned = self.particles.len();
+        // (what is kept per particle, if this rank keeps it for all)
+        let keeps_reference = self.halo.reference.len() == owned;
+        let keeps_listing = self.wall_listed_from.len() == owned;
+        if keeps_listing {
+            self.halo.unlisted.resize(owned, false);
+        }
         let mut k = 0;
-        let at = |r: &[Real], k: usize| Vec3::new(r[k], r[k + 1], r[k + 2]);
         while k + PACKED_RECORD < records.len() {
             let r = records;
             let id = r[k] as i64;
@@ -344,16 +483,16 @@ impl Scene {
             let index = self.particles.len() as u32;
             if take {
                 let p = &mut self.particles;
-                p.push(
-                    id,
-                    at(r, k + 1),
-                    r[k + 10],
-                    at(r, k + 4),
-                    at(r, k + 7),
-                    density,
-                );
-                p.force[index as usize] = at(r, k + 11);
-                p.torque[index as usize] = at(r, k + 14);
+                p.push(id, v(r, k + 1), r[k + 10], v(r, k + 4), v(r, k + 7), density);
+                p.force[index as usize] = v(r, k + 14);
+                p.torque[index as usize] = v(r, k + 17);
+                if keeps_reference {
+                    self.halo.reference.push(v(r, k + 11));
+                }
+                if keeps_listing {
+                    self.wall_listed_from.push((v(r, k + 20), r[k + 23] as u32));
+                    self.halo.unlisted.push(true);
+                }
                 added.push(id);
             }
             k += PACKED_RECORD;
@@ -361,7 +500,7 @@ impl Scene {
             k += 1;
             for _ in 0..n_walls {
                 if take {
-                    walls.push((index, at(r, k), at(r, k + 3)));
+                    walls.push((index, v(r, k), v(r, k + 3)));
                 }
                 k += 6;
             }
@@ -371,7 +510,7 @@ impl Scene {
                 if take {
                     springs.push(PairSpring {
                         ids: (r[k] as i64, r[k + 1] as i64),
-                        xi: at(r, k + 2),
+                        xi: v(r, k + 2),
                     });
                 }
                 k += 5;
@@ -379,15 +518,19 @@ impl Scene {
         }
         if !added.is_empty() {
             let w = &mut self.particles.wall_springs;
-            let mut all: Vec<(u32, Vec3, Vec3)> = (0..w.len())
-                .map(|k| (w.particle[k], w.normal[k], w.xi[k]))
-                .collect();
+            let mut all: Vec<(u32, Vec3, Vec3)> =
+                (0..w.len()).map(|k| (w.particle[k], w.normal[k], w.xi[k])).collect();
             all.extend(walls);
             w.replace(all);
-            self.pairs.detach(&self.particles.id);
             self.pairs.merge_history(springs);
-            self.halo.owned_changed = true;
         }
         added
+    }
+
+    /// Take the particles of `ids` out: they went to another rank (unlike
+    /// [`Scene::remove_ids`], this is no removal from the run). Returns how
+    /// many.
+    pub fn hand_over_ids(&mut self, ids: &[i64]) -> usize {
+        self.take_out(ids)
     }
 }

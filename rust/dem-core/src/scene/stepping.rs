@@ -4,7 +4,7 @@
 
 use super::{
     nearest_face_first,
-    parallel::{lend, Transport},
+    parallel::{lend, Build, Transport},
     wall_detection, wall_listing_travel, Scene, StepError, StepStats, CANDIDATE_CHUNK,
     REORDER_EVERY,
 };
@@ -148,19 +148,22 @@ impl Scene {
             None => {
                 self.pairs.needs_rebuild(self.particles.len(), moved) && self.rebuild_pairs(None)
             }
-            Some(t) => {
-                // (a ghost's displacement is its own rank's to measure)
-                let local = self
-                    .pairs
-                    .needs_rebuild(self.particles.len(), self.owned_moved());
-                if t.any(local) {
-                    self.rebuild_pairs(Some(t));
-                    true
-                } else {
+            // (what the ranks want of this step, one reduction for all)
+            Some(t) => match t.max(self.build_wanted() as u8 as Real) as u8 {
+                0 => {
                     self.forward_ghosts(t);
                     false
                 }
-            }
+                1 => {
+                    self.halo_build(t);
+                    true
+                }
+                wanted => {
+                    self.halo.removed = false;
+                    self.rebuild_pairs(Some((t, wanted == Build::Renumbered as u8)));
+                    true
+                }
+            },
         };
         let kick = kick.map(|(kicks, then)| {
             if reordered {
@@ -251,19 +254,20 @@ impl Scene {
     /// (history then follows the ids; otherwise it is merged by index). Then
     /// renew the wall faces listed near the particles that need it.
     /// Returns whether the particles were put in another order. In a
-    /// decomposed run the ghosts are dropped first, the owned particles
-    /// ordered, and the ghosts chosen anew before the list is built.
-    fn rebuild_pairs(&mut self, halo: Option<&mut dyn Transport>) -> bool {
+    /// decomposed run (`halo`, with whether any rank removed particles) the
+    /// ghosts are dropped first, the owned particles ordered, and the ghosts
+    /// chosen anew before the list is built.
+    pub(super) fn rebuild_pairs(&mut self, halo: Option<(&mut dyn Transport, bool)>) -> bool {
         // (the particles near walls are listed anew, and may be renumbered)
         self.wall_out
             .store_springs(&mut self.particles.wall_springs);
         self.drop_ghosts();
-        // particles added or removed: indices mean other particles now
-        let renumbered = if self.decomposed {
-            // (the ghosts come and go at every build)
-            std::mem::take(&mut self.halo.owned_changed)
-        } else {
-            self.pairs.is_detached()
+        // particles added or removed: indices mean other particles now (in
+        // a decomposed run, on any rank: the ghosts come and go at every
+        // build, and particles handed over keep their listing)
+        let renumbered = match &halo {
+            Some((_, removed)) => *removed,
+            None => self.pairs.is_detached(),
         };
         let p = &mut self.particles;
         let reorder = self.pairs.builds.is_multiple_of(REORDER_EVERY) || renumbered;
@@ -276,19 +280,25 @@ impl Scene {
             if renumbered || self.wall_listed_from.len() != order.len() {
                 self.wall_listed_from.clear();
                 self.wall_candidates = WallCandidates::new();
+                self.halo.unlisted.clear();
             } else {
                 self.wall_candidates = self.wall_candidates.permuted(&order);
                 self.wall_listed_from = order.iter().map(|&i| self.wall_listed_from[i]).collect();
+                if self.halo.unlisted.len() == order.len() {
+                    self.halo.unlisted = order.iter().map(|&i| self.halo.unlisted[i]).collect();
+                }
             }
         }
-        if let Some(t) = halo {
-            self.receive_ghosts(t);
+        if let Some((t, _)) = halo {
+            let here = self.particles.pos.clone();
+            self.receive_ghosts(t, &here);
         }
         let p = &mut self.particles;
         self.pairs.rebuild(&mut self.grid, &p.pos, &p.radius, &p.id);
         // (particles come and go only with a build)
         self.uniform_sizes = p.uniform_sizes();
-        self.list_wall_faces();
+        self.list_wall_faces(false);
+        self.halo.reference.clear();
         reorder
     }
 
@@ -299,8 +309,11 @@ impl Scene {
     /// listing, or its distance from where it was, could take it beyond the
     /// travel before the next build (all of them at the first build and after
     /// particles were added or removed). Particles at rest near a wall are
-    /// then listed once for many builds.
-    fn list_wall_faces(&mut self) {
+    /// then listed once for many builds. A particle handed over from another
+    /// rank is listed where its old rank listed it, unless it is due anew;
+    /// with `only_handed_over`, those are the only ones listed (a build of
+    /// the halo alone, see [`Scene::halo_build`]).
+    pub(super) fn list_wall_faces(&mut self, only_handed_over: bool) {
         let listing = Instant::now();
         let p = &self.particles;
         let skin = self.pairs.skin();
@@ -327,8 +340,12 @@ impl Scene {
         let builds = (travel / (0.5 * skin)).round() as u32;
         let keep2 = (travel - 0.5 * skin).max(0.0).powi(2);
         let stays = |i: usize, &(from, at): &(Vec3, u32)| {
-            !fresh && (build.wrapping_sub(at) < builds || (pos[i] - from).norm_squared() < keep2)
+            only_handed_over
+                || !fresh
+                    && (build.wrapping_sub(at) < builds || (pos[i] - from).norm_squared() < keep2)
         };
+        let unlisted = &self.halo.unlisted;
+        let handed = |i: usize| !fresh && unlisted.get(i).copied().unwrap_or(false);
         let old = &self.wall_candidates;
         // in threads by fixed chunks of particles, joined in chunk order: each
         // chunk's old candidates, and its new ones where any changed
@@ -343,7 +360,11 @@ impl Scene {
                 let k1 = old
                     .active
                     .partition_point(|&a| (a as usize) < first + from.len());
-                if from.iter().enumerate().all(|(j, f)| stays(first + j, f)) {
+                if from
+                    .iter()
+                    .enumerate()
+                    .all(|(j, f)| stays(first + j, f) && !handed(first + j))
+                {
                     return (k0..k1, None);
                 }
                 let mut part = WallCandidates::new();
@@ -355,13 +376,17 @@ impl Scene {
                         k += 1;
                     }
                     let had = k < k1 && old.active[k] as usize == i;
-                    if stays(i, from) {
+                    let (stay, handed) = (stays(i, from), handed(i));
+                    if stay && !handed {
                         continue;
                     }
                     part.append(old, run..k);
                     run = if had { k + 1 } else { k };
-                    *from = (pos[i], build);
-                    lister.list(i, &pos[i], radius[i], &mut part, &mut scratch);
+                    // (a particle handed over is listed where it was listed)
+                    if !stay {
+                        *from = (pos[i], build);
+                    }
+                    lister.list(i, &from.0, radius[i], &mut part, &mut scratch);
                 }
                 part.append(old, run..k1);
                 (k0..k1, Some(part))
@@ -377,6 +402,7 @@ impl Scene {
             }
             self.wall_candidates = listed;
         }
+        self.halo.unlisted.clear();
         self.times.wall_listing += listing.elapsed();
     }
 }

@@ -165,7 +165,7 @@ fn decomposed(ranks: usize, calls: usize, threads: usize) -> (Vec<State>, usize)
                         .collect();
                     let packed = s.pack_particles(&leaving);
                     let received = t.exchange(&vec![packed; ranks]);
-                    s.remove_ids(&leaving);
+                    s.hand_over_ids(&leaving);
                     for r in &received {
                         let ids = arriving(r, me, ranks);
                         moved += s.unpack_particles(r, &ids).len();
