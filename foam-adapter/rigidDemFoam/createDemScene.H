@@ -66,8 +66,8 @@ if (returnReduce(cloud.size(), sumOp<label>()) > 0)
     engine.addParticles(ids, pos, d, U, omega);
 
     // The tangential springs of the contacts, when the restart time has them
-    // (one file of all ranks' in the case's time directory: each rank takes
-    // those of its particles)
+    // (in a decomposed run one file of all ranks' in the case's time
+    // directory: each rank takes those of its particles)
     IOobject historyHeader
     (
         "demContactHistory",
@@ -76,10 +76,23 @@ if (returnReduce(cloud.size(), sumOp<label>()) > 0)
         runTime,
         IOobject::MUST_READ,
         IOobject::NO_WRITE,
-        false,
-        true
+        false
     );
-    if (historyHeader.typeHeaderOk<IOdictionary>(true))
+    if (Pstream::parRun())
+    {
+        if (demDecomposition::readContactHistory(runTime, engine))
+        {
+            Info<< "Read the contact history of " << runTime.timeName()
+                << "/uniform/demContactHistory" << nl << endl;
+        }
+        else
+        {
+            Info<< "No " << runTime.timeName()
+                << "/uniform/demContactHistory: contacts restart without"
+                << " tangential springs" << nl << endl;
+        }
+    }
+    else if (historyHeader.typeHeaderOk<IOdictionary>(true))
     {
         const IOdictionary history(historyHeader);
         engine.setContactHistory
@@ -88,8 +101,7 @@ if (returnReduce(cloud.size(), sumOp<label>()) > 0)
             vectorField(history.lookup("pairSprings")),
             labelList(history.lookup("wallIds")),
             vectorField(history.lookup("wallNormals")),
-            vectorField(history.lookup("wallSprings")),
-            Pstream::parRun()
+            vectorField(history.lookup("wallSprings"))
         );
         Info<< "Read the contact history of " << runTime.timeName()
             << "/uniform/demContactHistory" << nl << endl;
@@ -190,4 +202,6 @@ label nLeakedTotal = 0;
 label nAimedOffTotal = 0;
 label nStuckTotal = 0;
 label nPlacedTotal = 0;
-labelList nLeftPerPatch(mesh.boundaryMesh().size(), 0);
+// (the patches of the whole mesh: a processor has its own processor patches
+// after them)
+labelList nLeftPerPatch(mesh.boundaryMesh().nNonProcessor(), 0);

@@ -28,6 +28,8 @@ DynamicList<label> removedIds;
     // Spheres the engine has but the cloud lost (tracking failures) go too;
     // in a decomposed run those are first offered to the other processors,
     // for the parcels that crossed to them
+    // (parcels that came from other processors may carry higher ids)
+    for (const demParcel& p : cloud) maxId = max(maxId, p.origId());
     boolList inCloud(maxId + 1, false);
     for (const demParcel& p : cloud) inCloud[p.origId()] = true;
     for (const label id : td.left) inCloud[id] = true;

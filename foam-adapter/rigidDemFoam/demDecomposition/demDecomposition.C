@@ -13,6 +13,7 @@ License
 #include "PstreamBuffers.H"
 #include "IOdictionary.H"
 #include "OFstream.H"
+#include "IFstream.H"
 #include "Map.H"
 #include "SortableList.H"
 #include "globalIndex.H"
@@ -327,6 +328,44 @@ Foam::labelList Foam::demDecomposition::handOver
         if (!tookThem.found(id)) lost.append(id);
     }
     return labelList(lost);
+}
+
+
+bool Foam::demDecomposition::readContactHistory
+(
+    const Time& runTime,
+    demEngine& engine
+)
+{
+    const fileName file
+    (
+        runTime.globalPath()/runTime.timeName()/"uniform"/"demContactHistory"
+    );
+    bool found = Pstream::master() && isFile(file);
+    Pstream::scatter(found);
+    if (!found)
+    {
+        return false;
+    }
+
+    dictionary history;
+    if (Pstream::master())
+    {
+        IFstream is(file);
+        history.read(is);
+    }
+    Pstream::scatter(history);
+
+    engine.setContactHistory
+    (
+        labelList(history.lookup("pairIds")),
+        vectorField(history.lookup("pairSprings")),
+        labelList(history.lookup("wallIds")),
+        vectorField(history.lookup("wallNormals")),
+        vectorField(history.lookup("wallSprings")),
+        true
+    );
+    return true;
 }
 
 

@@ -72,6 +72,11 @@ public:
         const word& timeName
     );
 
+    //- Read <case>/<time>/uniform/demContactHistory, when the start time
+    //  has one (the master reads, every rank takes the springs of its own
+    //  particles); returns whether it was there
+    static bool readContactHistory(const Time& runTime, demEngine& engine);
+
     //- Write the contact springs of all ranks as one dictionary,
     //  <case>/<time>/uniform/demContactHistory (the master writes it)
     static void writeContactHistory
