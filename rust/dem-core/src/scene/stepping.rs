@@ -124,7 +124,7 @@ impl Scene {
         });
         let start = Instant::now();
         self.times.neighbour += start - check;
-        let p = &mut self.particles;
+        let (owned, p) = (self.particles.len(), &mut self.particles);
         let walls = &self.walls;
         let method = wall_detection(self.rigid.as_ref(), self.glued.as_ref());
         let detect = |faces: &[u32], c: &Vec3, r: Real, out: &mut Vec<WallContact>| {
@@ -146,6 +146,7 @@ impl Scene {
             PairStep {
                 dt: h,
                 gravity: self.gravity,
+                owned,
                 tally: match (tally, self.track_energy) {
                     (false, _) => PairTally::Nothing,
                     (true, false) => PairTally::Contacts,

@@ -3,11 +3,14 @@
 //! Every pass is parallel (rayon) and gives bitwise the same result for any
 //! number of threads: pairs are summed in fixed blocks of particles (see
 //! [`pair_forces`]), each particle's wall contacts are its own, and totals
-//! (contact counts, energies, wall loads) are summed in a fixed order.
+//! (contact counts, energies, wall loads) are summed in a fixed order. The
+//! pair forces on each particle are summed exactly, in integers (see
+//! [`exact_sums`]), so that they are also the same for any order of the
+//! particles: a shuffled input, or a rank's own particles with its ghosts.
 
 use crate::contact::batch::{self, ContactBatch, LANES};
 use crate::contact::{effective, rolling, ContactLaw};
-use crate::math::{as_flat_mut, Real, Vec3};
+use crate::math::{Real, Vec3};
 use crate::neighbour::pair_list::SpringRecord;
 use crate::neighbour::{PairBlocks, PairList};
 use crate::particles::{ParticleRun, ParticleStore, WallSprings};
@@ -17,6 +20,7 @@ use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
 use std::sync::{Mutex, PoisonError};
 use std::time::{Duration, Instant};
 
+mod exact_sums;
 mod pair_block;
 mod pair_pass;
 mod tasks;
@@ -77,6 +81,7 @@ impl<L: ContactLaw> LawPasses for L {
         wall_chunk(self, inputs, chunk, sums, part)
     }
 }
+use exact_sums::*;
 use pair_block::*;
 use pair_pass::*;
 use tasks::*;

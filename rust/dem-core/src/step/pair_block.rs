@@ -1,6 +1,7 @@
 //! The kernel of one block of the pair pass: the listed pairs screened for
 //! contact 64 at a time, the touching ones gathered in batches of the law's
-//! lanes, and their forces summed onto the block's particles or owed.
+//! lanes, and their forces summed exactly (see [`super::exact_sums`]) onto
+//! the block's particles or owed.
 
 use super::*;
 
@@ -22,32 +23,40 @@ pub(super) struct BlockSums<'a> {
     pub(super) lo: usize,
     /// The blocks of the pass.
     pub(super) blocks: &'a PairBlocks,
-    /// Force on each particle of the block [N].
-    pub(super) force: &'a mut [Vec3],
-    /// Sum of n̂ × f over each particle's contacts [N] (torque arms).
-    pub(super) torque: &'a mut [Vec3],
-    /// Forces owed to the particles of other blocks.
-    pub(super) owed: &'a mut OwedForces,
+    /// The pair forces and the sums of n̂ × f over the contacts (torque
+    /// arms) on each particle of the block, exact [N].
+    pub(super) sums: &'a mut [ExactSums],
+    /// Forces owed to the particles of other blocks, by receiving block.
+    pub(super) owed: &'a mut [Vec<DeferredForce>],
     /// Totals of the block.
     pub(super) totals: PairTotals,
 }
 
 impl BlockSums<'_> {
     /// Compute the forces of the pairs in `batch` and add them onto both
-    /// particles of each, in the batch's order (the list's order), then empty
-    /// the batch; the springs go back to `springs`.
+    /// particles of each (exactly: in any order), then empty the batch; the
+    /// springs go back to `springs`. A pair counts in the totals when its
+    /// first particle is owned.
     #[inline(always)]
-    fn add<L: ContactLaw + ?Sized, const TALLY: bool, const ENERGY: bool, const ROLLING: bool>(
+    fn add<
+        L: ContactLaw + ?Sized,
+        S: Sizes,
+        const TALLY: bool,
+        const ENERGY: bool,
+        const ROLLING: bool,
+    >(
         &mut self,
         batch: &mut ContactBatch,
         held: &[HeldPair; LANES],
         springs: &mut BlockSprings<'_>,
         pass: &PairPass<'_, L>,
+        sizes: S,
     ) {
         let PairPass {
             store,
             law,
             dt,
+            owned,
             rolling_friction,
             ..
         } = *pass;
@@ -60,9 +69,20 @@ impl BlockSums<'_> {
         if TALLY {
             batch.overlap_fractions();
         }
-        // (slices of one length: one bounds check serves each pair of them)
-        let (force_sums, lo) = (&mut *self.force, self.lo);
-        let torque_sums = &mut self.torque[..force_sums.len()];
+        let (sums, lo) = (&mut *self.sums, self.lo);
+        // the sums' unit, the same for every pair when the sizes are alike
+        let alike = if S::ALIKE {
+            Unit::of_mass(sizes.mass(0)).per_unit
+        } else {
+            0.0
+        };
+        let per_unit = |i: usize| {
+            if S::ALIKE {
+                alike
+            } else {
+                Unit::of_mass(sizes.mass(i)).per_unit
+            }
+        };
         let (records, pass) = (&mut *springs.records, springs.pass);
         for (l, h) in held[..batch.len].iter().enumerate() {
             let (a, b) = (h.a as usize, h.b as usize);
@@ -89,28 +109,45 @@ impl BlockSums<'_> {
             } else {
                 (arm, arm)
             };
-            force_sums[a - lo] += force;
-            torque_sums[a - lo] += arm_a;
+            // each converted once; the partner's force is its negated words
+            let per_a = per_unit(a);
+            let (force_a, arm_a_words) = (Fixed3::of(&force, per_a), Fixed3::of(&arm_a, per_a));
+            let sum_a = &mut sums[a - lo];
+            sum_a.force.add(&force_a);
+            sum_a.arm.add(&arm_a_words);
             // (below the block, b - lo wraps round to beyond it)
             let kb = b.wrapping_sub(lo);
-            if kb < force_sums.len() {
-                force_sums[kb] -= force;
-                torque_sums[kb] += arm_b;
+            if kb < sums.len() {
+                let sum_b = &mut sums[kb];
+                if S::ALIKE {
+                    sum_b.force.add(&force_a.negated());
+                } else {
+                    sum_b.force.add(&Fixed3::of(&-force, per_unit(b)));
+                }
+                if S::ALIKE && !ROLLING {
+                    sum_b.arm.add(&arm_a_words);
+                } else {
+                    sum_b.arm.add(&Fixed3::of(&arm_b, per_unit(b)));
+                }
             } else {
-                self.owed.to_block[self.blocks.of(b)].push(DeferredForce {
+                // (converted where it is received, to the same words)
+                self.owed[self.blocks.of(b)].push(DeferredForce {
                     particle: b as u32,
                     force: -force,
                     arm: arm_b,
                 });
             }
             if TALLY {
-                let overlap_fraction = batch.overlap_fraction[l];
+                // (a ghost's pairs are counted by the rank that owns it)
+                let counted = a < owned;
+                let weight = Real::from(u8::from(counted));
+                let overlap_fraction = batch.overlap_fraction[l] * weight;
                 let totals = &mut self.totals;
-                totals.contacts += 1;
+                totals.contacts += usize::from(counted);
                 totals.overlap_sum += overlap_fraction;
                 totals.overlap_max = totals.overlap_max.max(overlap_fraction);
                 if ENERGY {
-                    totals.energy += batch.energy[l];
+                    totals.energy += batch.energy[l] * weight;
                 }
             }
         }
@@ -118,9 +155,9 @@ impl BlockSums<'_> {
     }
 }
 
-/// Gravity and the pair forces onto one block's particles (`sums`), the
+/// The pair forces onto one block's particles (`sums`, zero before), the
 /// pairs of the block starting at `first` in the list, with `springs`, the
-/// radii and masses read through `sizes`.
+/// radii and masses read through `sizes`; a pair of two ghosts is skipped.
 ///
 /// Compiled a second time for processors with AVX2, chosen at run time: the
 /// lanes of the batches then go four to an instruction instead of two. The
@@ -142,23 +179,16 @@ pub(super) fn pair_block<
     let PairPass {
         pairs,
         store,
-        gravity,
+        owned,
+        ghosts_from,
         ..
     } = *pass;
-    let block_mass = &store.mass[sums.lo..sums.lo + sums.force.len()];
-    for ((fi, ti), m) in sums
-        .force
-        .iter_mut()
-        .zip(sums.torque.iter_mut())
-        .zip(block_mass)
-    {
-        *fi = gravity * *m;
-        *ti = Vec3::zeros();
-    }
     if springs.records.is_empty() {
         return;
     }
     let pairs = &pairs[first..first + springs.records.len()];
+    // the block's first pair whose first particle is a ghost
+    let ghosts_from = ghosts_from.saturating_sub(first);
     // (slices of one length: one bounds check serves them all)
     let n = store.pos.len();
     let (vel, omega) = (&store.vel[..n], &store.omega[..n]);
@@ -181,14 +211,18 @@ pub(super) fn pair_block<
         let chunk = start..(start + SCREEN).min(pairs.len());
         // which listed pairs touch: a short loop without branches over every
         // pair, so that the rest of the gather is done for those alone
-        touching.screen(store.pos, sizes, start, &pairs[chunk]);
+        if chunk.end <= ghosts_from {
+            touching.screen::<S, false>(store.pos, sizes, start, &pairs[chunk], owned);
+        } else {
+            touching.screen::<S, true>(store.pos, sizes, start, &pairs[chunk], owned);
+        }
         // then whole batches of them, each gathered in a loop of a fixed
         // count: no branch on whether a batch is full
         let mut taken = 0;
         while touching.len - taken >= LANES {
             let slots: [u32; LANES] = std::array::from_fn(|l| touching.slot[taken + l]);
             gather.pairs_into(&slots, &mut batch, &mut held, springs);
-            sums.add::<L, TALLY, ENERGY, ROLLING>(&mut batch, &held, springs, pass);
+            sums.add::<L, S, TALLY, ENERGY, ROLLING>(&mut batch, &held, springs, pass, sizes);
             taken += LANES;
         }
         touching.slot.copy_within(taken..touching.len, 0);
@@ -196,7 +230,7 @@ pub(super) fn pair_block<
     }
     let rest = touching.len;
     gather.pairs_into(&touching.slot[..rest], &mut batch, &mut held, springs);
-    sums.add::<L, TALLY, ENERGY, ROLLING>(&mut batch, &held, springs, pass);
+    sums.add::<L, S, TALLY, ENERGY, ROLLING>(&mut batch, &held, springs, pass, sizes);
 }
 
 /// What the gather of touching pairs into a batch reads.
@@ -334,15 +368,24 @@ impl Default for TouchingQueue {
 
 impl TouchingQueue {
     /// Queue the places of the touching pairs among `pairs` (at most
-    /// [`SCREEN`], the first at place `start`).
+    /// [`SCREEN`], the first at place `start`), with `GHOSTS` but those of
+    /// two ghosts (at `owned` and beyond).
     #[inline(always)]
-    fn screen<S: Sizes>(&mut self, pos: &[Vec3], sizes: S, start: usize, pairs: &[[u32; 2]]) {
+    fn screen<S: Sizes, const GHOSTS: bool>(
+        &mut self,
+        pos: &[Vec3],
+        sizes: S,
+        start: usize,
+        pairs: &[[u32; 2]],
+        owned: usize,
+    ) {
         let mut len = self.len;
         for (k, pair) in pairs.iter().enumerate() {
             let (a, b) = (pair[0] as usize, pair[1] as usize);
             let reach = sizes.radius(a) + sizes.radius(b);
             let dist2 = (pos[a] - pos[b]).norm_squared();
             let touching = dist2 < reach * reach && dist2 != 0.0;
+            let touching = touching && (!GHOSTS || a.min(b) < owned);
             // written in any case, kept by counting it (the few that touch
             // work out their centre distance again): no branch on a coin toss
             self.slot[len % QUEUED] = (start + k) as u32;

@@ -1,6 +1,7 @@
 //! The pair pass: the listed pairs summed in fixed blocks of particles, the
 //! forces one block owes another's particles added block by block, each
-//! block closed (torques, wall and gas forces, the kicks and the drift).
+//! block closed (its exact sums turned into forces and torques, gravity,
+//! wall and gas forces, the kicks and the drift).
 
 use super::*;
 
@@ -64,12 +65,15 @@ pub struct DeferredForce {
 }
 
 /// The pair forces one block owes the particles of other blocks, by
-/// receiving block, each list in the order owed; kept from step to step so
+/// receiving block, each list in the order owed, and the block's own exact
+/// sums (see [`exact_sums`](super::exact_sums)); kept from step to step so
 /// that no step allocates.
 #[derive(Clone, Debug, Default)]
 pub struct OwedForces {
     /// The forces owed to the particles of each block.
     pub(super) to_block: Vec<Vec<DeferredForce>>,
+    /// The pair forces and torque arms on each particle of the block.
+    pub(super) sums: Vec<ExactSums>,
 }
 
 impl OwedForces {
@@ -94,6 +98,11 @@ pub struct PairStep<'a> {
     pub dt: Real,
     /// Gravity [m/s²].
     pub gravity: Vec3,
+    /// Particles owned: those at index `owned` and beyond are ghosts,
+    /// copies of another rank's particles near this one's. A pair of two
+    /// ghosts is skipped; a pair counts in the totals (contacts, overlaps,
+    /// energy) when its first particle (the lower id) is owned.
+    pub owned: usize,
     /// What to count beside the forces.
     pub tally: PairTally,
     /// Rolling friction μ_r [-] (0: none).
@@ -111,8 +120,8 @@ pub struct PairStep<'a> {
     pub waits: &'a mut PassWaits,
 }
 
-/// Gravity plus every listed pair's contact force and torque onto the
-/// particles, and the wall pass (`step.walls`) beside them, then each block
+/// Every listed pair's contact force and torque onto the particles plus
+/// gravity, and the wall pass (`step.walls`) beside them, then each block
 /// of particles closed by `step.close` after its wall forces are added,
 /// while its data is still in its core's cache. Returns the pass's totals
 /// and the largest of what the closing returned.
@@ -121,13 +130,16 @@ pub struct PairStep<'a> {
 /// [`PairBlocks`]); pairs are sorted by their first particle, so each block
 /// owns a contiguous run of pairs. In the first round the blocks run in
 /// parallel and add each force onto both particles when both are theirs; a
-/// force owed to another block's particle is deferred. The wall pass's
-/// chunks are the round's last tasks, taken by the threads that finish
-/// their blocks first (a parallel wall pass of its own, before this one,
-/// would make the threads wait for each other once more). In the
-/// second round each block receives the forces deferred to it and is
-/// closed. The additions happen in the same order for any number of
-/// threads.
+/// force owed to another block's particle is deferred. The pair forces
+/// and arms are summed exactly, in integers (see
+/// [`exact_sums`](super::exact_sums)): the same bits for any order of the
+/// particles and any cuts of the blocks. The wall pass's chunks are the
+/// round's last tasks, taken by the threads that finish their blocks first
+/// (a parallel wall pass of its own, before this one, would make the
+/// threads wait for each other once more). In the second round each block
+/// receives the forces deferred to it, its sums become forces and torque
+/// arms, gravity is added, and the block is closed. The other additions
+/// happen in the same order for any number of threads.
 ///
 /// Generic over the law so that each law's pass is compiled with its force
 /// inlined; [`ContactLaw::pair_pass`] is the one dynamic call per step.
@@ -165,6 +177,7 @@ pub(super) fn pair_forces_with<
     let PairStep {
         dt,
         gravity,
+        owned,
         rolling_friction,
         uniform,
         deferred,
@@ -200,20 +213,17 @@ pub(super) fn pair_forces_with<
         records: list.history,
         pass: list.pass,
     };
-    let tasks = block_tasks(
-        blocks,
-        run_start,
-        springs,
-        &mut p.force,
-        &mut p.torque,
-        deferred,
-    );
+    let tasks = block_tasks(blocks, run_start, springs, deferred);
+    // the pairs whose first particle is a ghost come last
+    let owned = owned.min(n);
+    let ghosts_from = run_start.get(owned).map_or(0, |&r| r as usize);
     let pass = PairPass {
         pairs: list.pairs,
         store: &store,
         law,
         dt,
-        gravity,
+        owned,
+        ghosts_from,
         rolling_friction,
     };
     let sizes = Sizes::of(uniform, &p.radius[..n], &p.mass[..n]);
@@ -234,7 +244,14 @@ pub(super) fn pair_forces_with<
     waits.first_round += waiting(first_round.elapsed(), busy);
     let totals = PairTotals::of_blocks(tasks);
     let walls = walls.as_ref().map(|job| (&*job.out, job.candidates));
-    let moved = close_blocks(p, blocks, list.reference, deferred, walls, close, waits);
+    let closing = Closing {
+        blocks,
+        reference: list.reference,
+        gravity,
+        walls,
+        close,
+    };
+    let moved = close_blocks(p, &closing, deferred, waits);
     (totals, moved)
 }
 
@@ -262,15 +279,13 @@ impl PairTotals {
     }
 }
 
-/// One task a block of particles: its forces and torques, its pairs'
-/// springs (the runs of its particles, contiguous), and what it owes the
-/// other blocks. `run_start` is empty before the first build (no pairs).
+/// One task a block of particles: its pairs' springs (the runs of its
+/// particles, contiguous), and its sums and what it owes the other blocks.
+/// `run_start` is empty before the first build (no pairs).
 fn block_tasks<'a>(
     blocks: &PairBlocks,
     run_start: &[u32],
     springs: BlockSprings<'a>,
-    force: &'a mut [Vec3],
-    torque: &'a mut [Vec3],
     deferred: &'a mut [OwedForces],
 ) -> Vec<Mutex<BlockTask<'a>>> {
     let run_of = |a: usize| run_start.get(a).map_or(0, |&r| r as usize);
@@ -284,16 +299,10 @@ fn block_tasks<'a>(
         runs.push((first, BlockSprings { records, pass }));
         rest = tail;
     }
-    blocks
-        .split_mut(force)
-        .into_iter()
-        .zip(blocks.split_mut(torque))
-        .zip(runs)
+    runs.into_iter()
         .zip(deferred.iter_mut())
-        .map(|(((force, torque), (first, springs)), owed)| {
+        .map(|((first, springs), owed)| {
             Mutex::new(BlockTask {
-                force,
-                torque,
                 first,
                 springs,
                 owed,
@@ -331,12 +340,15 @@ fn run_block<L: ContactLaw + ?Sized, const TALLY: bool, const ENERGY: bool, cons
     task: &mut BlockTask<'_>,
 ) {
     task.owed.clear(blocks.len());
+    let range = blocks.range(blk);
+    let OwedForces { to_block, sums } = &mut *task.owed;
+    sums.clear();
+    sums.resize(range.len(), ExactSums::ZERO);
     let mut sums = BlockSums {
-        lo: blocks.range(blk).start,
+        lo: range.start,
         blocks,
-        force: &mut *task.force,
-        torque: &mut *task.torque,
-        owed: &mut *task.owed,
+        sums,
+        owed: to_block,
         totals: PairTotals::default(),
     };
     match sizes {
@@ -415,43 +427,90 @@ fn blocks_then_walls(
     times.busy
 }
 
+/// What the closing of the blocks reads beside the particles.
+pub(super) struct Closing<'a> {
+    /// The blocks of the pass.
+    pub(super) blocks: &'a PairBlocks,
+    /// Centres when the pair list was built [m] (none before a build).
+    pub(super) reference: Option<&'a [Vec3]>,
+    /// Gravity [m/s²].
+    pub(super) gravity: Vec3,
+    /// The wall pass's output and its particles (none: no walls).
+    pub(super) walls: Option<(&'a WallOutput, &'a WallCandidates)>,
+    /// What closes each block, after its wall forces are added.
+    pub(super) close: CloseRun<'a>,
+}
+
 /// The second round: the forces owed, block by block in parallel, each from
-/// every block's list for it in block order, so that each particle receives
-/// them in the same order for any number of threads; then the arms become
-/// torques, the wall forces are added, and the block is closed. Returns the
-/// largest of what the closing returned.
+/// every block's list for it, added to its exact sums; then the sums become
+/// forces and torques, gravity and the wall forces are added, and the block
+/// is closed. Returns the largest of what the closing returned.
 fn close_blocks(
     p: &mut ParticleStore,
-    blocks: &PairBlocks,
-    reference: Option<&[Vec3]>,
-    deferred: &[OwedForces],
-    walls: Option<(&WallOutput, &WallCandidates)>,
-    close: CloseRun<'_>,
+    closing: &Closing<'_>,
+    deferred: &mut [OwedForces],
     waits: &mut PassWaits,
 ) -> Real {
+    let blocks = closing.blocks;
     let lengths = (0..blocks.len()).map(|blk| blocks.range(blk).len());
-    let closing = Instant::now();
+    let start_closing = Instant::now();
     let busy = AtomicU64::new(0);
+    // each block's sums to write, every block's owed forces to read
+    let (sums, owed): (Vec<_>, Vec<_>) = deferred
+        .iter_mut()
+        .map(|o| (&mut o.sums[..], &o.to_block[..]))
+        .unzip();
+    // (the masses lent out of the store while its runs are borrowed: a run
+    // has none, and nothing else reads them meanwhile)
+    let mass = std::mem::take(&mut p.mass);
     let moved = p
-        .runs_mut(lengths, reference)
+        .runs_mut(lengths, closing.reference)
         .into_par_iter()
+        .zip(sums)
         .enumerate()
-        .map(|(blk, run)| {
+        .map(|(blk, (run, sums))| {
             let start = Instant::now();
-            let lo = run.lo;
-            for owed in deferred {
-                for d in &owed.to_block[blk] {
-                    run.force[d.particle as usize - lo] += d.force;
-                    run.torque[d.particle as usize - lo] += d.arm;
+            let (lo, n) = (run.lo, run.len());
+            let (sums, mass) = (&mut sums[..n], &mass[lo..lo + n]);
+            for owed in &owed {
+                for d in &owed[blk] {
+                    let k = d.particle as usize - lo;
+                    sums[k].add_owed(&d.force, &d.arm, Unit::of_mass(mass[k]).per_unit);
                 }
             }
             busy.fetch_add(start.elapsed().as_nanos() as u64, Ordering::Relaxed);
-            close_in_pieces(run, walls, close, &busy)
+            let block = ClosedRun { run, sums, mass };
+            close_in_pieces(block, closing, &busy)
         })
         .reduce(|| 0.0, Real::max);
+    p.mass = mass;
     let busy = Duration::from_nanos(busy.into_inner());
-    waits.closing += waiting(closing.elapsed(), busy);
+    waits.closing += waiting(start_closing.elapsed(), busy);
     moved
+}
+
+/// A run of particles to close, with their exact sums and masses.
+pub(super) struct ClosedRun<'a, 'r> {
+    pub(super) run: ParticleRun<'r>,
+    pub(super) sums: &'a [ExactSums],
+    pub(super) mass: &'a [Real],
+}
+
+impl ClosedRun<'_, '_> {
+    /// The first `mid` particles and the rest.
+    fn split_at(self, mid: usize) -> (Self, Self) {
+        let (run, run_tail) = self.run.split_at(mid);
+        let (sums, sums_tail) = self.sums.split_at(mid);
+        let (mass, mass_tail) = self.mass.split_at(mid);
+        (
+            Self { run, sums, mass },
+            Self {
+                run: run_tail,
+                sums: sums_tail,
+                mass: mass_tail,
+            },
+        )
+    }
 }
 
 /// Most particles closed in one task. The blocks are cut for equal pair
@@ -460,37 +519,48 @@ fn close_blocks(
 /// goes with the particles: each block's is shared out in pieces.
 pub(super) const CLOSE_PIECE: usize = 1024;
 
-/// The run's sums of n̂ × f over its contacts turned into their
-/// torques, its wall forces added (from `walls`' sums), then the run closed
-/// by `close`, in parallel halves down to [`CLOSE_PIECE`] particles; returns
-/// the largest of what `close` returned. Each particle's closing is its
-/// own: the same bits for any pieces. The pieces' time is added to `busy`
-/// [ns] (a piece's, not a split's, which may wait for its other half).
+/// The run's exact sums turned into forces plus gravity and into the
+/// torques of its sums of n̂ × f, its wall forces added (from the wall
+/// pass's sums), then the run closed by `close`, in parallel halves down
+/// to [`CLOSE_PIECE`] particles; returns the largest of what `close`
+/// returned. Each particle's closing is its own: the same bits for any
+/// pieces. The pieces' time is added to `busy` [ns] (a piece's, not a
+/// split's, which may wait for its other half).
 pub(super) fn close_in_pieces(
-    mut run: ParticleRun<'_>,
-    walls: Option<(&WallOutput, &WallCandidates)>,
-    close: CloseRun<'_>,
+    block: ClosedRun<'_, '_>,
+    closing: &Closing<'_>,
     busy: &AtomicU64,
 ) -> Real {
-    if run.len() > CLOSE_PIECE {
-        let half = run.len() / 2;
-        let (head, tail) = run.split_at(half);
+    if block.run.len() > CLOSE_PIECE {
+        let half = block.run.len() / 2;
+        let (head, tail) = block.split_at(half);
         let (a, b) = rayon::join(
-            || close_in_pieces(head, walls, close, busy),
-            || close_in_pieces(tail, walls, close, busy),
+            || close_in_pieces(head, closing, busy),
+            || close_in_pieces(tail, closing, busy),
         );
         return a.max(b);
     }
     let start = Instant::now();
-    for (t, r) in as_flat_mut(run.torque).chunks_exact_mut(3).zip(run.radius) {
-        for c in t {
-            *c = -*c * *r;
-        }
+    let ClosedRun {
+        mut run,
+        sums,
+        mass,
+    } = block;
+    let gravity = closing.gravity;
+    // (slices of one length: one bounds check serves them all)
+    let n = run.len();
+    let (force, torque) = (&mut run.force[..n], &mut run.torque[..n]);
+    let (radius, sums, mass) = (&run.radius[..n], &sums[..n], &mass[..n]);
+    for k in 0..n {
+        // the pair sums first, then gravity (then the walls, the gas)
+        let (f, arm) = sums[k].to_vecs(Unit::of_mass(mass[k]).unit);
+        force[k] = f + gravity * mass[k];
+        torque[k] = arm * -radius[k];
     }
-    if let Some((out, candidates)) = walls {
+    if let Some((out, candidates)) = closing.walls {
         out.add_onto(candidates, &mut run);
     }
-    let moved = close(&mut run);
+    let moved = (closing.close)(&mut run);
     busy.fetch_add(start.elapsed().as_nanos() as u64, Ordering::Relaxed);
     moved
 }
@@ -501,7 +571,10 @@ pub(super) struct PairPass<'a, L: ?Sized> {
     pub(super) store: &'a PairStore<'a>,
     pub(super) law: &'a L,
     pub(super) dt: Real,
-    pub(super) gravity: Vec3,
+    /// Particles owned (the rest are ghosts).
+    pub(super) owned: usize,
+    /// The first pair of a ghost (pairs sorted by their first particle).
+    pub(super) ghosts_from: usize,
     pub(super) rolling_friction: Real,
 }
 

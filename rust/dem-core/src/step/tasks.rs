@@ -16,10 +16,8 @@ pub(super) const WALL_CHUNKS_A_TASK: usize = 4;
 
 /// What a block of the pair pass's first round works on, and its totals.
 pub(super) struct BlockTask<'a> {
-    /// The block's forces and torque arms, its pairs' first place in the
-    /// list and their springs, and what it owes other blocks.
-    pub(super) force: &'a mut [Vec3],
-    pub(super) torque: &'a mut [Vec3],
+    /// The block's pairs' first place in the list and their springs, and
+    /// its sums and what it owes other blocks.
     pub(super) first: usize,
     pub(super) springs: BlockSprings<'a>,
     pub(super) owed: &'a mut OwedForces,

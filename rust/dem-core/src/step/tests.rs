@@ -125,6 +125,7 @@ fn spring_ends_with_its_contact() {
         let step = PairStep {
             dt: 1e-5,
             gravity: Vec3::zeros(),
+            owned: p.len(),
             tally: PairTally::Contacts,
             rolling_friction: 0.0,
             uniform: p.uniform_sizes(),
@@ -203,6 +204,7 @@ fn alike_and_general_agree(law: &dyn ContactLaw) {
             let step = PairStep {
                 dt: 1e-5,
                 gravity: Vec3::new(0.0, 0.0, -9.81),
+                owned: p.len(),
                 tally: PairTally::Contacts,
                 rolling_friction: 0.0,
                 uniform,
