@@ -145,8 +145,9 @@ impl Fixed3 {
             hi[c] = rounded.to_bits() as i64 - ROUNDER_BITS;
             lo[c] = (rest + ROUNDER).to_bits() as i64 - ROUNDER_BITS;
         }
-        let beyond = |c: usize| !(x[c].abs() < LIMIT);
-        hi[3] = i64::from(beyond(0) | beyond(1) | beyond(2));
+        // (NaN is not within)
+        let within = |c: usize| x[c].abs() < LIMIT;
+        hi[3] = i64::from(!(within(0) & within(1) & within(2)));
         Self { hi, lo }
     }
 
@@ -178,7 +179,7 @@ impl Fixed3 {
 
     /// The sum as a vector [N], in units of `unit` [N] (rounded once).
     #[inline(always)]
-    pub fn to_vec(&self, unit: Real) -> Vec3 {
+    pub fn vector(&self, unit: Real) -> Vec3 {
         let c = |c: usize| (self.hi[c] as Real * SPLIT + self.lo[c] as Real) * unit;
         Vec3::new(c(0), c(1), c(2))
     }
@@ -211,12 +212,12 @@ impl ExactSums {
     /// The force and the sum of arms [N] in units of `unit` [N]: NaN if a
     /// contribution was out of range.
     #[inline(always)]
-    pub fn to_vecs(&self, unit: Real) -> (Vec3, Vec3) {
+    pub fn vectors(&self, unit: Real) -> (Vec3, Vec3) {
         if self.force.beyond_range() || self.arm.beyond_range() {
             let nan = Vec3::repeat(Real::NAN);
             return (nan, nan);
         }
-        (self.force.to_vec(unit), self.arm.to_vec(unit))
+        (self.force.vector(unit), self.arm.vector(unit))
     }
 }
 
@@ -279,7 +280,7 @@ mod tests {
             &Vec3::zeros(),
             unit.per_unit,
         );
-        let (f, _) = s.to_vecs(unit.unit);
+        let (f, _) = s.vectors(unit.unit);
         assert_eq!(f, Vec3::new(largest, -largest, 0.0));
         for bad in [LIMIT * unit.unit, Real::INFINITY, Real::NAN] {
             for negated in [false, true] {
@@ -288,7 +289,7 @@ mod tests {
                 s.force.add(&if negated { x.negated() } else { x });
                 s.force
                     .add(&Fixed3::of(&Vec3::new(0.0, 1.0, 1.0), unit.per_unit));
-                let (f, t) = s.to_vecs(unit.unit);
+                let (f, t) = s.vectors(unit.unit);
                 assert!(f.iter().chain(t.iter()).all(|c| c.is_nan()), "{bad}");
             }
         }

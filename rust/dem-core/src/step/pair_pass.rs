@@ -553,7 +553,7 @@ pub(super) fn close_in_pieces(
     let (radius, sums, mass) = (&run.radius[..n], &sums[..n], &mass[..n]);
     for k in 0..n {
         // the pair sums first, then gravity (then the walls, the gas)
-        let (f, arm) = sums[k].to_vecs(Unit::of_mass(mass[k]).unit);
+        let (f, arm) = sums[k].vectors(Unit::of_mass(mass[k]).unit);
         force[k] = f + gravity * mass[k];
         torque[k] = arm * -radius[k];
     }
