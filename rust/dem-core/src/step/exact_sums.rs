@@ -113,9 +113,19 @@ impl Unit {
     }
 }
 
+/// Whether a contribution of magnitude `size` [N] (at least that of each
+/// of its components) is within the range in units of 1 / `per_unit` [N]
+/// (NaN is not).
+#[inline(always)]
+pub fn within_range(size: Real, per_unit: Real) -> bool {
+    size * per_unit < LIMIT
+}
+
 /// A vector in fixed point: lanes x, y, z of the `hi` and `lo` words (see
-/// the module's docs); the fourth lane of `hi` counts the contributions out
-/// of range, that of `lo` is zero.
+/// the module's docs), and a fourth lane that repeats z's words (so that a
+/// vector is one packed operation of four lanes), but in a sum that has
+/// counted a contribution out of range: then its `lo` word differs from
+/// z's by the count.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Fixed3 {
     /// Words of weight 2^44 units.
@@ -131,35 +141,30 @@ impl Fixed3 {
         lo: [0; 4],
     };
 
-    /// The words of `v` [N] in units of 1 / `per_unit` [N], or a count of
-    /// one out of range if a component is not below the range or not
-    /// finite.
+    /// The words of `v` [N] in units of 1 / `per_unit` [N] (wrong beyond the
+    /// range: see [`within_range`]).
     #[inline(always)]
     pub fn of(v: &Vec3, per_unit: Real) -> Self {
-        let x = [v.x * per_unit, v.y * per_unit, v.z * per_unit, 0.0];
+        let x = [
+            v.x * per_unit,
+            v.y * per_unit,
+            v.z * per_unit,
+            v.z * per_unit,
+        ];
         let (mut hi, mut lo) = ([0; 4], [0; 4]);
         for c in 0..4 {
-            // (beyond the range the words are wrong, the count says so)
             let rounded = x[c] * PER_SPLIT + ROUNDER;
             let rest = x[c] - (rounded - ROUNDER) * SPLIT;
             hi[c] = rounded.to_bits() as i64 - ROUNDER_BITS;
             lo[c] = (rest + ROUNDER).to_bits() as i64 - ROUNDER_BITS;
         }
-        // (NaN is not within)
-        let within = |c: usize| x[c].abs() < LIMIT;
-        hi[3] = i64::from(!(within(0) & within(1) & within(2)));
         Self { hi, lo }
     }
 
-    /// Minus this, with the same count out of range.
+    /// Whether `v` [N] is within the range in units of 1 / `per_unit` [N].
     #[inline(always)]
-    pub fn negated(&self) -> Self {
-        let [h0, h1, h2, h3] = self.hi;
-        let [l0, l1, l2, l3] = self.lo;
-        Self {
-            hi: [-h0, -h1, -h2, h3],
-            lo: [-l0, -l1, -l2, l3],
-        }
+    pub fn fits(v: &Vec3, per_unit: Real) -> bool {
+        v.iter().all(|&c| within_range(c.abs(), per_unit))
     }
 
     /// Add `x` (each word on its own: any order of additions gives the same).
@@ -171,16 +176,23 @@ impl Fixed3 {
         }
     }
 
-    /// Whether a contribution was out of range.
+    /// Take `x` off (the negated words: exactly the words of minus what
+    /// `x` holds).
     #[inline(always)]
-    pub fn beyond_range(&self) -> bool {
-        self.hi[3] != 0
+    pub fn sub(&mut self, x: &Self) {
+        for c in 0..4 {
+            self.hi[c] -= x.hi[c];
+            self.lo[c] -= x.lo[c];
+        }
     }
 
-    /// The sum as a vector [N], in units of `unit` [N] (rounded once).
+    /// The sum as a vector [N], in units of `unit` [N] (rounded once), and
+    /// zero left in its place.
     #[inline(always)]
-    pub fn vector(&self, unit: Real) -> Vec3 {
-        let c = |c: usize| (self.hi[c] as Real * SPLIT + self.lo[c] as Real) * unit;
+    pub fn take_vector(&mut self, unit: Real) -> Vec3 {
+        let (hi, lo) = (self.hi, self.lo);
+        *self = Self::ZERO;
+        let c = |c: usize| (hi[c] as Real * SPLIT + lo[c] as Real) * unit;
         Vec3::new(c(0), c(1), c(2))
     }
 }
@@ -188,7 +200,8 @@ impl Fixed3 {
 /// The exact sums of one particle's pair forces and torque arms.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct ExactSums {
-    /// Sum of the pair forces.
+    /// Sum of the pair forces (and, in its fourth lane, the count of
+    /// contributions out of range).
     pub force: Fixed3,
     /// Sum of n̂ × f over the contacts (torque arms).
     pub arm: Fixed3,
@@ -201,23 +214,34 @@ impl ExactSums {
         arm: Fixed3::ZERO,
     };
 
+    /// Count a contribution out of range: the sums come out NaN.
+    #[inline(always)]
+    pub fn poison(&mut self) {
+        self.force.lo[3] += 1;
+    }
+
     /// Add a contribution owed by another block: force `force` and arm
     /// `arm` [N], in units of 1 / `per_unit`.
     #[inline(always)]
     pub fn add_owed(&mut self, force: &Vec3, arm: &Vec3, per_unit: Real) {
         self.force.add(&Fixed3::of(force, per_unit));
         self.arm.add(&Fixed3::of(arm, per_unit));
+        if !(Fixed3::fits(force, per_unit) && Fixed3::fits(arm, per_unit)) {
+            self.poison();
+        }
     }
 
-    /// The force and the sum of arms [N] in units of `unit` [N]: NaN if a
-    /// contribution was out of range.
+    /// The force and the sum of arms [N] in units of `unit` [N], NaN if a
+    /// contribution was out of range; zero left in their place.
     #[inline(always)]
-    pub fn vectors(&self, unit: Real) -> (Vec3, Vec3) {
-        if self.force.beyond_range() || self.arm.beyond_range() {
+    pub fn take_vectors(&mut self, unit: Real) -> (Vec3, Vec3) {
+        let poisoned = self.force.lo[3] != self.force.lo[2];
+        let (force, arm) = (self.force.take_vector(unit), self.arm.take_vector(unit));
+        if poisoned {
             let nan = Vec3::repeat(Real::NAN);
             return (nan, nan);
         }
-        (self.force.vector(unit), self.arm.vector(unit))
+        (force, arm)
     }
 }
 
@@ -245,8 +269,11 @@ mod tests {
             let mut u = || scale * (2.0 * rng.next_unit() - 1.0);
             let v = Vec3::new(u(), u(), if k % 7 == 0 { 0.0 } else { u() });
             let x = Fixed3::of(&v, unit.per_unit);
-            assert!(!x.beyond_range(), "{v:?}");
-            assert_eq!(Fixed3::of(&-v, unit.per_unit), x.negated(), "{v:?}");
+            assert!(Fixed3::fits(&v, unit.per_unit), "{v:?}");
+            assert_eq!((x.hi[3], x.lo[3]), (x.hi[2], x.lo[2]));
+            let mut minus = Fixed3::ZERO;
+            minus.sub(&x);
+            assert_eq!(Fixed3::of(&-v, unit.per_unit), minus, "{v:?}");
             for c in 0..3 {
                 let exact = v[c] * unit.per_unit;
                 let err = (value(&x, c) as f64 - exact).abs();
@@ -267,31 +294,43 @@ mod tests {
         assert_eq!(forward, sum(&parts));
     }
 
-    /// A contribution beyond the range, or not finite, makes the sums NaN
-    /// (whichever particle of the pair it went to); the largest in range
-    /// does not.
+    /// A contribution beyond the range, or not finite, makes the sums NaN;
+    /// the largest in range does not, and sums of words beyond 2^51 (many
+    /// of the largest contributions) come out as their exact value rounded
+    /// once. Each sum is left zero.
     #[test]
     fn beyond_the_range_is_nan() {
         let unit = Unit::of_mass(1.0);
         let largest = LIMIT * unit.unit * (1.0 - 1e-15);
         let mut s = ExactSums::ZERO;
-        s.add_owed(
-            &Vec3::new(largest, -largest, 0.0),
-            &Vec3::zeros(),
-            unit.per_unit,
-        );
-        let (f, _) = s.vectors(unit.unit);
-        assert_eq!(f, Vec3::new(largest, -largest, 0.0));
-        for bad in [LIMIT * unit.unit, Real::INFINITY, Real::NAN] {
-            for negated in [false, true] {
-                let mut s = ExactSums::ZERO;
-                let x = Fixed3::of(&Vec3::new(0.0, bad, 1.0), unit.per_unit);
-                s.force.add(&if negated { x.negated() } else { x });
-                s.force
-                    .add(&Fixed3::of(&Vec3::new(0.0, 1.0, 1.0), unit.per_unit));
-                let (f, t) = s.vectors(unit.unit);
-                assert!(f.iter().chain(t.iter()).all(|c| c.is_nan()), "{bad}");
-            }
+        let v = Vec3::new(largest, -largest, 0.0);
+        s.add_owed(&v, &Vec3::zeros(), unit.per_unit);
+        assert_eq!(s.take_vectors(unit.unit).0, v);
+        assert_eq!(s, ExactSums::ZERO);
+        for _ in 0..100 {
+            s.add_owed(&v, &(v * 0.3), unit.per_unit);
+        }
+        let exact = i128::from(s.force.hi[0]) * (1 << 44) + i128::from(s.force.lo[0]);
+        assert!(s.force.hi[0] > 1 << 51);
+        let (f, t) = s.take_vectors(unit.unit);
+        assert_eq!(f.x, exact as Real * unit.unit);
+        assert_eq!(f.y, -f.x);
+        assert!((t.x / f.x - 0.3).abs() < 1e-15);
+        for bad in [
+            LIMIT * unit.unit,
+            -LIMIT * unit.unit,
+            Real::INFINITY,
+            Real::NAN,
+        ] {
+            let mut s = ExactSums::ZERO;
+            s.add_owed(&Vec3::new(0.0, 1.0, 1.0), &Vec3::zeros(), unit.per_unit);
+            let w = Vec3::new(0.0, bad, 1.0);
+            assert!(!Fixed3::fits(&w, unit.per_unit));
+            s.add_owed(&w, &Vec3::zeros(), unit.per_unit);
+            s.add_owed(&Vec3::zeros(), &w, unit.per_unit);
+            let (f, t) = s.take_vectors(unit.unit);
+            assert!(f.iter().chain(t.iter()).all(|c| c.is_nan()), "{bad}");
+            assert_eq!(s, ExactSums::ZERO);
         }
     }
 }

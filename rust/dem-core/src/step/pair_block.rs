@@ -83,6 +83,27 @@ impl BlockSums<'_> {
                 Unit::of_mass(sizes.mass(i)).per_unit
             }
         };
+        // the torques are summed as arms, turned into torques by −r at the
+        // end: a rolling torque M enters as −M / r
+        let arms = |l: usize, a: usize, b: usize| {
+            let arm = batch::get(&batch.arm, l);
+            if !ROLLING {
+                return (arm, arm);
+            }
+            let normal = batch::get(&batch.normal, l);
+            let m = rolling::torque(
+                rolling_friction,
+                effective(batch.radius_a[l], batch.radius_b[l]),
+                batch::get(&batch.force, l).dot(&normal),
+                &normal,
+                &(batch::get(&batch.omega_a, l) - batch::get(&batch.omega_b, l)),
+                effective(store.inertia[a], store.inertia[b]),
+                dt,
+            );
+            (arm - m / batch.radius_a[l], arm + m / batch.radius_b[l])
+        };
+        // (the rolling arms' sizes, for the test of the range)
+        let mut rolled = [0.0; LANES];
         let (records, pass) = (&mut *springs.records, springs.pass);
         for (l, h) in held[..batch.len].iter().enumerate() {
             let (a, b) = (h.a as usize, h.b as usize);
@@ -91,27 +112,14 @@ impl BlockSums<'_> {
                 touched: pass,
             };
             let force = batch::get(&batch.force, l);
-            let arm = batch::get(&batch.arm, l);
-            // the torques are summed as arms, turned into torques by −r at
-            // the end: a rolling torque M enters as −M / r
-            let (arm_a, arm_b) = if ROLLING {
-                let normal = batch::get(&batch.normal, l);
-                let m = rolling::torque(
-                    rolling_friction,
-                    effective(batch.radius_a[l], batch.radius_b[l]),
-                    force.dot(&normal),
-                    &normal,
-                    &(batch::get(&batch.omega_a, l) - batch::get(&batch.omega_b, l)),
-                    effective(store.inertia[a], store.inertia[b]),
-                    dt,
-                );
-                (arm - m / batch.radius_a[l], arm + m / batch.radius_b[l])
-            } else {
-                (arm, arm)
-            };
+            let (arm_a, arm_b) = arms(l, a, b);
+            if ROLLING {
+                rolled[l] = (arm_a.abs() + arm_b.abs()).sum();
+            }
             // each converted once; the partner's force is its negated words
             let per_a = per_unit(a);
-            let (force_a, arm_a_words) = (Fixed3::of(&force, per_a), Fixed3::of(&arm_a, per_a));
+            let force_a = Fixed3::of(&force, per_a);
+            let arm_a_words = Fixed3::of(&arm_a, per_a);
             let sum_a = &mut sums[a - lo];
             sum_a.force.add(&force_a);
             sum_a.arm.add(&arm_a_words);
@@ -120,9 +128,9 @@ impl BlockSums<'_> {
             if kb < sums.len() {
                 let sum_b = &mut sums[kb];
                 if S::ALIKE {
-                    sum_b.force.add(&force_a.negated());
+                    sum_b.force.sub(&force_a);
                 } else {
-                    sum_b.force.add(&Fixed3::of(&-force, per_unit(b)));
+                    sum_b.force.sub(&Fixed3::of(&force, per_unit(b)));
                 }
                 if S::ALIKE && !ROLLING {
                     sum_b.arm.add(&arm_a_words);
@@ -148,6 +156,41 @@ impl BlockSums<'_> {
                 totals.overlap_max = totals.overlap_max.max(overlap_fraction);
                 if ENERGY {
                     totals.energy += batch.energy[l] * weight;
+                }
+            }
+        }
+        // whether a lane's force or arms are out of the range: a test for
+        // the batch, of the sums of their components' magnitudes
+        let mut beyond = false;
+        for (l, rolled) in rolled.iter().enumerate() {
+            let mut size = *rolled;
+            for c in 0..3 {
+                size += batch.force[c][l].abs() + batch.arm[c][l].abs();
+            }
+            let per_unit = if S::ALIKE {
+                alike
+            } else {
+                Unit::of_mass(batch.mass_a[l].min(batch.mass_b[l])).per_unit
+            };
+            beyond |= (l < batch.len) & !within_range(size, per_unit);
+        }
+        if beyond {
+            // (rare: the sums of the block's particles of the pairs out of
+            // range counted as such; a force owed is tested where received)
+            for (l, h) in held[..batch.len].iter().enumerate() {
+                let (a, b) = (h.a as usize, h.b as usize);
+                let force = batch::get(&batch.force, l);
+                let (arm_a, arm_b) = arms(l, a, b);
+                let (per_a, per_b) = (per_unit(a), per_unit(b));
+                let fits = Fixed3::fits(&force, per_a)
+                    && Fixed3::fits(&force, per_b)
+                    && Fixed3::fits(&arm_a, per_a)
+                    && Fixed3::fits(&arm_b, per_b);
+                if !fits {
+                    sums[a - lo].poison();
+                    if let Some(sum_b) = sums.get_mut(b.wrapping_sub(lo)) {
+                        sum_b.poison();
+                    }
                 }
             }
         }

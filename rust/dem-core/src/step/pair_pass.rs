@@ -72,7 +72,8 @@ pub struct DeferredForce {
 pub struct OwedForces {
     /// The forces owed to the particles of each block.
     pub(super) to_block: Vec<Vec<DeferredForce>>,
-    /// The pair forces and torque arms on each particle of the block.
+    /// The pair forces and torque arms on each particle of the block: zero
+    /// between passes (the closing of the block takes them).
     pub(super) sums: Vec<ExactSums>,
 }
 
@@ -342,7 +343,7 @@ fn run_block<L: ContactLaw + ?Sized, const TALLY: bool, const ENERGY: bool, cons
     task.owed.clear(blocks.len());
     let range = blocks.range(blk);
     let OwedForces { to_block, sums } = &mut *task.owed;
-    sums.clear();
+    // (the closing of the last pass left them zero)
     sums.resize(range.len(), ExactSums::ZERO);
     let mut sums = BlockSums {
         lo: range.start,
@@ -492,7 +493,7 @@ fn close_blocks(
 /// A run of particles to close, with their exact sums and masses.
 pub(super) struct ClosedRun<'a, 'r> {
     pub(super) run: ParticleRun<'r>,
-    pub(super) sums: &'a [ExactSums],
+    pub(super) sums: &'a mut [ExactSums],
     pub(super) mass: &'a [Real],
 }
 
@@ -500,7 +501,7 @@ impl ClosedRun<'_, '_> {
     /// The first `mid` particles and the rest.
     fn split_at(self, mid: usize) -> (Self, Self) {
         let (run, run_tail) = self.run.split_at(mid);
-        let (sums, sums_tail) = self.sums.split_at(mid);
+        let (sums, sums_tail) = self.sums.split_at_mut(mid);
         let (mass, mass_tail) = self.mass.split_at(mid);
         (
             Self { run, sums, mass },
@@ -546,23 +547,45 @@ pub(super) fn close_in_pieces(
         sums,
         mass,
     } = block;
-    let gravity = closing.gravity;
-    // (slices of one length: one bounds check serves them all)
-    let n = run.len();
-    let (force, torque) = (&mut run.force[..n], &mut run.torque[..n]);
-    let (radius, sums, mass) = (&run.radius[..n], &sums[..n], &mass[..n]);
-    for k in 0..n {
-        // the pair sums first, then gravity (then the walls, the gas)
-        let (f, arm) = sums[k].vectors(Unit::of_mass(mass[k]).unit);
-        force[k] = f + gravity * mass[k];
-        torque[k] = arm * -radius[k];
-    }
+    sums_into_forces(
+        sums,
+        mass,
+        run.radius,
+        run.force,
+        run.torque,
+        closing.gravity,
+    );
     if let Some((out, candidates)) = closing.walls {
         out.add_onto(candidates, &mut run);
     }
     let moved = (closing.close)(&mut run);
     busy.fetch_add(start.elapsed().as_nanos() as u64, Ordering::Relaxed);
     moved
+}
+
+/// The forces [N] of particles of masses `mass` [kg] from their exact
+/// sums plus gravity [m/s²] (in that order; the walls and the gas come
+/// next), and their torques [N m] from their sums of arms and radii [m];
+/// the sums left zero for the next pass. Compiled a second time for
+/// processors with AVX2, chosen at run time (the same arithmetic).
+#[multiversion::multiversion(targets("x86_64+avx+avx2"))]
+fn sums_into_forces(
+    sums: &mut [ExactSums],
+    mass: &[Real],
+    radius: &[Real],
+    force: &mut [Vec3],
+    torque: &mut [Vec3],
+    gravity: Vec3,
+) {
+    // (slices of one length: one bounds check serves them all)
+    let n = sums.len();
+    let (mass, radius) = (&mass[..n], &radius[..n]);
+    let (force, torque) = (&mut force[..n], &mut torque[..n]);
+    for k in 0..n {
+        let (f, arm) = sums[k].take_vectors(Unit::of_mass(mass[k]).unit);
+        force[k] = f + gravity * mass[k];
+        torque[k] = arm * -radius[k];
+    }
 }
 
 /// What every block of the pair pass reads.

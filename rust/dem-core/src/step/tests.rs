@@ -308,7 +308,7 @@ fn pair_forces_one_by_one(
         let (a, b) = (a as usize, b as usize);
         let d = p.pos[a] - p.pos[b];
         let reach = p.radius[a] + p.radius[b];
-        if !(d.norm_squared() < reach * reach) {
+        if d.norm_squared() >= reach * reach {
             continue;
         }
         let mut batch = ContactBatch::default();
@@ -415,4 +415,35 @@ fn ghost_pairs_are_skipped_or_not_counted() {
         assert_eq!(some.torque[i], Vec3::zeros());
         assert_ne!(all.force[i], some.force[i]);
     }
+}
+
+/// A pair force out of the sums' range (here not finite: a NaN velocity)
+/// makes the force and torque of both its particles NaN, and no other's:
+/// the scene then stops on their non-finite positions.
+#[test]
+fn a_force_out_of_range_makes_its_particles_nan() {
+    let law = frictional_law(0.3);
+    let r = 1e-3;
+    let mut p = ParticleStore::default();
+    for (id, x) in [(1, 0.0), (2, 1.9), (3, 10.0), (4, 20.0), (5, 21.9)] {
+        let pos = Vec3::new(x * r, 0.0, 0.0);
+        p.push(id, pos, r, Vec3::zeros(), Vec3::zeros(), 2500.0);
+    }
+    p.vel[1].y = Real::NAN;
+    let mut list = PairList::new(0.5 * r);
+    list.rebuild(&mut CellGrid::default(), &p.pos, &p.radius, &p.id);
+    let n = p.len();
+    assert_eq!(one_pass(&law, &mut p, &mut list, n).contacts, 2);
+    for i in 0..n {
+        let nan = p.force[i]
+            .iter()
+            .chain(p.torque[i].iter())
+            .all(|c| c.is_nan());
+        let finite = p.force[i]
+            .iter()
+            .chain(p.torque[i].iter())
+            .all(|c| c.is_finite());
+        assert!(if i < 2 { nan } else { finite }, "{i}: {:?}", p.force[i]);
+    }
+    assert!(p.force[3].x < 0.0 && p.force[4].x > 0.0);
 }
