@@ -32,8 +32,8 @@
 //! 2^51 in magnitude leaves that number rounded to an integer in the low
 //! bits of the mantissa), not `round`, a library call on x86-64 without
 //! SSE 4.1, nor the saturating `as` casts: a few packed additions and
-//! subtractions for the four lanes (x, y, z and the count of contributions
-//! out of range) of a vector.
+//! subtractions for the four lanes of a vector (x, y, z, and z again, so
+//! that a vector's words are one packed operation of four lanes).
 //!
 //! # Resolution and range
 //!
@@ -51,11 +51,14 @@
 //! magnitude, at least 2^33 m × 1 m/s² ≈ 8.8 × 10^8 times the particle's
 //! weight. Then |hi| ≤ 2^46 and |lo| ≤ 2^43: the i64 sums hold 2^17
 //! contributions of the largest size (more than the contacts any sphere can
-//! have with spheres a hundredth of its size). A contribution beyond the
-//! range, or not finite, is counted in the fourth lane of its `hi` word,
-//! and the particle's force and torque come out NaN (never a wrapped
-//! integer): the scene then stops with the particle's non-finite position,
-//! the error of a step too long for the scene, as before.
+//! have with spheres a hundredth of its size). The pair pass tests the
+//! range once a batch of pairs (the sum of the magnitudes of each lane's
+//! components), each pair only when that fails. A contribution beyond the
+//! range, or not finite, is counted in the fourth lane of the particle's
+//! force's `lo` word (which then differs from z's by the count), and the
+//! particle's force and torque come out NaN (never a wrapped integer): the
+//! scene then stops with the particle's non-finite position, the error of
+//! a step too long for the scene, as before.
 
 use crate::math::{Real, Vec3};
 
