@@ -229,15 +229,7 @@ fn two_and_three_ranks_follow_the_serial_run() {
         eprintln!(
             "{ranks} ranks: {moved} hand-overs, largest distance from serial {diff:e} m, first at call {first:?}"
         );
-        // (until the pair sums are exact, the order of a sum may differ: the
-        // runs part at round-off, and the pile's chaos does the rest)
-        if let Some(c) = first {
-            assert!(
-                diffs[c] < 1e-15,
-                "{ranks} ranks: {:e} m off at call {c}",
-                diffs[c]
-            );
-        }
+        assert_eq!(first, None, "{ranks} ranks: {diff:e} m from the serial run");
         assert!(moved > 20, "particles must change rank ({moved})");
     }
 }
