@@ -20,8 +20,8 @@
 //! wall springs, and unpacked by the rank that received its parcel.
 
 use super::{PairSpring, Scene};
-use crate::step::WallCandidates;
 use crate::math::{Real, Vec3};
+use crate::step::WallCandidates;
 
 /// The exchange between the ranks of a decomposed run. It is called from
 /// the thread that called [`Scene::finalise_decomposed`] only (that thread
@@ -483,7 +483,14 @@ impl Scene {
             let index = self.particles.len() as u32;
             if take {
                 let p = &mut self.particles;
-                p.push(id, v(r, k + 1), r[k + 10], v(r, k + 4), v(r, k + 7), density);
+                p.push(
+                    id,
+                    v(r, k + 1),
+                    r[k + 10],
+                    v(r, k + 4),
+                    v(r, k + 7),
+                    density,
+                );
                 p.force[index as usize] = v(r, k + 14);
                 p.torque[index as usize] = v(r, k + 17);
                 if keeps_reference {
@@ -518,8 +525,9 @@ impl Scene {
         }
         if !added.is_empty() {
             let w = &mut self.particles.wall_springs;
-            let mut all: Vec<(u32, Vec3, Vec3)> =
-                (0..w.len()).map(|k| (w.particle[k], w.normal[k], w.xi[k])).collect();
+            let mut all: Vec<(u32, Vec3, Vec3)> = (0..w.len())
+                .map(|k| (w.particle[k], w.normal[k], w.xi[k]))
+                .collect();
             all.extend(walls);
             w.replace(all);
             self.pairs.merge_history(springs);

@@ -173,7 +173,7 @@ impl Scene {
         });
         let start = Instant::now();
         self.times.neighbour += start - check;
-        let (owned, p) = (self.particles.len(), &mut self.particles);
+        let (owned, p) = (self.owned(), &mut self.particles);
         let walls = &self.walls;
         let method = wall_detection(self.rigid.as_ref(), self.glued.as_ref());
         let detect = |faces: &[u32], c: &Vec3, r: Real, out: &mut Vec<WallContact>| {
