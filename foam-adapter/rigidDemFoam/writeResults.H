@@ -9,6 +9,14 @@ watchdog.enter("writing the results");
 
 if (runTime.writeTime())
 {
+    alphaParticles.primitiveFieldRef() = 0;
+    for (const demParcel& p : cloud)
+    {
+        alphaParticles[p.cell()] +=
+            constant::mathematical::pi/6*pow3(p.d())/mesh.V()[p.cell()];
+    }
+    alphaParticles.correctBoundaryConditions();
+
     #include "reportTimeShares.H"
     #include "reportRankBalance.H"
 }

@@ -348,22 +348,29 @@ bool Foam::demDecomposition::readContactHistory
         return false;
     }
 
-    dictionary history;
+    // (the lists are sent, not the dictionary: a dictionary sent in binary
+    // cannot be parsed into lists again)
+    labelList pairIds, wallIds;
+    vectorField pairSprings, wallNormals, wallSprings;
     if (Pstream::master())
     {
         IFstream is(file);
-        history.read(is);
+        const dictionary history(is);
+        history.readEntry("pairIds", pairIds);
+        history.readEntry("pairSprings", pairSprings);
+        history.readEntry("wallIds", wallIds);
+        history.readEntry("wallNormals", wallNormals);
+        history.readEntry("wallSprings", wallSprings);
     }
-    Pstream::scatter(history);
+    Pstream::scatter(pairIds);
+    Pstream::scatter(pairSprings);
+    Pstream::scatter(wallIds);
+    Pstream::scatter(wallNormals);
+    Pstream::scatter(wallSprings);
 
     engine.setContactHistory
     (
-        labelList(history.lookup("pairIds")),
-        vectorField(history.lookup("pairSprings")),
-        labelList(history.lookup("wallIds")),
-        vectorField(history.lookup("wallNormals")),
-        vectorField(history.lookup("wallSprings")),
-        true
+        pairIds, pairSprings, wallIds, wallNormals, wallSprings, true
     );
     return true;
 }

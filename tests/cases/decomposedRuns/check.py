@@ -1,0 +1,216 @@
+#!/usr/bin/python3
+"""Checks of decomposed runs of the settling box against the serial run.
+
+1. Each processor wrote its own part of the cloud (processor*/<time>/
+   lagrangian/demCloud), the parts adding up to all 3000 spheres.
+2. Bitwise the same DEM on 2 (simple, 2 DEM threads a rank), 3 (scotch) and
+   4 (hierarchical) processors as serially: at every write time, after
+   reconstructPar, each sphere's velocity and angular velocity (written with
+   17 digits, so equal text means equal bits) is the serial run's, sphere by
+   sphere (origId). Its position is the serial one to 1e-12 m: OpenFOAM
+   writes positions as barycentric coordinates in each processor's tets, and
+   reconstructPar turns them back into points (seen: 1e-17 m).
+3. The log's counts are the serial ones at the end (pair and wall contacts,
+   largest overlap).
+4. The wall loads (postProcessing/wallForces), summed over the processors,
+   are the serial loads to 1e-12 of the bed's weight at every step (the sum
+   over processors is another order of the same terms).
+5. The contact history (the case's <time>/uniform/demContactHistory, all
+   processors' springs in one file) holds the serial run's pair and wall
+   springs, the same pairs with the same springs to the bit.
+6. A restart of the 2-processor write at 0.08 s, put together and decomposed
+   anew on 3 processors (scotch), reads the springs and keeps every sphere;
+   its kinetic energy after the first step is a serial restart's from the
+   same files to 1e-9, and the uninterrupted run's to 1e-4; at the end it is
+   no farther from the uninterrupted run than 10 times the serial restart
+   is. Not to the bit: a restart's positions come from the written
+   barycentric coordinates, and its first force evaluation sees the
+   full-step velocity where the continuous run saw the half-step one (as
+   any restart); the bed is still settling at 0.08 s, so those round-offs
+   grow.
+7. Bad input of a decomposed run stops with a message naming the problem:
+   -parallel without decomposePar (OpenFOAM's own message), a processor
+   directory missing, decomposePar's face addressing missing (naming the
+   file), and more processes than the decomposition has.
+Prints 'PASS ...'/'FAIL ...' per check and a summary line; exit 1 on failure.
+"""
+import glob
+import math
+import os
+import re
+import sys
+
+import numpy as np
+
+work = sys.argv[1]
+N, D, RHO, G = 3000, 0.0025, 2500.0, 9.81
+WEIGHT = N * RHO * math.pi / 6 * D**3 * G
+TIMES = ["0.04", "0.08", "0.12"]
+RUNS = ["np2-simple", "np3-scotch", "np4-hierarchical"]
+results = []
+
+
+def check(name, ok, detail):
+    results.append(ok)
+    print("%s %s: %s" % ("PASS" if ok else "FAIL", name, detail))
+
+
+def entries(path):
+    """The entries of an ASCII list file, one string each (the N( ... ) form)."""
+    text = open(path).read()
+    m = re.search(r"\n(\d+)\n\(\n", text)
+    if not m:
+        m2 = re.search(r"\n(\d+)\{([^}]*)\}", text)
+        return [m2.group(2)] * int(m2.group(1)) if m2 else []
+    n = int(m.group(1))
+    return text[m.end():].split("\n")[:n]
+
+
+def cloud(case, t):
+    """{origId: (U text, omega text, position)} of a case's cloud at time t."""
+    base = os.path.join(case, t, "lagrangian/demCloud")
+    ids = [int(x) for x in entries(os.path.join(base, "origId"))]
+    U = entries(os.path.join(base, "U"))
+    omega = entries(os.path.join(base, "omega"))
+    # (positions: "(x y z) cell" per sphere, the cartesian centres)
+    pos = [np.array([float(v) for v in re.findall(r"[-+0-9.eE]+", p)[:3]])
+           for p in entries(os.path.join(base, "positions"))]
+    return {i: (u, w, x) for i, u, w, x in zip(ids, U, omega, pos)}
+
+
+def last_counts(log):
+    lines = [l for l in open(log) if l.startswith("Time = ")]
+    m = re.search(r"contacts (\d+) \+ wall (\d+)\s+max overlap (\S+)", lines[-1])
+    return m.groups() if m else None
+
+
+def wall_loads(case):
+    rows = [l.split() for l in open(os.path.join(case, "postProcessing/wallForces/0/wallForces.dat"))
+            if not l.startswith("#")]
+    return np.array([[float(v) for v in r] for r in rows])
+
+
+serial = os.path.join(work, "serial")
+reference = {t: cloud(serial, t) for t in TIMES}
+
+# 1. each processor's own cloud
+# (at 0.04 s, while the spheres fall through every processor's part; at rest
+# the bed may lie in one)
+for run in RUNS:
+    case = os.path.join(work, run)
+    parts = {}
+    for t in ("0.04", "0.12"):
+        parts[t] = []
+        for proc in sorted(glob.glob(os.path.join(case, "processor*"))):
+            f = os.path.join(proc, t, "lagrangian/demCloud/origId")
+            parts[t].append(len(entries(f)) if os.path.isfile(f) else 0)
+    check("%s: each processor's cloud" % run,
+          all(sum(p) == N for p in parts.values()) and sum(p > 0 for p in parts["0.04"]) >= 2,
+          "spheres per processor at 0.04 s: %s, at 0.12 s: %s" % (parts["0.04"], parts["0.12"]))
+
+# 2. the same bits
+for run in RUNS:
+    case = os.path.join(work, run)
+    differ, missing, worst = 0, 0, 0.0
+    for t in TIMES:
+        got = cloud(case, t)
+        for i, (u, w, x) in reference[t].items():
+            if i not in got:
+                missing += 1
+                continue
+            gu, gw, gx = got[i]
+            differ += (gu != u) + (gw != w)
+            worst = max(worst, float(np.abs(gx - x).max()))
+    check("%s: the serial run's bits" % run,
+          differ == 0 and missing == 0 and worst < 1e-12,
+          "%d of %d velocities and spins differ, %d spheres missing, positions within %.1e m (writes %s)"
+          % (differ, 2 * N * len(TIMES), missing, worst, " ".join(TIMES)))
+
+# 3. the log's counts
+want = last_counts(os.path.join(serial, "log.rigidDemFoam"))
+for run in RUNS:
+    got = last_counts(os.path.join(work, run, "log.rigidDemFoam"))
+    check("%s: the log's counts" % run, got == want,
+          "pair, wall contacts and largest overlap %s (serial %s)" % (got, want))
+
+# 4. wall loads
+ref_loads = wall_loads(serial)
+for run in RUNS:
+    loads = wall_loads(os.path.join(work, run))
+    ok = loads.shape == ref_loads.shape
+    dev = float(np.abs(loads[:, 1:] - ref_loads[:, 1:]).max()) / WEIGHT if ok else float("inf")
+    check("%s: wall loads" % run, ok and dev < 1e-12,
+          "%d steps, largest difference %.1e of the weight" % (len(loads), dev))
+
+
+# 5. the contact history
+def history(case, t):
+    text = open(os.path.join(case, t, "uniform/demContactHistory")).read()
+
+    def lst(name):
+        m = re.search(r"\b%s\s+(?:List<\w+>\s+)?(\d+)\s*\((.*?)\)\s*;" % name, text, re.S)
+        if not m:
+            m = re.search(r"\b%s\s+(\d+)\s*\{([^}]*)\}" % name, text)
+            return [m.group(2)] * int(m.group(1)) if m else []
+        return re.findall(r"\([^()]*\)|[-+0-9.eE]+", m.group(2))
+    ids = lst("pairIds")
+    pairs = {(ids[2 * k], ids[2 * k + 1]): s for k, s in enumerate(lst("pairSprings"))}
+    walls = sorted(zip(lst("wallIds"), lst("wallNormals"), lst("wallSprings")))
+    return pairs, walls
+
+
+ref_pairs, ref_walls = history(serial, "0.12")
+for run in RUNS:
+    pairs, walls = history(os.path.join(work, run), "0.12")
+    check("%s: contact springs" % run,
+          pairs == ref_pairs and walls == ref_walls and len(ref_pairs) > 1000,
+          "%d pair and %d wall springs, serial %d and %d, %s"
+          % (len(pairs), len(walls), len(ref_pairs), len(ref_walls),
+             "equal" if pairs == ref_pairs and walls == ref_walls else "not equal"))
+
+# 6. restart on 3 processors from the 2-processor write
+def kinetic_energy(log, t):
+    for line in open(log):
+        if line.startswith("Time = %s " % t):
+            return float(re.search(r"kinetic energy (\S+) J", line).group(1))
+    return float("nan")
+
+
+restart = os.path.join(work, "restart")
+log = os.path.join(restart, "log.rigidDemFoam")
+ke = {name: kinetic_energy(os.path.join(work, name, "log.rigidDemFoam"), "0.081")
+      for name in ("restart", "restartSerial", "serial")}
+got = cloud(restart, "0.12")
+common = [i for i in reference["0.12"] if i in got]
+dist = [float(np.linalg.norm(got[i][2] - reference["0.12"][i][2])) for i in common]
+median = float(np.median(dist)) if dist else float("inf")
+again = cloud(os.path.join(work, "restartSerial"), "0.12")
+dist_serial = [float(np.linalg.norm(again[i][2] - reference["0.12"][i][2])) for i in common if i in again]
+median_serial = float(np.median(dist_serial)) if dist_serial else float("inf")
+springs = "Read the contact history" in open(log).read()
+check("restart 2 -> 3 processors",
+      springs and len(got) == N
+      and abs(ke["restart"] - ke["restartSerial"]) < 1e-9 * ke["restartSerial"]
+      and abs(ke["restart"] - ke["serial"]) < 1e-4 * ke["serial"]
+      and median < 10 * median_serial + 1e-6 * D,
+      "springs read: %s, %d spheres; kinetic energy after one step %.10e J (serial restart %.10e, "
+      "uninterrupted %.10e); at 0.12 s the median distance from the uninterrupted run is %.1e m "
+      "(serial restart %.1e m: a bed still settling parts from round-off)"
+      % (springs, len(got), ke["restart"], ke["restartSerial"], ke["serial"], median, median_serial))
+
+# 7. bad input
+bad = os.path.join(work, "bad")
+for name, pattern in [
+        ("notDecomposed", r"processor|[Dd]ecompos"),
+        ("missingProcessor", r"\[1\] Cannot find file \"points\""),
+        ("noAddressing", r"processor1/constant/polyMesh/faceProcAddressing\" is missing"),
+        ("wrongCount", r"processor|[Dd]ecompos|3")]:
+    rc = int(open(os.path.join(bad, "rc." + name)).read().strip() or 0)
+    text = open(os.path.join(bad, "log." + name)).read()
+    fatal = re.search(r"FOAM FATAL (IO )?ERROR.*?(?=\n\n|\Z)", text, re.S)
+    msg = " ".join(fatal.group(0).split())[:200] if fatal else ""
+    check("bad input: %s" % name, rc != 0 and fatal is not None and bool(re.search(pattern, msg)),
+          "exit %d: %s" % (rc, msg or "no FATAL ERROR in the log"))
+
+print("%d of %d checks passed" % (sum(results), len(results)))
+sys.exit(0 if all(results) else 1)
