@@ -299,13 +299,13 @@ impl Scene {
                 continue;
             }
             let (blo, bhi) = (Vec3::new(b[0], b[1], b[2]), Vec3::new(b[3], b[4], b[5]));
-            if !(blo.x <= bhi.x) {
+            if blo.x > bhi.x {
                 continue; // (a rank without particles needs no ghosts)
             }
             let list = &mut self.halo.send[q];
-            for i in 0..n {
-                let reach = p.radius[i] + b[6] + skin;
-                if box_distance2(&at[i], &blo, &bhi) < reach * reach {
+            for (i, (x, r)) in at.iter().zip(&p.radius).enumerate() {
+                let reach = r + b[6] + skin;
+                if box_distance2(x, &blo, &bhi) < reach * reach {
                     list.push(i as u32);
                 }
             }
