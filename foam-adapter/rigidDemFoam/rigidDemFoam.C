@@ -116,6 +116,8 @@ int main(int argc, char *argv[])
             #include "dragToParticles.H"
         }
 
+        #include "handOverParticles.H"
+
         #include "writeResults.H"
         runTime.write();
         watchdog.endStep();

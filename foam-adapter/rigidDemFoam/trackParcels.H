@@ -2,9 +2,10 @@
 // left through open patches or leaked through walls from the engine too
 // (their ids are left in removedIds, for the drag source). In a decomposed
 // run a parcel that crossed to another processor takes its sphere along
-// (demDecomposition::handOver).
+// later in the step (departed, handOverParticles.H).
 watchdog.enter("tracking the parcels to the engine's positions");
 DynamicList<label> removedIds;
+DynamicList<label> departed;
 {
     const labelList ids(engine.ids());
     const vectorField target(engine.positions());
@@ -39,14 +40,9 @@ DynamicList<label> removedIds;
     {
         if (!inCloud[id]) lost.append(id);
     }
-    DynamicList<label> departed;
     if (Pstream::parRun())
     {
         departed.transfer(lost);
-        lost = demDecomposition::handOver
-        (
-            engine, cloud, departed, runTime.timeName()
-        );
     }
 
     if (td.leaked.size())
@@ -69,7 +65,6 @@ DynamicList<label> removedIds;
     removedIds.append(td.leaked);
     removedIds.append(lost);
     engine.removeParticles(removedIds);
-    engine.handOverParticles(departed);
     nLeftTotal += td.left.size();
     for (const label patchi : td.leftPatch)
     {
