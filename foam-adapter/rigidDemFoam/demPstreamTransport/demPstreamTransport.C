@@ -145,4 +145,68 @@ void Foam::demPstreamTransport::exchange
 }
 
 
+void Foam::demPstreamTransport::exchange_sized
+(
+    rust::Slice<const double> send,
+    rust::Slice<const std::size_t> sendCounts,
+    rust::Slice<const std::size_t> recvCounts,
+    rust::Vec<double>& recv
+)
+{
+    const clockIn clock(waited_);
+    const label nProcs = Pstream::nProcs();
+    const label me = Pstream::myProcNo();
+    // (a tag of its own: these messages never meet OpenFOAM's)
+    const int tag = 31415;
+
+    std::size_t total = 0;
+    for (label proci = 0; proci < nProcs && proci < label(recvCounts.size()); ++proci)
+    {
+        if (proci != me) total += recvCounts[proci];
+    }
+    recv.reserve(total);
+    for (std::size_t i = 0; i < total; ++i)
+    {
+        recv.push_back(0);
+    }
+
+    const label startOfRequests = UPstream::nRequests();
+    std::size_t offset = 0;
+    for (label proci = 0; proci < nProcs && proci < label(recvCounts.size()); ++proci)
+    {
+        const std::size_t n = proci == me ? 0 : recvCounts[proci];
+        if (n)
+        {
+            UIPstream::read
+            (
+                UPstream::commsTypes::nonBlocking,
+                proci,
+                reinterpret_cast<char*>(recv.data() + offset),
+                std::streamsize(n*sizeof(double)),
+                tag
+            );
+        }
+        offset += n;
+    }
+    offset = 0;
+    for (label proci = 0; proci < nProcs && proci < label(sendCounts.size()); ++proci)
+    {
+        const std::size_t n = sendCounts[proci];
+        if (n && proci != me && offset + n <= send.size())
+        {
+            UOPstream::write
+            (
+                UPstream::commsTypes::nonBlocking,
+                proci,
+                reinterpret_cast<const char*>(send.data() + offset),
+                std::streamsize(n*sizeof(double)),
+                tag
+            );
+        }
+        offset += n;
+    }
+    UPstream::waitRequests(startOfRequests);
+}
+
+
 // ************************************************************************* //

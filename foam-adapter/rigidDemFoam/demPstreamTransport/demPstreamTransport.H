@@ -71,6 +71,16 @@ public:
             rust::Vec<double>& recv,
             rust::Vec<std::size_t>& recvCounts
         ) override;
+
+        //- Non-blocking messages of known sizes, to and from the ranks
+        //  with counts only (no exchange of sizes first)
+        void exchange_sized
+        (
+            rust::Slice<const double> send,
+            rust::Slice<const std::size_t> sendCounts,
+            rust::Slice<const std::size_t> recvCounts,
+            rust::Vec<double>& recv
+        ) override;
 };
 
 

@@ -56,6 +56,16 @@ public:
         rust::Vec<double>& recv,
         rust::Vec<std::size_t>& recvCounts
     ) = 0;
+
+    //- exchange when the counts each rank sends this one are known
+    //  (recvCounts[q], 0 for this rank): recv holds them in rank order
+    virtual void exchange_sized
+    (
+        rust::Slice<const double> send,
+        rust::Slice<const std::size_t> sendCounts,
+        rust::Slice<const std::size_t> recvCounts,
+        rust::Vec<double>& recv
+    ) = 0;
 };
 
 } // End namespace dem

@@ -48,6 +48,23 @@ impl dem_core::Transport for FoamTransport<'_> {
             })
             .collect()
     }
+    fn exchange_sized(&mut self, send: &[Vec<f64>], recv_counts: &[usize]) -> Vec<Vec<f64>> {
+        let counts: Vec<usize> = send.iter().map(Vec::len).collect();
+        let flat: Vec<f64> = send.concat();
+        let mut recv = Vec::new();
+        self.0
+            .as_mut()
+            .exchange_sized(&flat, &counts, recv_counts, &mut recv);
+        let mut at = 0;
+        recv_counts
+            .iter()
+            .map(|&n| {
+                let part = recv.get(at..at + n).map_or_else(Vec::new, <[f64]>::to_vec);
+                at += n;
+                part
+            })
+            .collect()
+    }
 }
 
 impl Engine {

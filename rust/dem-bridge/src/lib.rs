@@ -67,6 +67,13 @@ pub(crate) mod ffi {
             recv: &mut Vec<f64>,
             recv_counts: &mut Vec<usize>,
         );
+        fn exchange_sized(
+            self: Pin<&mut Transport>,
+            send: &[f64],
+            send_counts: &[usize],
+            recv_counts: &[usize],
+            recv: &mut Vec<f64>,
+        );
     }
 
     extern "Rust" {

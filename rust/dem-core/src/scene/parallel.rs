@@ -41,6 +41,13 @@ pub trait Transport: Send {
     /// ignored); returns what each rank sent this one (empty from those that
     /// sent nothing).
     fn exchange(&mut self, send: &[Vec<Real>]) -> Vec<Vec<Real>>;
+    /// [`Transport::exchange`] when this rank knows how many values each
+    /// rank sends it (`recv_counts`, zero for itself): the sizes need not be
+    /// exchanged first (the ghosts' motion between builds).
+    fn exchange_sized(&mut self, send: &[Vec<Real>], recv_counts: &[usize]) -> Vec<Vec<Real>> {
+        let _ = recv_counts;
+        self.exchange(send)
+    }
 }
 
 /// The transport of `halo` lent for one call (the trait object's lifetime
@@ -360,7 +367,13 @@ impl Scene {
             .collect();
         self.halo.count_sent(&records, me);
         self.halo.counts.steps += 1;
-        let received = t.exchange(&records);
+        let counts: Vec<usize> = self
+            .halo
+            .received
+            .iter()
+            .map(|&c| c * MOTION_RECORD)
+            .collect();
+        let received = t.exchange_sized(&records, &counts);
         let mut at = self.owned();
         let p = &mut self.particles;
         for (q, &count) in self.halo.received.iter().enumerate() {
