@@ -28,7 +28,11 @@
    full-step velocity where the continuous run saw the half-step one (as
    any restart); the bed is still settling at 0.08 s, so those round-offs
    grow.
-7. Bad input of a decomposed run stops with a message naming the problem:
+7. The openOutlet case (60 spheres falling through an open floor), its floor
+   cut between 2 processors, passes openOutlet's own check: each sphere is
+   removed in the very coupling step its centre crosses the outlet (free
+   fall), counted per patch over the processors.
+8. Bad input of a decomposed run stops with a message naming the problem:
    -parallel without decomposePar (OpenFOAM's own message), a processor
    directory missing, decomposePar's face addressing missing (naming the
    file), and more processes than the decomposition has.
@@ -198,7 +202,19 @@ check("restart 2 -> 3 processors",
       "(serial restart %.1e m: a bed still settling parts from round-off)"
       % (springs, len(got), ke["restart"], ke["restartSerial"], ke["serial"], median, median_serial))
 
-# 7. bad input
+# 7. the open outlet split between processors: openOutlet's own check (the
+# spheres removed in the very step their centre crosses the floor, against
+# free fall) on the decomposed run
+import subprocess  # noqa: E402
+outlet = subprocess.run(
+    [sys.executable, os.path.join(os.path.dirname(os.path.abspath(__file__)), "../openOutlet/check.py"),
+     os.path.join(work, "outlet")], capture_output=True, text=True)
+lines = [l for l in outlet.stdout.splitlines() if l.startswith(("PASS", "FAIL"))]
+check("open outlet on 2 processors", outlet.returncode == 0 and bool(lines),
+      "openOutlet's checks on the decomposed run: %s"
+      % "; ".join(l[:110] for l in lines) if lines else outlet.stderr[-300:])
+
+# 8. bad input
 bad = os.path.join(work, "bad")
 for name, pattern in [
         ("notDecomposed", r"processor|[Dd]ecompos"),
