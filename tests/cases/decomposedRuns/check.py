@@ -32,7 +32,14 @@
    cut between 2 processors, passes openOutlet's own check: each sphere is
    removed in the very coupling step its centre crosses the outlet (free
    fall), counted per patch over the processors.
-8. Bad input of a decomposed run stops with a message naming the problem:
+8. CFD-DEM: the fluidizedColumn tutorial to 0.45 s (the gas rising through
+   the packed bed from 0.2 s) on 2 processors: every coupling step's drag
+   momentum, the gas's loss against the particles' gain summed over the
+   processors, balances to 1e-12, and so does the solid volume; no sphere is
+   lost; the bed's pressure drop over the last 0.05 s is the serial run's
+   within 2 % (the gas solve is not bitwise across decompositions, so the
+   runs part at round-off and agree in their statistics).
+9. Bad input of a decomposed run stops with a message naming the problem:
    -parallel without decomposePar (OpenFOAM's own message), a processor
    directory missing, decomposePar's face addressing missing (naming the
    file), and more processes than the decomposition has.
@@ -214,7 +221,43 @@ check("open outlet on 2 processors", outlet.returncode == 0 and bool(lines),
       "openOutlet's checks on the decomposed run: %s"
       % "; ".join(l[:110] for l in lines) if lines else outlet.stderr[-300:])
 
-# 8. bad input
+# 8. CFD-DEM on 2 processors against the serial run
+def gas_lines(case):
+    out = []
+    for line in open(os.path.join(work, case, "log.rigidDemFoam")):
+        if line.startswith("Gas:"):
+            drag = float(re.search(r"drag momentum.*?\(relative difference (\S+)\)", line).group(1))
+            solid = float(re.search(r"solid volume.*?\(relative difference (\S+),", line).group(1))
+            out.append((drag, solid))
+    return out
+
+
+def pressure_drop(case):
+    def series(name):
+        f = glob.glob(os.path.join(work, case, "postProcessing", name, "*", "*.dat"))[0]
+        return np.array([[float(v) for v in l.split()] for l in open(f) if not l.startswith("#")])
+    pin, pout = series("pInlet"), series("pOutlet")
+    last = pin[:, 0] > 0.40
+    return float(np.mean(pin[last, 1] - pout[last, 1]))
+
+
+serial_gas, parallel_gas = gas_lines("gasSerial"), gas_lines("gasParallel")
+worst_drag = max(d for d, _ in parallel_gas) if parallel_gas else float("inf")
+worst_solid = max(v for _, v in parallel_gas) if parallel_gas else float("inf")
+dp_serial, dp_parallel = pressure_drop("gasSerial"), pressure_drop("gasParallel")
+remaining = last_counts(os.path.join(work, "gasParallel", "log.rigidDemFoam"))
+log_p = open(os.path.join(work, "gasParallel", "log.rigidDemFoam")).read()
+left = re.findall(r"remaining: (\d+)", log_p)
+check("CFD-DEM on 2 processors",
+      len(parallel_gas) == len(serial_gas) > 0 and worst_drag < 1e-12 and worst_solid < 1e-12
+      and abs(dp_parallel - dp_serial) < 0.02 * abs(dp_serial) and left == ["2000"],
+      "%d coupling steps; drag the gas lost against what the particles received, summed over the "
+      "processors: worst relative difference %.1e; solid volume of particles and field %.1e; "
+      "pressure drop over 0.40-0.45 s %.2f Pa against %.2f Pa serially (%.2f %%); remaining %s"
+      % (len(parallel_gas), worst_drag, worst_solid, dp_parallel, dp_serial,
+         100 * (dp_parallel - dp_serial) / dp_serial, left))
+
+# 9. bad input
 bad = os.path.join(work, "bad")
 for name, pattern in [
         ("notDecomposed", r"processor|[Dd]ecompos"),
