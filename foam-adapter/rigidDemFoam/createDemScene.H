@@ -202,6 +202,8 @@ label nLeakedTotal = 0;
 label nAimedOffTotal = 0;
 label nStuckTotal = 0;
 label nPlacedTotal = 0;
+// Spheres this processor handed to others since the last write
+label nHandedOver = 0;
 // (the patches of the whole mesh: a processor has its own processor patches
 // after them)
 labelList nLeftPerPatch(mesh.boundaryMesh().nNonProcessor(), 0);

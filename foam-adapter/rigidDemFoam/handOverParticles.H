@@ -11,6 +11,7 @@ if (Pstream::parRun())
         demDecomposition::handOver(engine, cloud, departed, runTime.timeName())
     );
     engine.handOverParticles(departed);
+    nHandedOver += departed.size();
     if (lost.size())
     {
         WarningInFunction

@@ -17,23 +17,26 @@ if (Pstream::parRun())
         scalar(traffic.ghosts),
         traffic.messages/steps,
         traffic.bytes/steps,
-        100*transport.waited()/max(clock, VSMALL)
+        100*transport.waited()/max(clock, VSMALL),
+        scalar(nHandedOver)
     });
+    nHandedOver = 0;
     Pstream::gatherList(all);
 
     if (Pstream::master())
     {
         scalar most = 0, sum = 0;
         Info<< "Processors: particles, ghosts, messages and bytes sent per DEM"
-            << " step since the last write, share of the run in exchanges"
-            << nl;
+            << " step and spheres handed to other processors since the last"
+            << " write, share of the run in exchanges" << nl;
         forAll(all, proci)
         {
             const scalarList& r = all[proci];
             Info<< "    processor" << proci << ": " << label(r[0])
                 << " particles, " << label(r[1]) << " ghosts, "
                 << r[2] << " messages and " << label(r[3] + 0.5)
-                << " bytes per step, " << r[4] << " % in exchanges" << nl;
+                << " bytes per step, " << label(r[5]) << " handed over, "
+                << r[4] << " % in exchanges" << nl;
             most = max(most, r[0]);
             sum += r[0];
         }

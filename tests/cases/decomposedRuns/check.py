@@ -247,14 +247,17 @@ worst_solid = max(v for _, v in parallel_gas) if parallel_gas else float("inf")
 dp_serial, dp_parallel = pressure_drop("gasSerial"), pressure_drop("gasParallel")
 remaining = last_counts(os.path.join(work, "gasParallel", "log.rigidDemFoam"))
 log_p = open(os.path.join(work, "gasParallel", "log.rigidDemFoam")).read()
+# (the spheres handed between the processors, as the log counts them)
+moved = sum(int(n) for n in re.findall(r"(\d+) handed over", log_p))
 left = re.findall(r"remaining: (\d+)", log_p)
 check("CFD-DEM on 2 processors",
       len(parallel_gas) == len(serial_gas) > 0 and worst_drag < 1e-12 and worst_solid < 1e-12
-      and abs(dp_parallel - dp_serial) < 0.02 * abs(dp_serial) and left == ["2000"],
-      "%d coupling steps; drag the gas lost against what the particles received, summed over the "
+      and abs(dp_parallel - dp_serial) < 0.02 * abs(dp_serial) and left == ["2000"]
+      and moved > 100,
+      "%d coupling steps, %d hand-overs between the processors' parts of the column; drag the gas lost against what the particles received, summed over the "
       "processors: worst relative difference %.1e; solid volume of particles and field %.1e; "
       "pressure drop over 0.40-0.45 s %.2f Pa against %.2f Pa serially (%.2f %%); remaining %s"
-      % (len(parallel_gas), worst_drag, worst_solid, dp_parallel, dp_serial,
+      % (len(parallel_gas), moved, worst_drag, worst_solid, dp_parallel, dp_serial,
          100 * (dp_parallel - dp_serial) / dp_serial, left))
 
 # 9. bad input
