@@ -31,40 +31,40 @@ impl dem_core::Transport for FoamTransport<'_> {
         self.0.as_mut().max_over_ranks(local)
     }
     fn exchange(&mut self, send: &[Vec<f64>]) -> Vec<Vec<f64>> {
-        let counts: Vec<usize> = send.iter().map(Vec::len).collect();
-        let flat: Vec<f64> = send.concat();
+        let (flat, counts) = flattened(send);
         let (mut recv, mut recv_counts) = (Vec::new(), Vec::new());
         self.0
             .as_mut()
             .exchange(&flat, &counts, &mut recv, &mut recv_counts);
-        let mut at = 0;
-        recv_counts
-            .iter()
-            .map(|&n| {
-                // (the transport sends what it counts: never short)
-                let part = recv.get(at..at + n).map_or_else(Vec::new, <[f64]>::to_vec);
-                at += n;
-                part
-            })
-            .collect()
+        split(&recv, &recv_counts)
     }
     fn exchange_sized(&mut self, send: &[Vec<f64>], recv_counts: &[usize]) -> Vec<Vec<f64>> {
-        let counts: Vec<usize> = send.iter().map(Vec::len).collect();
-        let flat: Vec<f64> = send.concat();
+        let (flat, counts) = flattened(send);
         let mut recv = Vec::new();
         self.0
             .as_mut()
             .exchange_sized(&flat, &counts, recv_counts, &mut recv);
-        let mut at = 0;
-        recv_counts
-            .iter()
-            .map(|&n| {
-                let part = recv.get(at..at + n).map_or_else(Vec::new, <[f64]>::to_vec);
-                at += n;
-                part
-            })
-            .collect()
+        split(&recv, recv_counts)
     }
+}
+
+/// The buffers for each rank as one flat buffer and their lengths.
+fn flattened(send: &[Vec<f64>]) -> (Vec<f64>, Vec<usize>) {
+    (send.concat(), send.iter().map(Vec::len).collect())
+}
+
+/// A flat buffer cut into the parts of `counts` (a part the buffer is too
+/// short for comes back empty; the transport sends what it counts).
+fn split(flat: &[f64], counts: &[usize]) -> Vec<Vec<f64>> {
+    let mut at = 0;
+    counts
+        .iter()
+        .map(|&n| {
+            let part = flat.get(at..at + n).map_or_else(Vec::new, <[f64]>::to_vec);
+            at += n;
+            part
+        })
+        .collect()
 }
 
 impl Engine {
