@@ -88,23 +88,7 @@ const fn power_of_two(k: i64) -> Real {
     Real::from_bits(((1023 + k) as u64) << 52)
 }
 
-/// The bits of 1.5 × 2^96 = [`ROUNDER`] × [`SPLIT`]: the bits of a word w
-/// below 2^51 in magnitude plus these are those of 1.5 × 2^96 + w 2^44.
-const HI_ROUNDER_BITS: i64 = ROUNDER_BITS + (44 << 52);
-
-/// 1.5 × 2^96 + 1.5 × 2^52 (exact: the bits of 2^95 to 2^51).
-const ROUNDERS: Real = ROUNDER * SPLIT + ROUNDER;
-
-/// 2^51: the words below this in magnitude (from −2^51 on) are turned back
-/// into floating point by their bits (see [`Fixed3::small_values`]).
-const SMALL: i64 = 1 << 51;
-
 const _: () = assert!(SPLIT * PER_SPLIT == 1.0 && LIMIT * PER_SPLIT < ROUNDER / 3.0);
-const _: () = assert!(
-    Real::from_bits(HI_ROUNDER_BITS as u64) == ROUNDER * SPLIT
-        && ROUNDERS - ROUNDER * SPLIT == ROUNDER
-        && ROUNDERS - ROUNDER == ROUNDER * SPLIT
-);
 
 /// Units [N] (the resolution q) and its inverse of the exact sums of a
 /// particle of mass `mass` [kg] (see the module's docs).
@@ -205,37 +189,6 @@ impl Fixed3 {
         }
     }
 
-    /// Each lane's words plus 2^51, as bits, or-ed together: below 2^52 when
-    /// both lie in −2^51 ≤ w < 2^51, the range of [`Self::small_values`].
-    #[inline(always)]
-    fn spread(&self) -> [u64; 4] {
-        std::array::from_fn(|c| {
-            self.hi[c].wrapping_add(SMALL) as u64 | self.lo[c].wrapping_add(SMALL) as u64
-        })
-    }
-
-    /// The four lanes' values hi 2^44 + lo in units, rounded once: the very
-    /// bits of `hi as Real * SPLIT + lo as Real` when every word is in the
-    /// range of [`Self::spread`], but in four lanes at once (packed integer
-    /// additions and floating-point additions: there is no packed
-    /// i64 → f64 conversion before AVX-512). A word w in the range plus the
-    /// bits of 1.5 × 2^52 is, as bits, the number 1.5 × 2^52 + w (its
-    /// mantissa field 2^51 + w, from 0 to below 2^52, is all that changes);
-    /// with 44 added to the exponent, 1.5 × 2^96 + w 2^44. So the `hi`
-    /// word gives h = hi 2^44 − 1.5 × 2^52 exactly (taking 1.5 × 2^96 +
-    /// 1.5 × 2^52 off: a multiple of 2^44 below 2^96, 52 bits at most), the
-    /// `lo` word l = 1.5 × 2^52 + lo exactly, and h + l = hi 2^44 + lo is
-    /// rounded once, as the scalar conversion's `hi 2^44 + lo` (whose `hi`
-    /// and `lo` are exact in f64). An exact zero comes out +0 either way.
-    #[inline(always)]
-    fn small_values(&self) -> [Real; 4] {
-        std::array::from_fn(|c| {
-            let h = Real::from_bits(self.hi[c].wrapping_add(HI_ROUNDER_BITS) as u64) - ROUNDERS;
-            let l = Real::from_bits(self.lo[c].wrapping_add(ROUNDER_BITS) as u64);
-            h + l
-        })
-    }
-
     /// The sum as a vector [N], in units of `unit` [N] (rounded once), and
     /// zero left in its place.
     #[inline(always)]
@@ -285,42 +238,6 @@ impl ExactSums {
     /// contribution was out of range; zero left in their place.
     #[inline(always)]
     pub fn take_vectors(&mut self, unit: Real) -> (Vec3, Vec3) {
-        if let Some((force, arm)) = self.take_small(unit) {
-            let lanes = |x: [Real; 4]| Vec3::new(x[0], x[1], x[2]);
-            return (lanes(force), lanes(arm));
-        }
-        self.take_vectors_scalar(unit)
-    }
-
-    /// What [`Self::take_vectors`] gives, in the four lanes of each
-    /// vector (the fourth z's but for a count of contributions out of
-    /// range), when every word is below 2^51 in magnitude and nothing was
-    /// out of range, as almost always: packed, the same bits (see
-    /// [`Fixed3::small_values`]); zero left in their place. `None`, the
-    /// sums left, otherwise.
-    #[inline(always)]
-    pub fn take_small(&mut self, unit: Real) -> Option<([Real; 4], [Real; 4])> {
-        // (and the fourth lane of the force's `lo` words z's: nothing out of
-        // range, a test of the lanes in the same packed operations)
-        let (force, arm) = (self.force.spread(), self.arm.spread());
-        let lo = self.force.lo;
-        let z = [lo[0], lo[1], lo[2], lo[2]];
-        let mut wide = 0;
-        for c in 0..4 {
-            wide |= (force[c] | arm[c]) >> 52 | (lo[c] ^ z[c]) as u64;
-        }
-        if wide != 0 {
-            return None;
-        }
-        let (force, arm) = (self.force.small_values(), self.arm.small_values());
-        *self = Self::ZERO;
-        Some((force.map(|c| c * unit), arm.map(|c| c * unit)))
-    }
-
-    /// [`Self::take_vectors`], a word at a time (for words of any size).
-    #[cold]
-    #[inline(never)]
-    fn take_vectors_scalar(&mut self, unit: Real) -> (Vec3, Vec3) {
         let poisoned = self.force.lo[3] != self.force.lo[2];
         let (force, arm) = (self.force.take_vector(unit), self.arm.take_vector(unit));
         if poisoned {
@@ -378,70 +295,6 @@ mod tests {
         assert_eq!(forward, sum(&parts));
         parts.swap(3, 1000);
         assert_eq!(forward, sum(&parts));
-    }
-
-    /// The packed conversion of words below 2^51 gives the scalar
-    /// conversion's bits (words at random of every size, and at the ends of
-    /// the range), and words beyond the range are left to the scalar one.
-    #[test]
-    fn small_words_convert_to_the_same_bits() {
-        let mut rng = crate::math::SplitMix64::new(11);
-        let scalar = |x: &Fixed3, c: usize| x.hi[c] as Real * SPLIT + x.lo[c] as Real;
-        let ends = [
-            0,
-            1,
-            -1,
-            SMALL - 1,
-            -SMALL,
-            SMALL / 2 + 3,
-            -(1 << 44),
-            1 << 44,
-        ];
-        for k in 0..20000 {
-            let mut word = || {
-                if k % 5 == 0 {
-                    ends[(rng.next_u64() % ends.len() as u64) as usize]
-                } else {
-                    // magnitudes of every binary order below 2^51
-                    let bits = rng.next_u64() % 52;
-                    let w = (rng.next_u64() >> (64 - bits.max(1))) as i64;
-                    if rng.next_u64() % 2 == 0 {
-                        -w
-                    } else {
-                        w
-                    }
-                }
-            };
-            let x = Fixed3 {
-                hi: std::array::from_fn(|_| word()),
-                lo: std::array::from_fn(|_| word()),
-            };
-            assert!(x.spread().iter().all(|&s| s < 1 << 52), "{x:?}");
-            let packed = x.small_values();
-            for (c, packed) in packed.iter().enumerate() {
-                assert_eq!(packed.to_bits(), scalar(&x, c).to_bits(), "{x:?}");
-            }
-            // and the sums' vectors, either way
-            let mut s = ExactSums { force: x, arm: x };
-            s.force.lo[3] = s.force.lo[2];
-            let mut slow = s;
-            let unit = Unit::of_mass(0.7).unit;
-            let (f, t) = s.take_vectors(unit);
-            let (f0, t0) = slow.take_vectors_scalar(unit);
-            for c in 0..3 {
-                assert_eq!(f[c].to_bits(), f0[c].to_bits());
-                assert_eq!(t[c].to_bits(), t0[c].to_bits());
-            }
-            assert_eq!(s, ExactSums::ZERO);
-        }
-        for beyond in [SMALL, -SMALL - 1, i64::MAX, i64::MIN] {
-            let mut x = Fixed3::ZERO;
-            x.lo[1] = beyond;
-            assert!(x.spread().iter().any(|&s| s >= 1 << 52));
-            x = Fixed3::ZERO;
-            x.hi[3] = beyond;
-            assert!(x.spread().iter().any(|&s| s >= 1 << 52));
-        }
     }
 
     /// A contribution beyond the range, or not finite, makes the sums NaN;

@@ -580,28 +580,11 @@ fn sums_into_forces(
     // (slices of one length: one bounds check serves them all)
     let n = sums.len();
     let (mass, radius) = (&mass[..n], &radius[..n]);
-    // (as components: the packed sums' four lanes are written whole, the
-    // fourth onto the next particle's x, written after)
-    let force: &mut [Real] = bytemuck::cast_slice_mut(&mut force[..n]);
-    let torque: &mut [Real] = bytemuck::cast_slice_mut(&mut torque[..n]);
-    let (force, torque) = (&mut force[..3 * n], &mut torque[..3 * n]);
+    let (force, torque) = (&mut force[..n], &mut torque[..n]);
     for k in 0..n {
-        let (m, r) = (mass[k], radius[k]);
-        let unit = Unit::of_mass(m).unit;
-        let at = 3 * k;
-        if k + 1 < n {
-            if let Some((f, arm)) = sums[k].take_small(unit) {
-                // (the fourth lane's is overwritten: z's again)
-                let weight = [gravity.x * m, gravity.y * m, gravity.z * m, gravity.z * m];
-                let f: [Real; 4] = std::array::from_fn(|c| f[c] + weight[c]);
-                force[at..at + 4].copy_from_slice(&f);
-                torque[at..at + 4].copy_from_slice(&arm.map(|c| c * -r));
-                continue;
-            }
-        }
-        let (f, arm) = sums[k].take_vectors(unit);
-        force[at..at + 3].copy_from_slice((f + gravity * m).as_slice());
-        torque[at..at + 3].copy_from_slice((arm * -r).as_slice());
+        let (f, arm) = sums[k].take_vectors(Unit::of_mass(mass[k]).unit);
+        force[k] = f + gravity * mass[k];
+        torque[k] = arm * -radius[k];
     }
 }
 
