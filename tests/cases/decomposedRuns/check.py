@@ -39,7 +39,14 @@
    lost; the bed's pressure drop over the last 0.05 s is the serial run's
    within 2 % (the gas solve is not bitwise across decompositions, so the
    runs part at round-off and agree in their statistics).
-9. Bad input of a decomposed run stops with a message naming the problem:
+9. RIGID across processors: 400 spheres poured into meshFeatures' V-groove
+   settle into its crease, which is cut between 2 processors; about 400
+   spheres on the own vertices, edges and face centres of meshFeatures' box
+   (features.py), cut through floor vertices whose four faces lie on four
+   processors. Every velocity and spin at every write is the serial run's
+   bit for bit, the contact counts too, and the wall loads are within 1e-12
+   of the largest; each run has more than 100 wall contacts at some step.
+10. Bad input of a decomposed run stops with a message naming the problem:
    -parallel without decomposePar (OpenFOAM's own message), a processor
    directory missing, decomposePar's face addressing missing (naming the
    file), and more processes than the decomposition has.
@@ -260,7 +267,39 @@ check("CFD-DEM on 2 processors",
       % (len(parallel_gas), moved, worst_drag, worst_solid, dp_parallel, dp_serial,
          100 * (dp_parallel - dp_serial) / dp_serial, left))
 
-# 9. bad input
+# 9. RIGID across processors: spheres on mesh features, the V-groove cut
+# along its crease and the box through floor vertices of four processors
+for mesh, procs in (("vgroove", 2), ("box", 4)):
+    case = os.path.join(work, "features-" + mesh)
+    serial_case = case + "-serial"
+    times = sorted(t for t in os.listdir(serial_case)
+                   if re.fullmatch(r"[0-9.]+", t) and t != "0"
+                   and os.path.isdir(os.path.join(serial_case, t, "lagrangian")))
+    differ, count, missing = 0, 0, 0
+    for t in times:
+        ref, got = cloud(serial_case, t), cloud(case, t)
+        count += len(ref)
+        for i, (u, w, _) in ref.items():
+            if i not in got:
+                missing += 1
+            else:
+                differ += (got[i][0] != u) + (got[i][1] != w)
+    a_loads, b_loads = wall_loads(serial_case), wall_loads(case)
+    scale = max(float(np.abs(a_loads[:, 1:]).max()), 1e-300)
+    dev = float(np.abs(a_loads[:, 1:] - b_loads[:, 1:]).max()) / scale \
+        if a_loads.shape == b_loads.shape else float("inf")
+    counts_a = last_counts(os.path.join(serial_case, "log.rigidDemFoam"))
+    counts_b = last_counts(os.path.join(case, "log.rigidDemFoam"))
+    most_walls = max(int(n) for n in re.findall(r"\+ wall (\d+)", open(
+        os.path.join(serial_case, "log.rigidDemFoam")).read()))
+    check("RIGID across processors, %s on %d processors" % (mesh, procs),
+          bool(times) and differ == 0 and missing == 0 and count > 0 and dev < 1e-12
+          and counts_a == counts_b and most_walls > 100,
+          "%d spheres over the writes %s: %d velocities or spins differ, %d missing; wall loads "
+          "within %.1e of the largest; up to %d wall contacts; contacts at the end %s (serial %s)"
+          % (count, " ".join(times), differ, missing, dev, most_walls, counts_b, counts_a))
+
+# 10. bad input
 bad = os.path.join(work, "bad")
 for name, pattern in [
         ("notDecomposed", r"processor|[Dd]ecompos"),

@@ -212,7 +212,8 @@ fn largest_difference(a: &State, b: &State) -> Real {
 }
 
 /// 300 calls of 100 steps: the spheres fall, pile up across the slabs'
-/// boundaries and change rank; the ranks' union stays with the serial run.
+/// boundaries and change rank; the ranks' union (centres, velocities, spins)
+/// is the serial run's, bit for bit, after every call.
 #[test]
 fn two_and_three_ranks_follow_the_serial_run() {
     let calls = 300;
@@ -230,6 +231,12 @@ fn two_and_three_ranks_follow_the_serial_run() {
             "{ranks} ranks: {moved} hand-overs, largest distance from serial {diff:e} m, first at call {first:?}"
         );
         assert_eq!(first, None, "{ranks} ranks: {diff:e} m from the serial run");
+        // (velocities and spins too, after every call)
+        let same = reference.iter().zip(&run).all(|(a, b)| a == b);
+        assert!(
+            same,
+            "{ranks} ranks: a velocity or spin differs from the serial run"
+        );
         assert!(moved > 20, "particles must change rank ({moved})");
     }
 }
