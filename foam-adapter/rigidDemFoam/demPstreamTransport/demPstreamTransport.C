@@ -70,13 +70,6 @@ std::size_t Foam::demPstreamTransport::n_ranks() const
 }
 
 
-bool Foam::demPstreamTransport::any_rank(bool local)
-{
-    const clockIn clock(waited_);
-    return returnReduce(local, orOp<bool>());
-}
-
-
 double Foam::demPstreamTransport::min_over_ranks(double local)
 {
     const clockIn clock(waited_);

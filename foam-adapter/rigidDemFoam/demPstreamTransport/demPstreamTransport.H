@@ -61,7 +61,6 @@ public:
 
         std::size_t my_rank() const override;
         std::size_t n_ranks() const override;
-        bool any_rank(bool local) override;
         double min_over_ranks(double local) override;
         double max_over_ranks(double local) override;
         void exchange

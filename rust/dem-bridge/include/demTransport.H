@@ -38,9 +38,6 @@ public:
     //- Number of ranks
     virtual std::size_t n_ranks() const = 0;
 
-    //- Whether local holds on any rank
-    virtual bool any_rank(bool local) = 0;
-
     //- Smallest and largest of local over the ranks
     virtual double min_over_ranks(double local) = 0;
     virtual double max_over_ranks(double local) = 0;

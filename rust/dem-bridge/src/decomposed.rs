@@ -21,9 +21,6 @@ impl dem_core::Transport for FoamTransport<'_> {
     fn ranks(&self) -> usize {
         self.0.n_ranks()
     }
-    fn any(&mut self, local: bool) -> bool {
-        self.0.as_mut().any_rank(local)
-    }
     fn min(&mut self, local: f64) -> f64 {
         self.0.as_mut().min_over_ranks(local)
     }

@@ -57,7 +57,6 @@ pub(crate) mod ffi {
         type Transport;
         fn my_rank(self: &Transport) -> usize;
         fn n_ranks(self: &Transport) -> usize;
-        fn any_rank(self: Pin<&mut Transport>, local: bool) -> bool;
         fn min_over_ranks(self: Pin<&mut Transport>, local: f64) -> f64;
         fn max_over_ranks(self: Pin<&mut Transport>, local: f64) -> f64;
         fn exchange(

@@ -6,18 +6,24 @@
 //!
 //! The ghosts are chosen at each build of the pair list, as LAMMPS's
 //! `borders` does: a rank receives every particle of another rank that lies
-//! closer to the box of its owned particles than the two largest radii plus
-//! the skin, so every pair the serial list would hold has both particles on
-//! each rank that owns one of them. Between builds only the ghosts' motion is
-//! sent, to the ranks that hold them. Every rank rebuilds when a particle of
-//! any rank has moved half a skin (one logical reduction per step), so the
-//! lists stay valid together. Ghosts follow the owned particles in the store
-//! during a run of steps and are dropped at its end, so everything outside a
-//! run of steps sees the owned particles only.
+//! closer to the box of its owned particles than the particle's radius plus
+//! the rank's largest radius plus the skin, so every pair the serial list
+//! would hold has both particles on each rank that owns one of them. Between
+//! builds only the ghosts' motion is sent, to the ranks that hold them.
+//! Every rank builds when a particle of any rank has moved half a skin: one
+//! reduction per step takes the largest of what the ranks want ([`Build`]).
+//! Ghosts follow the owned particles in the store during a run of steps and
+//! are dropped at its end, so everything outside a run of steps sees the
+//! owned particles only.
 //!
 //! A particle that changes rank (the flow solver's tracking moves it into
-//! another rank's cell) is packed with its springs, by partner id, and its
-//! wall springs, and unpacked by the rank that received its parcel.
+//! another rank's cell) is packed with its force and torque, its springs by
+//! both ids, its wall springs and where its wall faces were listed, and
+//! unpacked by the rank that received its parcel. The next step then
+//! rebuilds the list from the last build's centres ([`Scene::halo_build`]),
+//! which counts as no build: every rank, and the serial run, build, reorder
+//! and list wall faces at the same steps, and with the exact pair sums the
+//! answer is the serial run's bit for bit.
 
 use super::{PairSpring, Scene};
 use crate::math::{Real, Vec3};
@@ -31,8 +37,6 @@ pub trait Transport: Send {
     fn rank(&self) -> usize;
     /// Number of ranks.
     fn ranks(&self) -> usize;
-    /// Whether `local` holds on any rank.
-    fn any(&mut self, local: bool) -> bool;
     /// The smallest of `local` over the ranks.
     fn min(&mut self, local: Real) -> Real;
     /// The largest of `local` over the ranks.
@@ -77,7 +81,9 @@ pub(super) enum Build {
     /// Nothing: the ghosts' motion only.
     Nothing = 0,
     /// The ghosts chosen anew and the list rebuilt from the centres of the
-    /// last build (particles changed rank): the list the serial run holds.
+    /// last build (the ghosts were dropped at the end of the last run of
+    /// steps, and particles may have changed rank): the list the serial run
+    /// holds.
     Halo = 1,
     /// A build: a particle has moved half the skin.
     Moved = 2,
@@ -253,7 +259,8 @@ impl Scene {
     }
 
     /// The ghosts chosen anew and the pair list rebuilt as of the last
-    /// build, when particles changed rank but none has moved half a skin:
+    /// build, at the start of a run of steps (or after particles changed
+    /// rank) when no particle has moved half a skin:
     /// the list is built from the centres of the last build (the owned
     /// particles' and the ghosts'), which gives the very list the serial run
     /// holds, and it counts as no build, so every rank and the serial run

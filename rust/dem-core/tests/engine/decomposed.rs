@@ -62,9 +62,6 @@ impl Transport for ChannelTransport {
     fn ranks(&self) -> usize {
         self.to.len()
     }
-    fn any(&mut self, local: bool) -> bool {
-        self.all(local as u8 as Real).iter().any(|&x| x != 0.0)
-    }
     fn min(&mut self, local: Real) -> Real {
         self.all(local).into_iter().fold(Real::INFINITY, Real::min)
     }
