@@ -40,7 +40,8 @@
    within 2 % (the gas solve is not bitwise across decompositions, so the
    runs part at round-off and agree in their statistics).
 9. RIGID across processors: 400 spheres poured into meshFeatures' V-groove
-   settle into its crease, which is cut between 2 processors; about 400
+   settle into its crease, which is cut between 2 processors, while its
+   frictional walls run as a belt along the crease (a moving wall); about 400
    spheres on the own vertices, edges and face centres of meshFeatures' box
    (features.py), cut through floor vertices whose four faces lie on four
    processors. Every velocity and spin at every write is the serial run's
