@@ -18,7 +18,12 @@
         << "  drag momentum gas lost " << exch.gasLost
         << " particles received " << exch.particlesReceived
         << " (relative difference "
-        << mag(exch.gasLost - exch.particlesReceived)/scale << ")"
+        << mag(exch.gasLost - exch.particlesReceived)/scale << ")";
+    if (Pstream::parRun())
+    {
+        Info<< " (on the worst processor " << exch.worstProcessor/scale << ")";
+    }
+    Info
         << "  pressure force on particles "
         << exch.pressure/runTime.deltaTValue() << " N"
         << "  solid volume particles " << solidParticles

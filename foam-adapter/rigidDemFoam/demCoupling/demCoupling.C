@@ -177,15 +177,18 @@ Foam::demCoupling::exchange Foam::demCoupling::correctParticles
     exchange result;
     vector drag, pressure;
     engine.gasMomentum(drag, pressure);
-    result.particlesReceived = drag + removedImpulse_;
-    result.pressure = pressure;
+    const vector receivedHere = drag + removedImpulse_;
+    result.pressure = returnReduce(pressure, sumOp<vector>());
 
     const scalarField& V = mesh_.V().field();
-    result.gasLost = gSum
+    const vector lostHere = sum
     (
         (dragK_.primitiveField()*Unew - dragSu_.primitiveField())*V*dt
     );
-    reduce(result.particlesReceived, sumOp<vector>());
+    result.gasLost = returnReduce(lostHere, sumOp<vector>());
+    result.particlesReceived = returnReduce(receivedHere, sumOp<vector>());
+    result.worstProcessor =
+        returnReduce(mag(lostHere - receivedHere), maxOp<scalar>());
     return result;
 }
 

@@ -66,6 +66,9 @@ public:
         vector particlesReceived;
         //- Pressure-gradient impulse on the particles [N s]
         vector pressure;
+        //- The largest |gas lost - particles received| of one processor
+        //  (each couples its own particles to its own cells)
+        scalar worstProcessor;
     };
 
 

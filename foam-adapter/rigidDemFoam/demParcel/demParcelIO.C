@@ -39,8 +39,12 @@ Foam::demParcel::demParcel
     d_(0),
     U_(Zero),
     omega_(Zero),
-    target_(position())
+    target_(Zero)
 {
+    // (target_ is read with the fields of a transfer; a parcel read from a
+    // cloud file gets it from the engine at its first move. position() may
+    // not be used here: a transferred parcel's cell is not yet this
+    // processor's)
     if (readFields)
     {
         if (is.format() == IOstream::ASCII)

@@ -33,9 +33,10 @@
    removed in the very coupling step its centre crosses the outlet (free
    fall), counted per patch over the processors.
 8. CFD-DEM: the fluidizedColumn tutorial to 0.45 s (the gas rising through
-   the packed bed from 0.2 s) on 2 processors: every coupling step's drag
-   momentum, the gas's loss against the particles' gain summed over the
-   processors, balances to 1e-12, and so does the solid volume; no sphere is
+   the packed bed from 0.2 s) on 2 processors, the column cut in height:
+   every coupling step's drag momentum, the gas's loss against the
+   particles' gain, balances to 1e-12 summed over the processors and on each
+   processor alone, and so does the solid volume; no sphere is
    lost; the bed's pressure drop over the last 0.05 s is the serial run's
    within 2 % (the gas solve is not bitwise across decompositions, so the
    runs part at round-off and agree in their statistics).
@@ -236,7 +237,8 @@ def gas_lines(case):
         if line.startswith("Gas:"):
             drag = float(re.search(r"drag momentum.*?\(relative difference (\S+)\)", line).group(1))
             solid = float(re.search(r"solid volume.*?\(relative difference (\S+),", line).group(1))
-            out.append((drag, solid))
+            worst = re.search(r"\(on the worst processor (\S+)\)", line)
+            out.append((drag, solid, float(worst.group(1)) if worst else float("nan")))
     return out
 
 
@@ -250,8 +252,11 @@ def pressure_drop(case):
 
 
 serial_gas, parallel_gas = gas_lines("gasSerial"), gas_lines("gasParallel")
-worst_drag = max(d for d, _ in parallel_gas) if parallel_gas else float("inf")
-worst_solid = max(v for _, v in parallel_gas) if parallel_gas else float("inf")
+worst_drag = max(d for d, _, _ in parallel_gas) if parallel_gas else float("inf")
+worst_solid = max(v for _, v, _ in parallel_gas) if parallel_gas else float("inf")
+# (nan, and so a failure, where the log gives no processor's balance)
+worst_rank = max((w for _, _, w in parallel_gas), key=lambda w: float("inf") if w != w else w) \
+    if parallel_gas else float("inf")
 dp_serial, dp_parallel = pressure_drop("gasSerial"), pressure_drop("gasParallel")
 remaining = last_counts(os.path.join(work, "gasParallel", "log.rigidDemFoam"))
 log_p = open(os.path.join(work, "gasParallel", "log.rigidDemFoam")).read()
@@ -260,12 +265,13 @@ moved = sum(int(n) for n in re.findall(r"(\d+) handed over", log_p))
 left = re.findall(r"remaining: (\d+)", log_p)
 check("CFD-DEM on 2 processors",
       len(parallel_gas) == len(serial_gas) > 0 and worst_drag < 1e-12 and worst_solid < 1e-12
+      and worst_rank < 1e-12
       and abs(dp_parallel - dp_serial) < 0.02 * abs(dp_serial) and left == ["2000"]
       and moved > 100,
       "%d coupling steps, %d hand-overs between the processors' parts of the column; drag the gas lost against what the particles received, summed over the "
-      "processors: worst relative difference %.1e; solid volume of particles and field %.1e; "
+      "processors: worst relative difference %.1e, on one processor %.1e; solid volume of particles and field %.1e; "
       "pressure drop over 0.40-0.45 s %.2f Pa against %.2f Pa serially (%.2f %%); remaining %s"
-      % (len(parallel_gas), moved, worst_drag, worst_solid, dp_parallel, dp_serial,
+      % (len(parallel_gas), moved, worst_drag, worst_rank, worst_solid, dp_parallel, dp_serial,
          100 * (dp_parallel - dp_serial) / dp_serial, left))
 
 # 9. RIGID across processors: spheres on mesh features, the V-groove cut
