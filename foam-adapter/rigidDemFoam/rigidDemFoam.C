@@ -37,6 +37,7 @@ Description
 #include "demCoupling.H"
 #include "wallPolyPatch.H"
 #include "OFstream.H"
+#include "ListListOps.H"
 #include "stepWatchdog.H"
 #include "demPstreamTransport.H"
 #include "demDecomposition.H"

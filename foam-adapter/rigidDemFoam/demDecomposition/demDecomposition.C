@@ -11,8 +11,6 @@ License
 #include "labelIOList.H"
 #include "wallPolyPatch.H"
 #include "PstreamBuffers.H"
-#include "IOdictionary.H"
-#include "OFstream.H"
 #include "IFstream.H"
 #include "Map.H"
 #include "SortableList.H"
@@ -373,64 +371,6 @@ bool Foam::demDecomposition::readContactHistory
         pairIds, pairSprings, wallIds, wallNormals, wallSprings, true
     );
     return true;
-}
-
-
-void Foam::demDecomposition::writeContactHistory
-(
-    const Time& runTime,
-    const demEngine& engine
-)
-{
-    labelList pairIds, wallIds;
-    vectorField pairSprings, wallNormals, wallSprings;
-    engine.pairHistory(pairIds, pairSprings);
-    engine.wallHistory(wallIds, wallNormals, wallSprings);
-
-    // (each pair is written by the rank holding its lower id)
-    const List<labelList> allPairIds(allGathered(pairIds));
-    const List<vectorField> allPairSprings(allGathered(pairSprings));
-    const List<labelList> allWallIds(allGathered(wallIds));
-    const List<vectorField> allWallNormals(allGathered(wallNormals));
-    const List<vectorField> allWallSprings(allGathered(wallSprings));
-
-    if (!Pstream::master())
-    {
-        return;
-    }
-
-    IOdictionary history
-    (
-        IOobject
-        (
-            "demContactHistory",
-            runTime.timeName(),
-            "uniform",
-            runTime,
-            IOobject::NO_READ,
-            IOobject::NO_WRITE,
-            false
-        )
-    );
-    history.add("pairIds", ListListOps::combine<labelList>
-        (allPairIds, accessOp<labelList>()));
-    history.add("pairSprings", ListListOps::combine<vectorField>
-        (allPairSprings, accessOp<vectorField>()));
-    history.add("wallIds", ListListOps::combine<labelList>
-        (allWallIds, accessOp<labelList>()));
-    history.add("wallNormals", ListListOps::combine<vectorField>
-        (allWallNormals, accessOp<vectorField>()));
-    history.add("wallSprings", ListListOps::combine<vectorField>
-        (allWallSprings, accessOp<vectorField>()));
-
-    // The case's own time directory, not a processor's: reconstructPar
-    // and a restart on any number of ranks read it there
-    const fileName dir(runTime.globalPath()/runTime.timeName()/"uniform");
-    mkDir(dir);
-    OFstream os(dir/"demContactHistory");
-    history.writeHeader(os);
-    history.writeData(os);
-    IOobject::writeEndDivider(os);
 }
 
 

@@ -21,7 +21,8 @@ Description
       centre (on a face between ranks, the lower rank);
     - after the tracking, a sphere whose parcel went to another rank is
       handed to that rank's engine with its velocities, forces and springs;
-    - the contact springs of all ranks go to one restart file.
+    - a restart reads the one contact-history file of all ranks
+      (writeContactHistory.H writes it).
 
 SourceFiles
     demDecomposition.C
@@ -76,14 +77,6 @@ public:
     //  has one (the master reads, every rank takes the springs of its own
     //  particles); returns whether it was there
     static bool readContactHistory(const Time& runTime, demEngine& engine);
-
-    //- Write the contact springs of all ranks as one dictionary,
-    //  <case>/<time>/uniform/demContactHistory (the master writes it)
-    static void writeContactHistory
-    (
-        const Time& runTime,
-        const demEngine& engine
-    );
 };
 
 

@@ -274,7 +274,7 @@ impl Scene {
             Some(r) => r.to_vec(),
             None => self.particles.pos.clone(),
         };
-        let ghosts = self.receive_ghosts(t, &at);
+        let ghosts = self.receive_ghosts(t, Some(&at));
         at.extend(ghosts);
         let p = &self.particles;
         let builds = self.pairs.builds;
@@ -285,15 +285,20 @@ impl Scene {
     }
 
     /// Choose and receive the ghosts anew (the store holds the owned
-    /// particles only), from the owned particles' centres `at` (the current
-    /// ones at a build, the last build's otherwise): every owned particle
+    /// particles only), from the owned particles' centres `at` (the last
+    /// build's for a halo build; none: the current ones): every owned particle
     /// closer to another rank's box of owned particles than its radius plus
     /// that rank's largest radius plus the skin goes to that rank. Returns
     /// the ghosts' centres of the same kind.
-    pub(super) fn receive_ghosts(&mut self, t: &mut dyn Transport, at: &[Vec3]) -> Vec<Vec3> {
+    pub(super) fn receive_ghosts(
+        &mut self,
+        t: &mut dyn Transport,
+        at: Option<&[Vec3]>,
+    ) -> Vec<Vec3> {
         debug_assert_eq!(self.halo.ghosts(), 0);
         let (me, ranks) = (t.rank(), t.ranks());
         let p = &self.particles;
+        let at = at.unwrap_or(&p.pos);
         let n = p.len();
         // this rank's box of owned particles and its largest radius, to all
         let mut lo = Vec3::repeat(Real::INFINITY);

@@ -291,8 +291,7 @@ impl Scene {
             }
         }
         if let Some((t, _)) = halo {
-            let here = self.particles.pos.clone();
-            self.receive_ghosts(t, &here);
+            self.receive_ghosts(t, None);
         }
         let p = &mut self.particles;
         self.pairs.rebuild(&mut self.grid, &p.pos, &p.radius, &p.id);
